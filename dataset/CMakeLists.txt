@@ -1,0 +1,2 @@
+add_executable(dataset main.cpp)
+target_link_libraries(dataset PRIVATE lagat_util)

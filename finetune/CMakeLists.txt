@@ -1,0 +1,2 @@
+add_executable(finetune main.cpp)
+target_link_libraries(finetune PRIVATE lagat_util)

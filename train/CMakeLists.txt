@@ -1,0 +1,2 @@
+add_executable(train main.cpp)
+target_link_libraries(train PRIVATE lagat_util)
