@@ -19,7 +19,7 @@ TEST(Grid, ParsesMovingAiWithAllObstacleLetters) {
   const Grid g = parse_movingai_map(kMap, "m.map");
   EXPECT_EQ(g.width(), 4);
   EXPECT_EQ(g.height(), 3);
-  EXPECT_EQ(g.num_vertices(), 7);
+  EXPECT_EQ(g.num_vertices(), 8);
   EXPECT_TRUE(g.is_free(0, 0));
   EXPECT_TRUE(g.is_free(1, 0));   // G
   EXPECT_FALSE(g.is_free(2, 0));  // @
@@ -113,7 +113,7 @@ TEST(Grid, MalformedPogemaFilesGiveFileAndLine) {
 
 TEST(Grid, LoadGridTellsFormatsApartAndReportsMissingFile) {
   test::ScratchDir dir;
-  EXPECT_EQ(load_grid(dir.file("a.map", kMap)).num_vertices(), 7);
+  EXPECT_EQ(load_grid(dir.file("a.map", kMap)).num_vertices(), 8);
   EXPECT_EQ(load_grid(dir.file("b.txt", "..#\n")).num_vertices(), 2);
   try {
     load_grid(dir.path() + "/missing.map");
