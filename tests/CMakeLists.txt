@@ -1,10 +1,25 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB LAGAT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
-add_executable(unit_tests ${LAGAT_UNIT_TESTS})
-target_link_libraries(unit_tests PRIVATE lagat_mapf GTest::gtest GTest::gtest_main Threads::Threads)
-target_compile_definitions(unit_tests PRIVATE
-  LAGAT_SHARED_DIR="${LAGAT_SHARED_DIR}"
-  LAGAT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# One test executable per concern: tests/unit/<concern>/*_test.cpp -> unit_<concern>,
+# linked with lagat_<concern> (and through it what that library needs).
+# Concerns whose library is not built (e.g. model without torch) are skipped.
+file(GLOB LAGAT_TEST_DIRS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/unit CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(concern ${LAGAT_TEST_DIRS})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${concern}/*_test.cpp)
+  if(NOT srcs OR NOT TARGET lagat_${concern})
+    continue()
+  endif()
+  add_executable(unit_${concern} ${srcs})
+  target_include_directories(unit_${concern} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(unit_${concern} PRIVATE lagat_${concern} GTest::gtest GTest::gtest_main Threads::Threads)
+  target_compile_definitions(unit_${concern} PRIVATE
+    LAGAT_SHARED_DIR="${LAGAT_SHARED_DIR}"
+    LAGAT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  gtest_discover_tests(unit_${concern} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+endforeach()
+
+# End-to-end tests (label e2e) live in tests/e2e/ and call the stage binaries.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
+  add_subdirectory(e2e)
+endif()
