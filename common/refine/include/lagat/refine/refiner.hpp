@@ -1,0 +1,57 @@
+#pragma once
+// Iterative refinement (lacam3's LNS refiner): repeatedly take a group of
+// agents, drop their paths, replan them one by one with SIPP against everyone
+// else's paths, and keep the result when its sum_of_loss is not worse.
+// This header is the contract between the search core (common/search) and the
+// refiner implementation (common/refine/src).
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <random>
+
+#include "lagat/mapf/config.hpp"
+#include "lagat/mapf/dist_table.hpp"
+#include "lagat/mapf/instance.hpp"
+#include "lagat/util/deadline.hpp"
+
+namespace lagat {
+
+struct RefinerConfig {
+  int max_group_size = 30;  // lacam3: groups of up to 30 agents
+  int num_refiners = 4;     // concurrent refiner threads in IterativeRefiner (lacam3: 4)
+};
+
+// One LNS step on `sol` (a valid solution of `ins`). Returns a valid solution
+// whose sum_of_loss is <= sum_of_loss(sol); `sol` itself when the group's replan
+// failed, was worse, or the deadline passed. Deterministic given `rng`'s state.
+Solution refine_once(const Instance& ins, const DistTable& dist, const Solution& sol,
+                     std::mt19937_64& rng, const Deadline& deadline, const RefinerConfig& cfg);
+
+// Sequential refinement until the deadline or `max_iterations` steps (< 0: no
+// cap). Deterministic given the seed when the deadline does not cut it short.
+Solution refine_until(const Instance& ins, const DistTable& dist, Solution sol, const Deadline& deadline,
+                      const RefinerConfig& cfg, uint64_t seed, long long max_iterations = -1);
+
+// cfg.num_refiners threads refining concurrently until stop() or the deadline.
+// Keeps the best (lowest sum_of_loss) valid solution seen, from its own work or
+// offered from outside (e.g. a better solution the search just found).
+class IterativeRefiner {
+ public:
+  IterativeRefiner(const Instance& ins, const DistTable& dist, const RefinerConfig& cfg, uint64_t seed);
+  ~IterativeRefiner();  // stops and joins
+  IterativeRefiner(const IterativeRefiner&) = delete;
+  IterativeRefiner& operator=(const IterativeRefiner&) = delete;
+
+  void offer(const Solution& sol);        // kept if better than the current best
+  void start(const Deadline& deadline);   // spawns the threads; needs an offered solution
+  void stop();                            // signals and joins; idempotent
+  Solution best() const;                  // snapshot (empty before any offer)
+  int best_loss() const;                  // sum_of_loss of best(); INT_MAX before any offer
+  long long iterations() const;           // LNS steps done so far, all threads
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace lagat
