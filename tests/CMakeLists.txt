@@ -18,6 +18,14 @@ foreach(concern ${LAGAT_TEST_DIRS})
     LAGAT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   gtest_discover_tests(unit_${concern} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 endforeach()
+# CLI-level tests call the stage binaries: build them first.
+foreach(stage gen_instances expert dataset train finetune solve)
+  foreach(concern ${LAGAT_TEST_DIRS})
+    if(TARGET unit_${concern} AND TARGET ${stage})
+      add_dependencies(unit_${concern} ${stage})
+    endif()
+  endforeach()
+endforeach()
 
 # End-to-end tests (label e2e) live in tests/e2e/ and call the stage binaries.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
