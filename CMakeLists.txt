@@ -11,6 +11,7 @@ endif()
 
 option(LAGAT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(LAGAT_BUILD_TESTS "Build the GoogleTest unit tests" ON)
+option(LAGAT_WITH_TORCH "Build the model and the stages that need libtorch (train, finetune, LaGAT in solve)" ON)
 
 add_compile_options(-Wall -Wextra)
 if(LAGAT_SANITIZE)
