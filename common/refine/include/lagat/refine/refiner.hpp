@@ -12,6 +12,7 @@
 #include "lagat/mapf/config.hpp"
 #include "lagat/mapf/dist_table.hpp"
 #include "lagat/mapf/instance.hpp"
+#include "lagat/refine/neighborhood.hpp"
 #include "lagat/util/deadline.hpp"
 
 namespace lagat {
@@ -19,6 +20,10 @@ namespace lagat {
 struct RefinerConfig {
   int max_group_size = 30;  // lacam3: groups of up to 30 agents
   int num_refiners = 4;     // concurrent refiner threads in IterativeRefiner (lacam3: 4)
+  // Group size drawn uniformly in [min_group_size, max_group_size] (capped at N) per step.
+  int min_group_size = 1;
+  // How groups are picked; kRandom is lacam3's choice (see neighborhood.hpp).
+  Neighborhood neighborhood = Neighborhood::kAdaptive;
 };
 
 // One LNS step on `sol` (a valid solution of `ins`). Returns a valid solution

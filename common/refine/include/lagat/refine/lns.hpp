@@ -1,0 +1,65 @@
+#pragma once
+// The state of one refiner: the current per-agent paths, their collision table
+// and the SIPP planner, so that consecutive LNS steps cost only the replanning
+// of the group. refine_once/refine_until/IterativeRefiner are built on it; use
+// it directly to run many steps on one solution without rebuilding anything.
+#include <random>
+#include <vector>
+
+#include "lagat/mapf/config.hpp"
+#include "lagat/mapf/dist_table.hpp"
+#include "lagat/mapf/instance.hpp"
+#include "lagat/refine/collision_table.hpp"
+#include "lagat/refine/neighborhood.hpp"
+#include "lagat/refine/paths.hpp"
+#include "lagat/refine/refiner.hpp"
+#include "lagat/refine/sipp.hpp"
+
+namespace lagat {
+
+struct LnsStepResult {
+  bool accepted = false;  // the group's new paths replaced the old ones
+  int loss_before = 0;    // the whole solution's sum_of_loss before the step
+  int loss_after = 0;
+  int group_size = 0;
+  Neighborhood neighborhood = Neighborhood::kRandom;
+};
+
+class LnsSession {
+ public:
+  // `sol` must be a valid solution of `ins`; `ins` and `dist` must outlive the session.
+  LnsSession(const Instance& ins, const DistTable& dist, const Solution& sol,
+             const RefinerConfig& cfg);
+
+  // Replaces the current plan (e.g. by a better one found elsewhere).
+  void reset(const Solution& sol);
+  // One LNS step: pick a group, replan it with SIPP in random order against the
+  // others, keep the new paths when the sum_of_loss is not worse.
+  LnsStepResult step(std::mt19937_64& rng, const StopCondition& stop);
+
+  int loss() const { return total_loss_; }
+  const Paths& paths() const { return paths_; }
+  Solution solution() const { return to_solution(paths_); }
+  long long steps() const { return steps_; }
+  const GroupSelector& selector() const { return selector_; }
+
+ private:
+  int draw_group_size(std::mt19937_64& rng) const;
+  void restore(int replanned);
+
+  const Instance& ins_;
+  const DistTable& dist_;
+  RefinerConfig cfg_;
+  Paths paths_;
+  std::vector<int> loss_;   // per agent
+  std::vector<int> delay_;  // loss minus dist(start, goal)
+  int total_loss_ = 0;
+  CollisionTable ct_;
+  SippPlanner sipp_;
+  GroupSelector selector_;
+  std::vector<int> group_;
+  Paths new_paths_;
+  long long steps_ = 0;
+};
+
+}  // namespace lagat

@@ -1,0 +1,58 @@
+#include "lagat/refine/collision_table.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+namespace lagat {
+
+CollisionTable::CollisionTable(int num_vertices)
+    : num_vertices_(num_vertices), rest_from_(num_vertices, kNever), rest_agent_(num_vertices, -1) {
+  reserve_times(64);
+}
+
+void CollisionTable::reserve_times(int length) {
+  if (length <= capacity_) return;
+  const int capacity = std::max(length, capacity_ * 2);
+  std::vector<int32_t> cells(static_cast<size_t>(num_vertices_) * capacity, -1);
+  for (int v = 0; v < num_vertices_; ++v)
+    std::copy_n(cells_.begin() + static_cast<size_t>(v) * capacity_, capacity_,
+                cells.begin() + static_cast<size_t>(v) * capacity);
+  cells_.swap(cells);
+  capacity_ = capacity;
+}
+
+void CollisionTable::enroll(int agent, const Path& path) {
+  assert(!path.empty());
+  const int length = static_cast<int>(path.size());
+  reserve_times(length);
+  for (int t = 0; t < length; ++t) {
+    int32_t& cell = cells_[static_cast<size_t>(path[t]) * capacity_ + t];
+    assert(agent_at(path[t], t) < 0 || agent_at(path[t], t) == agent);
+    cell = agent;
+  }
+  const VertexId goal = path.back();
+  assert(rest_from_[goal] == kNever);
+  rest_from_[goal] = length - 1;
+  rest_agent_[goal] = agent;
+  if (static_cast<int>(paths_of_length_.size()) <= length) paths_of_length_.resize(length + 1, 0);
+  ++paths_of_length_[length];
+  horizon_ = std::max(horizon_, length);
+}
+
+void CollisionTable::clear(int agent, const Path& path) {
+  assert(!path.empty());
+  const int length = static_cast<int>(path.size());
+  for (int t = 0; t < length; ++t) {
+    int32_t& cell = cells_[static_cast<size_t>(path[t]) * capacity_ + t];
+    assert(cell == agent);
+    (void)agent;
+    cell = -1;
+  }
+  const VertexId goal = path.back();
+  rest_from_[goal] = kNever;
+  rest_agent_[goal] = -1;
+  --paths_of_length_[length];
+  while (horizon_ > 0 && paths_of_length_[horizon_] == 0) --horizon_;
+}
+
+}  // namespace lagat

@@ -1,0 +1,98 @@
+#include "lagat/refine/lns.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+namespace lagat {
+
+LnsSession::LnsSession(const Instance& ins, const DistTable& dist, const Solution& sol,
+                       const RefinerConfig& cfg)
+    : ins_(ins),
+      dist_(dist),
+      cfg_(cfg),
+      ct_(ins.grid->num_vertices()),
+      sipp_(*ins.grid),
+      selector_(dist, ins.num_agents()) {
+  reset(sol);
+}
+
+void LnsSession::reset(const Solution& sol) {
+  for (size_t i = 0; i < paths_.size(); ++i) ct_.clear(static_cast<int>(i), paths_[i]);
+  paths_ = to_paths(sol);
+  const int n = ins_.num_agents();
+  assert(static_cast<int>(paths_.size()) == n);
+  loss_.assign(n, 0);
+  delay_.assign(n, 0);
+  total_loss_ = 0;
+  for (int i = 0; i < n; ++i) {
+    ct_.enroll(i, paths_[i]);
+    loss_[i] = path_loss(paths_[i]);
+    delay_[i] = loss_[i] - dist_.get(i, ins_.starts[i]);
+    total_loss_ += loss_[i];
+  }
+}
+
+int LnsSession::draw_group_size(std::mt19937_64& rng) const {
+  const int n = ins_.num_agents();
+  const int hi = std::clamp(cfg_.max_group_size, 1, n);
+  const int lo = std::clamp(cfg_.min_group_size, 1, hi);
+  return std::uniform_int_distribution<int>(lo, hi)(rng);
+}
+
+// Undoes a failed or worse replan: the first `replanned` members got new paths.
+void LnsSession::restore(int replanned) {
+  for (int k = 0; k < replanned; ++k) ct_.clear(group_[k], new_paths_[k]);
+  for (int agent : group_) ct_.enroll(agent, paths_[agent]);
+}
+
+LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) {
+  ++steps_;
+  LnsStepResult res;
+  res.loss_before = res.loss_after = total_loss_;
+  if (ins_.num_agents() == 0) return res;
+  const int size = draw_group_size(rng);
+  res.neighborhood = selector_.pick(cfg_.neighborhood, size, paths_, delay_, ct_, rng, &group_);
+  std::shuffle(group_.begin(), group_.end(), rng);
+  const int m = static_cast<int>(group_.size());
+  res.group_size = m;
+
+  int old_loss = 0, lower_bound_rest = 0;
+  for (int agent : group_) {
+    old_loss += loss_[agent];
+    lower_bound_rest += dist_.get(agent, ins_.starts[agent]);
+    ct_.clear(agent, paths_[agent]);
+  }
+  if (static_cast<int>(new_paths_.size()) < m) new_paths_.resize(m);
+  int new_loss = 0, replanned = 0;
+  for (; replanned < m; ++replanned) {
+    const int agent = group_[replanned];
+    lower_bound_rest -= dist_.get(agent, ins_.starts[agent]);
+    SippRequest req;
+    req.start = ins_.starts[agent];
+    req.goal = ins_.goals[agent];
+    req.cost_to_go = &dist_.table(agent);
+    req.max_loss = old_loss - new_loss - lower_bound_rest;  // keeps the group non-worse
+    new_paths_[replanned] = sipp_.plan(req, ct_, stop);
+    if (new_paths_[replanned].empty()) break;
+    new_loss += path_loss(new_paths_[replanned]);
+    ct_.enroll(agent, new_paths_[replanned]);
+  }
+  if (replanned < m || new_loss > old_loss) {
+    restore(replanned);
+    selector_.report(res.neighborhood, 0, m);
+    return res;
+  }
+  for (int k = 0; k < m; ++k) {
+    const int agent = group_[k];
+    paths_[agent].swap(new_paths_[k]);
+    loss_[agent] = path_loss(paths_[agent]);
+    delay_[agent] = loss_[agent] - dist_.get(agent, ins_.starts[agent]);
+  }
+  total_loss_ += new_loss - old_loss;
+  selector_.report(res.neighborhood, old_loss - new_loss, m);
+  res.accepted = true;
+  res.loss_after = total_loss_;
+  return res;
+}
+
+}  // namespace lagat

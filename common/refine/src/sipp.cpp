@@ -1,0 +1,153 @@
+#include "lagat/refine/sipp.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+#include "lagat/mapf/dist_table.hpp"
+
+namespace lagat {
+
+namespace {
+constexpr int kStopCheckPeriod = 128;  // pops between two looks at the clock
+}  // namespace
+
+SippPlanner::SippPlanner(const Grid& grid)
+    : grid_(grid),
+      stamp_(grid.num_vertices(), 0),
+      first_interval_(grid.num_vertices(), 0),
+      num_intervals_(grid.num_vertices(), 0) {}
+
+// Heap order: lowest f first, then highest g (deeper), then oldest node.
+bool SippPlanner::worse(const HeapEntry& a, const HeapEntry& b) {
+  if (a.f != b.f) return a.f > b.f;
+  if (a.g != b.g) return a.g < b.g;
+  return a.node > b.node;
+}
+
+void SippPlanner::reset_search() {
+  ++search_id_;
+  intervals_.clear();
+  earliest_node_.clear();
+  slack_node_.clear();
+  nodes_.clear();
+  open_.clear();
+}
+
+std::pair<int, int> SippPlanner::intervals_of(VertexId v, const CollisionTable& ct) {
+  if (stamp_[v] != search_id_) {
+    stamp_[v] = search_id_;
+    first_interval_[v] = static_cast<int>(intervals_.size());
+    const int rest = ct.rest_from(v);
+    const int limit = std::min(ct.horizon(), rest);
+    const int32_t* row = ct.row(v);
+    int begin = 0;
+    for (int t = 0; t < limit; ++t) {
+      if (row[t] < 0) continue;
+      if (begin < t) intervals_.push_back({begin, t - 1});
+      begin = t + 1;
+    }
+    if (rest == CollisionTable::kNever) {
+      intervals_.push_back({begin, kOpenEnd});
+    } else if (begin < rest) {
+      intervals_.push_back({begin, rest - 1});
+    }
+    num_intervals_[v] = static_cast<int>(intervals_.size()) - first_interval_[v];
+    earliest_node_.resize(intervals_.size(), -1);
+    slack_node_.resize(intervals_.size(), -1);
+  }
+  return {first_interval_[v], first_interval_[v] + num_intervals_[v]};
+}
+
+// Label A = (t_a, g_a) dominates (t, g) in the same interval when it arrives no
+// later and, after waiting until t, has no higher loss: g_a + (t - t_a) <= g
+// (waiting elsewhere than the goal costs one per step).
+bool SippPlanner::dominated(int interval, int t, int g, int except_node) const {
+  for (int s : {earliest_node_[interval], slack_node_[interval]}) {
+    if (s < 0 || s == except_node) continue;
+    const Node& a = nodes_[s];
+    if (a.t <= t && a.g - a.t <= g - t) return true;
+  }
+  return false;
+}
+
+void SippPlanner::record(int interval, int node) {
+  const Node& n = nodes_[node];
+  int& e = earliest_node_[interval];
+  if (e < 0 || n.t < nodes_[e].t || (n.t == nodes_[e].t && n.g < nodes_[e].g)) e = node;
+  int& s = slack_node_[interval];
+  if (s < 0 || n.t - n.g > nodes_[s].t - nodes_[s].g ||
+      (n.t - n.g == nodes_[s].t - nodes_[s].g && n.t < nodes_[s].t))
+    s = node;
+}
+
+void SippPlanner::push(VertexId v, int interval, int t, int g, int parent, int h) {
+  if (dominated(interval, t, g, -1)) return;
+  const int node = static_cast<int>(nodes_.size());
+  nodes_.push_back({v, interval, t, g, parent});
+  record(interval, node);
+  open_.push_back({g + h, g, node});
+  std::push_heap(open_.begin(), open_.end(), worse);
+}
+
+void SippPlanner::expand(int node_index, const SippRequest& req, const CollisionTable& ct) {
+  const Node cur = nodes_[node_index];
+  const int cur_end = intervals_[cur.interval].end;
+  const bool at_goal = cur.v == req.goal;
+  const int horizon = ct.horizon();
+  const std::vector<int>& h = *req.cost_to_go;
+  for (VertexId u : grid_.neighbors(cur.v)) {
+    const int hu = h[u];
+    if (hu >= DistTable::kUnreachable) continue;
+    const auto [lo, hi] = intervals_of(u, ct);
+    for (int k = lo; k < hi; ++k) {
+      const Interval next = intervals_[k];
+      if (next.begin > cur_end + 1) break;
+      if (next.end < cur.t + 1) continue;
+      const int first = std::max(cur.t, next.begin - 1);
+      const int last = std::min(cur_end, next.end - 1);
+      int depart = first;  // earliest departure without a swap
+      while (depart <= last && depart < horizon && ct.swap_conflict(cur.v, u, depart)) ++depart;
+      if (depart > last) continue;
+      const int g = cur.g + (at_goal ? 1 : depart + 1 - cur.t);
+      if (g + hu > req.max_loss) continue;
+      push(u, k, depart + 1, g, node_index, hu);
+      if (!at_goal) continue;
+      // Waiting at the goal is free: leaving later costs nothing.
+      for (int late = depart + 1; late <= last; ++late)
+        if (late >= horizon || !ct.swap_conflict(cur.v, u, late)) push(u, k, late + 1, g, node_index, hu);
+    }
+  }
+}
+
+Path SippPlanner::backtrack(int node_index) const {
+  Path path(nodes_[node_index].t + 1);
+  int child = node_index;
+  path[nodes_[child].t] = nodes_[child].v;
+  for (int p = nodes_[child].parent; p >= 0; child = p, p = nodes_[p].parent)
+    for (int t = nodes_[p].t; t < nodes_[child].t; ++t) path[t] = nodes_[p].v;
+  return path;
+}
+
+Path SippPlanner::plan(const SippRequest& req, const CollisionTable& ct, const StopCondition& stop) {
+  assert(req.cost_to_go != nullptr);
+  reset_search();
+  const int h_start = (*req.cost_to_go)[req.start];
+  if (h_start >= DistTable::kUnreachable || h_start > req.max_loss) return {};
+  const auto [lo, hi] = intervals_of(req.start, ct);
+  if (lo == hi || intervals_[lo].begin != 0) return {};  // start taken at t = 0
+  push(req.start, lo, 0, 0, -1, h_start);
+  for (long long pops = 0; !open_.empty(); ++pops) {
+    if (pops % kStopCheckPeriod == 0 && stop.reached()) return {};
+    std::pop_heap(open_.begin(), open_.end(), worse);
+    const int node = open_.back().node;
+    open_.pop_back();
+    const Node& n = nodes_[node];
+    if (dominated(n.interval, n.t, n.g, node)) continue;
+    if (n.v == req.goal && intervals_[n.interval].end == kOpenEnd) return backtrack(node);
+    ++expansions_;
+    expand(node, req, ct);
+  }
+  return {};
+}
+
+}  // namespace lagat

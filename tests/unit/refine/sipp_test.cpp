@@ -1,0 +1,164 @@
+#include "lagat/refine/sipp.hpp"
+
+#include <gtest/gtest.h>
+
+#include "lagat/mapf/solution.hpp"
+#include "refine_cases.hpp"
+
+namespace lagat {
+namespace {
+
+using test::grid_of;
+
+Path plan(const Grid& g, const DistTable& dist, int agent, VertexId start, const CollisionTable& ct,
+          int max_loss = INT_MAX, const StopCondition& stop = {}) {
+  SippPlanner sipp(g);
+  SippRequest req;
+  req.start = start;
+  req.goal = dist.goals()[agent];
+  req.cost_to_go = &dist.table(agent);
+  req.max_loss = max_loss;
+  return sipp.plan(req, ct, stop);
+}
+
+void expect_moves_on_grid(const Grid& g, const Path& p) {
+  for (size_t t = 1; t < p.size(); ++t)
+    EXPECT_TRUE(p[t] == p[t - 1] || g.adjacent(p[t], p[t - 1])) << "jump at " << t;
+}
+
+TEST(Sipp, ShortestPathsAroundStaticObstacles) {
+  std::mt19937_64 rng(1);
+  for (int round = 0; round < 20; ++round) {
+    auto grid = test::random_grid(12, 12, 0.25, rng);
+    const Instance ins = test::random_instance(grid, 10, rng);
+    const DistTable dist(ins);
+    CollisionTable ct(grid->num_vertices());
+    SippPlanner sipp(*grid);
+    for (int i = 0; i < ins.num_agents(); ++i) {
+      SippRequest req{ins.starts[i], ins.goals[i], &dist.table(i), INT_MAX};
+      const Path p = sipp.plan(req, ct);
+      ASSERT_FALSE(p.empty());
+      EXPECT_EQ(p.front(), ins.starts[i]);
+      EXPECT_EQ(p.back(), ins.goals[i]);
+      EXPECT_EQ(path_loss(p), dist.get(i, ins.starts[i]));
+      EXPECT_EQ(static_cast<int>(p.size()) - 1, dist.get(i, ins.starts[i]));
+      expect_moves_on_grid(*grid, p);
+    }
+  }
+}
+
+// Plus-shaped map: agent 1 crosses the centre left to right at t = 1, so
+// agent 0 (top -> bottom) has to wait one step.
+TEST(Sipp, WaitsForAGapInMovingTraffic) {
+  auto grid = grid_of({"@.@", "...", "@.@"});
+  const Instance ins = test::instance_of(grid, {{1, 0}, {0, 1}}, {{1, 2}, {2, 1}});
+  const DistTable dist(ins);
+  CollisionTable ct(grid->num_vertices());
+  ct.enroll(1, Path{grid->vertex(0, 1), grid->vertex(1, 1), grid->vertex(2, 1)});
+  const Path p = plan(*grid, dist, 0, ins.starts[0], ct);
+  const Path expected{grid->vertex(1, 0), grid->vertex(1, 0), grid->vertex(1, 1), grid->vertex(1, 2)};
+  EXPECT_EQ(p, expected);
+}
+
+// 3x2 open map: agent 1 steps from (1,0) to (2,0) and stays; agent 0 goes
+// (2,0) -> (1,0). The direct step would swap with agent 1, staying would
+// collide, so agent 0 detours through the bottom row (loss 3 instead of 1).
+TEST(Sipp, NeverSwapsWithAnEnrolledAgent) {
+  auto grid = grid_of({"...", "..."});
+  const Instance ins = test::instance_of(grid, {{2, 0}, {1, 0}}, {{1, 0}, {2, 0}});
+  const DistTable dist(ins);
+  CollisionTable ct(grid->num_vertices());
+  ct.enroll(1, Path{grid->vertex(1, 0), grid->vertex(2, 0)});
+  const Path p = plan(*grid, dist, 0, ins.starts[0], ct);
+  const Path expected{grid->vertex(2, 0), grid->vertex(2, 1), grid->vertex(1, 1), grid->vertex(1, 0)};
+  EXPECT_EQ(p, expected);
+  EXPECT_EQ(test::brute_force_loss(*grid, ct, ins.starts[0], ins.goals[0]), 3);
+}
+
+TEST(Sipp, NoPathWhenOnlyASwapWouldDo) {
+  auto grid = grid_of({".."});
+  const Instance ins = test::instance_of(grid, {{0, 0}, {1, 0}}, {{1, 0}, {0, 0}});
+  const DistTable dist(ins);
+  CollisionTable ct(grid->num_vertices());
+  ct.enroll(1, Path{grid->vertex(1, 0), grid->vertex(0, 0)});
+  EXPECT_TRUE(plan(*grid, dist, 0, ins.starts[0], ct).empty());
+}
+
+// Agent 1 passes through agent 0's goal (the centre) at t = 5. Agent 0 may
+// reach the centre early and wait there for free, but must step aside before
+// t = 5 and come back afterwards: it cannot rest at its goal before then.
+TEST(Sipp, CannotRestAtGoalBeforeOthersHavePassed) {
+  auto grid = grid_of({"...", "...", "..."});
+  const VertexId top = grid->vertex(1, 0), centre = grid->vertex(1, 1);
+  const VertexId left = grid->vertex(0, 1), right = grid->vertex(2, 1);
+  const Instance ins = test::instance_of(grid, {{1, 0}, {0, 1}}, {{1, 1}, {2, 1}});
+  const DistTable dist(ins);
+  CollisionTable ct(grid->num_vertices());
+  ct.enroll(1, Path{left, left, left, left, left, centre, right});
+  const Path p = plan(*grid, dist, 0, top, ct);
+  ASSERT_FALSE(p.empty());
+  EXPECT_EQ(p.back(), centre);
+  EXPECT_GE(static_cast<int>(p.size()) - 1, 6);  // arrives for good only after t = 5
+  EXPECT_EQ(path_loss(p), 3);  // in, out before t = 5, back in
+  EXPECT_EQ(test::brute_force_loss(*grid, ct, top, centre), 3);
+  const Solution sol = to_solution(Paths{p, Path{left, left, left, left, left, centre, right}});
+  EXPECT_FALSE(find_violation(ins, sol)) << find_violation(ins, sol)->describe();
+}
+
+TEST(Sipp, RespectsTheLossBoundAndTheStopCondition) {
+  auto grid = grid_of({"@.@", "...", "@.@"});
+  const Instance ins = test::instance_of(grid, {{1, 0}, {0, 1}}, {{1, 2}, {2, 1}});
+  const DistTable dist(ins);
+  CollisionTable ct(grid->num_vertices());
+  ct.enroll(1, Path{grid->vertex(0, 1), grid->vertex(1, 1), grid->vertex(2, 1)});
+  EXPECT_TRUE(plan(*grid, dist, 0, ins.starts[0], ct, 2).empty());
+  EXPECT_EQ(path_loss(plan(*grid, dist, 0, ins.starts[0], ct, 3)), 3);
+  const Deadline expired(0);
+  EXPECT_TRUE(plan(*grid, dist, 0, ins.starts[0], ct, INT_MAX, {&expired, nullptr}).empty());
+  std::atomic<bool> stop{true};
+  EXPECT_TRUE(plan(*grid, dist, 0, ins.starts[0], ct, INT_MAX, {nullptr, &stop}).empty());
+}
+
+// Random dense instances: agents 1..n-1 planned one after the other, then
+// agent 0 against all of them. SIPP's loss must equal a brute-force Dijkstra
+// over the time-expanded graph, and the joint plan must be valid.
+TEST(Sipp, MatchesBruteForceOnRandomTraffic) {
+  std::mt19937_64 rng(7);
+  int compared = 0, unsolvable = 0;
+  for (int round = 0; round < 1500; ++round) {
+    auto grid = test::random_grid(7, 7, 0.2, rng);
+    const Instance ins = test::random_instance(grid, 12, rng);
+    if (ins.num_agents() < 2) continue;
+    const DistTable dist(ins);
+    CollisionTable ct(grid->num_vertices());
+    SippPlanner sipp(*grid);
+    Paths paths(ins.num_agents());
+    bool ok = true;
+    for (int i = 1; i < ins.num_agents() && ok; ++i) {
+      paths[i] = sipp.plan({ins.starts[i], ins.goals[i], &dist.table(i), INT_MAX}, ct);
+      if (paths[i].empty() || ct.occupied(ins.starts[0], 0)) {
+        ok = false;
+        break;
+      }
+      ct.enroll(i, paths[i]);
+    }
+    if (!ok) continue;
+    const int expected = test::brute_force_loss(*grid, ct, ins.starts[0], ins.goals[0]);
+    paths[0] = sipp.plan({ins.starts[0], ins.goals[0], &dist.table(0), INT_MAX}, ct);
+    if (expected == INT_MAX) {
+      EXPECT_TRUE(paths[0].empty()) << "round " << round;
+      ++unsolvable;
+      continue;
+    }
+    ASSERT_FALSE(paths[0].empty()) << "round " << round;
+    EXPECT_EQ(path_loss(paths[0]), expected) << "round " << round;
+    const auto v = find_violation(ins, to_solution(paths));
+    EXPECT_FALSE(v) << "round " << round << ": " << v->describe();
+    ++compared;
+  }
+  EXPECT_GT(compared, 300);
+  EXPECT_GT(unsolvable, 0);
+}
+
+}  // namespace
+}  // namespace lagat
