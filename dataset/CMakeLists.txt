@@ -1,2 +1,6 @@
 add_executable(dataset main.cpp)
-target_link_libraries(dataset PRIVATE lagat_util)
+target_link_libraries(dataset PRIVATE lagat_dataset lagat_util CLI11::CLI11)
+
+# Loader throughput benchmark (prints a table; not a test).
+add_executable(loader_bench ${CMAKE_CURRENT_SOURCE_DIR}/../bench/loader_bench.cpp)
+target_link_libraries(loader_bench PRIVATE lagat_dataset CLI11::CLI11)

@@ -23,6 +23,10 @@ void all_pairs(const Grid& grid, const Config& q, int radius, int64_t offset, Co
   const int r2 = radius * radius;
   std::vector<Cell> cells(n);
   for (int i = 0; i < n; ++i) cells[i] = grid.cell(q[i]);
+  const size_t most = g->src.size() + static_cast<size_t>(n) * (n - 1);
+  g->src.reserve(most);
+  g->dst.reserve(most);
+  g->features.reserve(most * 3);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       const int dx = cells[j].x - cells[i].x, dy = cells[j].y - cells[i].y;

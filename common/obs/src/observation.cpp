@@ -23,6 +23,8 @@ ObservationBuilder::ObservationBuilder(std::shared_ptr<const Grid> grid, ObsSpec
   padded_vertex_.assign(static_cast<size_t>(padded_width_) * padded_height_, kNoVertex);
   for (int y = 0; y < grid_->height(); ++y)
     for (int x = 0; x < grid_->width(); ++x) padded_vertex_[padded_index(x, y)] = grid_->vertex(x, y);
+  padded_obstacle_.resize(padded_vertex_.size());
+  for (size_t k = 0; k < padded_vertex_.size(); ++k) padded_obstacle_[k] = padded_vertex_[k] < 0 ? 1.0f : 0.0f;
 }
 
 Cell ObservationBuilder::goal_marker(Cell at, Cell goal) const {
@@ -64,21 +66,23 @@ void ObservationBuilder::build_agent(int i, const Config& q, const DistTable& di
   float* agents = out + ObsSpec::kAgents * cells;
   float* goal = out + ObsSpec::kGoal * cells;
   float* ctg = out + ObsSpec::kCostToGo * cells;
+  const float* obstacle_rows = padded_obstacle_.data();
   for (int row = 0; row < s; ++row) {
     // padded index of FOV cell (dx = -R, dy = row - R)
     const int base = (at.y + row) * padded_width_ + at.x;
     const VertexId* pv = padded_vertex_.data() + base;
     const int32_t* po = occupant + base;
-    float* o0 = obstacles + row * s;
     float* o1 = agents + row * s;
     float* o3 = ctg + row * s;
+    std::memcpy(obstacles + row * s, obstacle_rows + base, sizeof(float) * s);
     for (int k = 0; k < s; ++k) {
       const VertexId v = pv[k];
       const int32_t who = po[k];
-      o0[k] = v < 0 ? 1.0f : 0.0f;
-      o1[k] = (who >= 0 && who != i) ? 1.0f : 0.0f;
-      const int dv = v < 0 || !reachable ? DistTable::kUnreachable : d[v];
-      o3[k] = dv < DistTable::kUnreachable ? static_cast<float>(dv - d0) * scale : 0.0f;
+      o1[k] = (who >= 0) & (who != i) ? 1.0f : 0.0f;
+      // branch-free: blocked cells read d[0] and are then masked out
+      const int dv = d[v < 0 ? 0 : v];
+      const bool known = (v >= 0) & (dv < DistTable::kUnreachable) & reachable;
+      o3[k] = known ? static_cast<float>(dv - d0) * scale : 0.0f;
     }
   }
   std::memset(goal, 0, sizeof(float) * cells);

@@ -57,6 +57,7 @@ class ObservationBuilder {
   ObsSpec spec_;
   int padded_width_ = 0, padded_height_ = 0;
   std::vector<VertexId> padded_vertex_;  // padded cell -> vertex id or kNoVertex
+  std::vector<float> padded_obstacle_;   // padded cell -> channel 0 value
 };
 
 }  // namespace lagat

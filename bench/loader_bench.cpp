@@ -1,0 +1,123 @@
+// loader_bench: agent-observations per second of the training loader (and of the
+// bare ObservationBuilder), at 1 and 2 threads. Data: a file (--data) or
+// synthetic episodes on random maps like the pre-training ones (random walks:
+// the loader never validates, and featurisation cost does not depend on it).
+#include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+#include "lagat/dataset/loader.hpp"
+#include "lagat/dataset/store.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+lagat::TrajectoryData synthetic(int episodes, int agents, int size, int steps, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  lagat::TrajectoryData d;
+  for (int e = 0; e < episodes; ++e) {
+    lagat::StoredMap m;
+    m.name = "bench-" + std::to_string(e) + ".map";
+    m.width = m.height = size;
+    m.blocked.resize(size * size);
+    for (auto& c : m.blocked) c = rng() % 100 < 20 ? 1 : 0;
+    auto g = m.to_grid();
+    std::vector<lagat::VertexId> vs(g->num_vertices());
+    for (int v = 0; v < g->num_vertices(); ++v) vs[v] = v;
+    std::shuffle(vs.begin(), vs.end(), rng);
+    lagat::Episode ep;
+    ep.instance_id = "bench-" + std::to_string(e);
+    ep.map_id = static_cast<int>(d.maps.size());
+    for (int i = 0; i < agents; ++i) ep.goals.push_back(static_cast<int16_t>(vs[agents + i]));
+    lagat::Config q(vs.begin(), vs.begin() + agents);
+    for (int t = 0; t <= steps; ++t) {
+      for (auto v : q) ep.positions.push_back(static_cast<int16_t>(v));
+      for (auto& v : q) {
+        const auto& nb = g->neighbors(v);
+        const size_t k = rng() % (nb.size() + 1);
+        if (k < nb.size()) v = nb[k];
+      }
+    }
+    d.maps.push_back(std::move(m));
+    d.episodes.push_back(std::move(ep));
+  }
+  return d;
+}
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"loader_bench: agent-observations per second of the training loader"};
+  std::string data_path;
+  int episodes = 300, agents = 32, size = 20, steps = 48, batches = 150, batch = 64;
+  uint64_t seed = 1;
+  app.add_option("--data", data_path, "an HDF5 dataset (default: synthetic episodes)");
+  app.add_option("--episodes", episodes, "synthetic episodes")->capture_default_str();
+  app.add_option("--agents", agents, "agents per synthetic episode")->capture_default_str();
+  app.add_option("--size", size, "synthetic map side")->capture_default_str();
+  app.add_option("--steps", steps, "synthetic makespan")->capture_default_str();
+  app.add_option("--batch", batch, "configurations per batch")->capture_default_str();
+  app.add_option("--batches", batches, "batches timed per row")->capture_default_str();
+  app.add_option("--seed", seed, "seed")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  auto data = std::make_shared<const lagat::TrajectoryData>(
+      data_path.empty() ? synthetic(episodes, agents, size, steps, seed) : lagat::read_store(data_path));
+  std::printf("data: %zu episodes, %lld configurations, %lld agent-steps%s\n", data->episodes.size(),
+              data->num_configurations(), data->num_agent_steps(), data_path.empty() ? " (synthetic)" : "");
+  std::printf("%-8s %-34s %12s %16s\n", "threads", "what", "nodes", "agent-obs/s");
+  for (int threads : {1, 2}) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    lagat::LoaderOptions opt;
+    opt.batch_size = batch;
+    opt.seed = seed;
+    lagat::Loader loader(data, opt);
+    lagat::Batch b;
+    // cold: the first batches also run the BFS of every agent they meet
+    long long nodes = 0;
+    auto t0 = Clock::now();
+    for (int k = 0; k < batches && loader.next(&b); ++k) nodes += b.num_nodes;
+    std::printf("%-8d %-34s %12lld %16.0f\n", threads, "batch, cold DistTable cache", nodes, nodes / seconds_since(t0));
+    // warm: every episode's DistTable computed once
+    {
+      std::vector<int64_t> all(loader.num_samples());
+      for (size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int64_t>(k);
+      for (size_t k = 0; k < all.size(); k += batch) {
+        std::vector<int64_t> ids(all.begin() + k, all.begin() + std::min(all.size(), k + batch));
+        loader.make_batch(ids, &b);
+      }
+    }
+    loader.start_epoch(1);
+    nodes = 0;
+    t0 = Clock::now();
+    for (int k = 0; k < batches; ++k) {
+      if (!loader.next(&b)) loader.start_epoch(2 + k), loader.next(&b);
+      nodes += b.num_nodes;
+    }
+    std::printf("%-8d %-34s %12lld %16.0f\n", threads, "batch (obs+graph+labels), warm", nodes,
+                nodes / seconds_since(t0));
+    // bare observation builder, one thread per configuration block
+    {
+      const lagat::Episode& e = data->episodes[0];
+      const auto& builder = loader.builder(e.map_id);
+      auto dist = loader.dist_table(0);
+      std::vector<float> out(static_cast<size_t>(e.num_agents()) * opt.obs.floats_per_agent());
+      lagat::ObsWorkspace ws;
+      const lagat::Config q = e.config(0);
+      const int reps = 20000;
+      t0 = Clock::now();
+      for (int r = 0; r < reps; ++r) builder.build(q, *dist, out.data(), &ws);
+      const double s = seconds_since(t0);
+      if (threads == 1)
+        std::printf("%-8d %-34s %12lld %16.0f\n", 1, "ObservationBuilder::build only",
+                    static_cast<long long>(reps) * e.num_agents(), reps * e.num_agents() / s);
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,254 @@
+#include "h5_file.hpp"
+
+#include <memory>
+#include <mutex>
+
+#include "lagat/util/error.hpp"
+
+namespace lagat::h5 {
+
+namespace {
+
+// HDF5 prints its error stack by default; our errors say what failed instead.
+void quiet_hdf5() {
+  static std::once_flag once;
+  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+}
+
+Handle string_type() {
+  Handle t(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(t.get(), H5T_VARIABLE);
+  H5Tset_cset(t.get(), H5T_CSET_UTF8);
+  return t;
+}
+
+hid_t file_type(Type t) {
+  switch (t) {
+    case Type::kU8: return H5T_STD_U8LE;
+    case Type::kI16: return H5T_STD_I16LE;
+    case Type::kI32: return H5T_STD_I32LE;
+    case Type::kI64: return H5T_STD_I64LE;
+    case Type::kF64: return H5T_IEEE_F64LE;
+    case Type::kString: break;
+  }
+  return -1;
+}
+
+hid_t memory_type(Type t) {
+  switch (t) {
+    case Type::kU8: return H5T_NATIVE_UINT8;
+    case Type::kI16: return H5T_NATIVE_INT16;
+    case Type::kI32: return H5T_NATIVE_INT32;
+    case Type::kI64: return H5T_NATIVE_INT64;
+    case Type::kF64: return H5T_NATIVE_DOUBLE;
+    case Type::kString: break;
+  }
+  return -1;
+}
+
+}  // namespace
+
+Handle& Handle::operator=(Handle&& o) noexcept {
+  if (this != &o) {
+    reset();
+    id_ = o.id_;
+    close_ = o.close_;
+    o.id_ = -1;
+  }
+  return *this;
+}
+
+void Handle::reset() {
+  if (id_ >= 0 && close_) close_(id_);
+  id_ = -1;
+}
+
+void File::fail(const std::string& what) const { throw Error(path_ + ": HDF5: " + what); }
+
+File File::create(const std::string& path) {
+  quiet_hdf5();
+  File f;
+  f.path_ = path;
+  f.file_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  if (!f.file_.valid()) f.fail("cannot create the file");
+  return f;
+}
+
+File File::open(const std::string& path, bool writable) {
+  quiet_hdf5();
+  File f;
+  f.path_ = path;
+  if (H5Fis_hdf5(path.c_str()) <= 0) f.fail("not an HDF5 file (or unreadable)");
+  f.file_ = Handle(H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!f.file_.valid()) f.fail(writable ? "cannot open for writing" : "cannot open");
+  return f;
+}
+
+void File::create_group(const std::string& name) {
+  Handle g(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  if (!g.valid()) fail("cannot create group " + name);
+}
+
+void File::create_column(const std::string& name, Type type, hsize_t chunk) {
+  const hsize_t zero = 0, unlimited = H5S_UNLIMITED;
+  Handle space(H5Screate_simple(1, &zero, &unlimited), H5Sclose);
+  Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_chunk(props.get(), 1, &chunk);
+  Handle str;
+  hid_t ftype = file_type(type);
+  if (type == Type::kString) {
+    str = string_type();
+    ftype = str.get();
+  } else if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
+    H5Pset_shuffle(props.get());
+    H5Pset_deflate(props.get(), 4);
+  }
+  Handle d(H5Dcreate2(id(), name.c_str(), ftype, space.get(), H5P_DEFAULT, props.get(), H5P_DEFAULT),
+           H5Dclose);
+  if (!d.valid()) fail("cannot create dataset " + name);
+}
+
+hsize_t File::extent(const std::string& name) const {
+  Handle d(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) fail("missing dataset " + name);
+  Handle space(H5Dget_space(d.get()), H5Sclose);
+  if (H5Sget_simple_extent_ndims(space.get()) != 1) fail(name + " is not one-dimensional");
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+  return n;
+}
+
+namespace {
+
+// Opens `name`, sets its extent to offset + count, selects those rows; returns the file space.
+Handle select_rows(hid_t dset, hsize_t offset, hsize_t count) {
+  Handle space(H5Dget_space(dset), H5Sclose);
+  H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, &offset, nullptr, &count, nullptr);
+  return space;
+}
+
+}  // namespace
+
+void File::write_rows(const std::string& name, Type type, hsize_t offset, hsize_t count,
+                      const void* data) {
+  Handle d(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) fail("missing dataset " + name);
+  const hsize_t size = offset + count;
+  if (H5Dset_extent(d.get(), &size) < 0) fail("cannot extend " + name);
+  if (count == 0) return;
+  Handle fspace = select_rows(d.get(), offset, count);
+  Handle mspace(H5Screate_simple(1, &count, nullptr), H5Sclose);
+  Handle str;
+  hid_t mtype = memory_type(type);
+  if (type == Type::kString) {
+    str = string_type();
+    mtype = str.get();
+  }
+  if (H5Dwrite(d.get(), mtype, mspace.get(), fspace.get(), H5P_DEFAULT, data) < 0)
+    fail("cannot write " + name);
+}
+
+void File::write_strings(const std::string& name, hsize_t offset, const std::vector<std::string>& rows) {
+  std::vector<const char*> ptrs(rows.size());
+  for (size_t k = 0; k < rows.size(); ++k) ptrs[k] = rows[k].c_str();
+  write_rows(name, Type::kString, offset, rows.size(), ptrs.data());
+}
+
+void File::read_rows(const std::string& name, Type type, hsize_t offset, hsize_t count, void* data) const {
+  Handle d(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!d.valid()) fail("missing dataset " + name);
+  if (extent(name) < offset + count) fail(name + " holds fewer rows than committed");
+  if (count == 0) return;
+  Handle fspace = select_rows(d.get(), offset, count);
+  Handle mspace(H5Screate_simple(1, &count, nullptr), H5Sclose);
+  Handle str;
+  hid_t mtype = memory_type(type);
+  if (type == Type::kString) {
+    str = string_type();
+    mtype = str.get();
+  } else {
+    Handle ft(H5Dget_type(d.get()), H5Tclose);
+    if (H5Tget_class(ft.get()) != H5Tget_class(mtype) || H5Tget_size(ft.get()) != H5Tget_size(mtype))
+      fail(name + " has an unexpected element type");
+  }
+  if (H5Dread(d.get(), mtype, mspace.get(), fspace.get(), H5P_DEFAULT, data) < 0)
+    fail("cannot read " + name);
+}
+
+std::vector<std::string> File::read_strings(const std::string& name, hsize_t offset, hsize_t count) const {
+  std::vector<char*> ptrs(count, nullptr);
+  read_rows(name, Type::kString, offset, count, ptrs.data());
+  std::vector<std::string> out(count);
+  for (hsize_t k = 0; k < count; ++k) {
+    if (ptrs[k]) out[k] = ptrs[k];
+    H5free_memory(ptrs[k]);
+  }
+  return out;
+}
+
+void File::write_attr_i64s(const std::string& name, const std::vector<long long>& values) {
+  const hsize_t n = values.size();
+  if (H5Aexists(id(), name.c_str()) > 0) {
+    Handle a(H5Aopen(id(), name.c_str(), H5P_DEFAULT), H5Aclose);
+    Handle space(H5Aget_space(a.get()), H5Sclose);
+    if (H5Sget_simple_extent_npoints(space.get()) != static_cast<hssize_t>(n)) fail("attribute " + name + " changed size");
+    if (H5Awrite(a.get(), H5T_NATIVE_LLONG, values.data()) < 0) fail("cannot write attribute " + name);
+    return;
+  }
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Handle a(H5Acreate2(id(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  if (!a.valid() || H5Awrite(a.get(), H5T_NATIVE_LLONG, values.data()) < 0)
+    fail("cannot write attribute " + name);
+}
+
+std::vector<long long> File::read_attr_i64s(const std::string& name) const {
+  if (!has_attr(name)) fail("missing attribute " + name);
+  Handle a(H5Aopen(id(), name.c_str(), H5P_DEFAULT), H5Aclose);
+  Handle space(H5Aget_space(a.get()), H5Sclose);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  std::vector<long long> v(n < 0 ? 0 : n);
+  Handle t(H5Aget_type(a.get()), H5Tclose);
+  if (H5Tget_class(t.get()) != H5T_INTEGER || H5Aread(a.get(), H5T_NATIVE_LLONG, v.data()) < 0)
+    fail("cannot read attribute " + name);
+  return v;
+}
+
+void File::write_attr_string(const std::string& name, const std::string& value) {
+  if (H5Aexists(id(), name.c_str()) > 0) H5Adelete(id(), name.c_str());
+  Handle t = string_type();
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  Handle a(H5Acreate2(id(), name.c_str(), t.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  const char* p = value.c_str();
+  if (!a.valid() || H5Awrite(a.get(), t.get(), &p) < 0) fail("cannot write attribute " + name);
+}
+
+std::string File::read_attr_string(const std::string& name) const {
+  if (!has_attr(name)) fail("missing attribute " + name);
+  Handle a(H5Aopen(id(), name.c_str(), H5P_DEFAULT), H5Aclose);
+  Handle ft(H5Aget_type(a.get()), H5Tclose);
+  if (H5Tget_class(ft.get()) != H5T_STRING) fail("attribute " + name + " is not a string");
+  if (H5Tis_variable_str(ft.get()) > 0) {
+    Handle t = string_type();
+    char* p = nullptr;
+    if (H5Aread(a.get(), t.get(), &p) < 0) fail("cannot read attribute " + name);
+    std::string s = p ? p : "";
+    H5free_memory(p);
+    return s;
+  }
+  std::string s(H5Tget_size(ft.get()), '\0');
+  if (H5Aread(a.get(), ft.get(), s.data()) < 0) fail("cannot read attribute " + name);
+  return s.substr(0, s.find('\0'));
+}
+
+bool File::has_attr(const std::string& name) const { return H5Aexists(id(), name.c_str()) > 0; }
+
+void File::flush() {
+  if (H5Fflush(id(), H5F_SCOPE_GLOBAL) < 0) fail("cannot flush");
+}
+
+void File::close() {
+  const hid_t f = file_.release();
+  if (f >= 0 && H5Fclose(f) < 0) fail("cannot close");
+}
+
+}  // namespace lagat::h5
