@@ -1,0 +1,40 @@
+# lagat_model: MAGAT* in libtorch (the only common library that includes torch).
+# Uses the libtorch that find_package(Torch) finds: Debian's CPU build by default,
+# a CUDA one with -DTorch_DIR=<prefix>/share/cmake/Torch. Without torch the
+# library (and everything that needs it) is skipped so the rest still builds.
+find_package(Torch QUIET)
+find_package(nlohmann_json 3 QUIET)
+if(NOT Torch_FOUND)
+  message(STATUS "lagat_model: libtorch not found (set Torch_DIR); skipping the model library")
+  return()
+endif()
+# Imported targets are directory-scoped; tests and stages elsewhere link them too.
+get_directory_property(LAGAT_TORCH_TARGETS IMPORTED_TARGETS)
+foreach(t ${LAGAT_TORCH_TARGETS})
+  get_target_property(is_global ${t} IMPORTED_GLOBAL)
+  if(NOT is_global)
+    set_target_properties(${t} PROPERTIES IMPORTED_GLOBAL TRUE)
+  endif()
+endforeach()
+if(NOT nlohmann_json_FOUND)
+  message(STATUS "lagat_model: nlohmann_json not found; skipping the model library")
+  return()
+endif()
+
+add_library(lagat_model
+  src/magat.cpp src/model_config.cpp src/model_io.cpp src/model_metadata.cpp src/policy.cpp)
+target_include_directories(lagat_model PUBLIC include)
+target_link_libraries(lagat_model PUBLIC lagat_obs lagat_util nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
+# Torch's flags (e.g. the C++11 ABI define) must reach every user of the headers.
+separate_arguments(LAGAT_TORCH_FLAGS UNIX_COMMAND "${TORCH_CXX_FLAGS}")
+target_compile_options(lagat_model PUBLIC ${LAGAT_TORCH_FLAGS})
+# torch/nn.h costs ~30 s per file: precompile it once for the torch sources.
+target_precompile_headers(lagat_model PRIVATE <torch/nn.h> <torch/serialize.h>)
+message(STATUS "lagat_model: libtorch ${Torch_VERSION} from ${Torch_DIR}")
+
+# Inference benchmark (bench/model_bench.cpp), built with the library it measures.
+if(EXISTS ${PROJECT_SOURCE_DIR}/bench/model_bench.cpp)
+  add_executable(model_bench ${PROJECT_SOURCE_DIR}/bench/model_bench.cpp)
+  target_link_libraries(model_bench PRIVATE lagat_model CLI11::CLI11)
+  target_precompile_headers(model_bench REUSE_FROM lagat_model)
+endif()

@@ -1,0 +1,110 @@
+#pragma once
+// MAGAT* (DESIGN §6) as libtorch modules: a CNN encoder over each agent's
+// field of view, an edge MLP φ over (dx, dy, |dx|+|dy|), stacked graph-attention
+// layers with edge features, and an MLP decoder to 5 action logits.
+// A batch may hold several configurations: their agents are concatenated and
+// the edge indices offset, so one forward pass covers them all.
+#include <torch/nn.h>
+
+#include <cstdint>
+
+#include "lagat/model/model_config.hpp"
+
+namespace lagat {
+
+// The model's input: N agents (of one or more configurations) and E directed
+// edges j -> i (agents within R_comm of each other).
+struct GraphBatch {
+  torch::Tensor observations;   // float [N, channels, fov, fov], layout [agent][channel][dy][dx]
+  torch::Tensor edge_index;     // int64 [2, E]: row 0 source j, row 1 destination i
+  torch::Tensor edge_features;  // float [E, 3]: (x_j - x_i, y_j - y_i, |dx|+|dy|)
+  int64_t num_agents() const { return observations.size(0); }
+  GraphBatch to(const torch::Device& device) const;
+  // Throws lagat::Error when shapes, dtypes or indices are inconsistent with `obs`.
+  void check(const ObsSpec& obs) const;
+};
+
+// Conv layers (3x3; padded before the pool, unpadded after it), optional 2x2
+// max-pool, flatten, linear -> node_features; ReLU after each.
+class CnnEncoderImpl : public torch::nn::Module {
+ public:
+  CnnEncoderImpl(const ModelConfig& config, const ObsSpec& obs);
+  torch::Tensor forward(torch::Tensor observations);  // [N,C,fov,fov] -> [N,F]
+
+ private:
+  torch::nn::ModuleList convs_;
+  torch::nn::Linear project_{nullptr};
+  int pool_after_;
+};
+TORCH_MODULE(CnnEncoder);
+
+// φ: 3 -> edge_hidden -> edge_features, ReLU after each.
+class EdgeEncoderImpl : public torch::nn::Module {
+ public:
+  explicit EdgeEncoderImpl(const ModelConfig& config);
+  torch::Tensor forward(torch::Tensor edge_features);  // [E,3] -> [E,De]
+
+ private:
+  torch::nn::Linear hidden_{nullptr}, out_{nullptr};
+};
+TORCH_MODULE(EdgeEncoder);
+
+// One graph-attention layer with edge features:
+//   x_i' = σ(W_R x_i + m_i),  m_i = Σ_{j∈N_i} α_ij (W_n x_j + W_e w_ji),
+//   α_ij = softmax_j(LeakyReLU(a_ij)),  a_ij = x_iᵀ(Θ_n x_j + Θ_e w_ji),
+// softmax over the incoming edges of i; σ = ReLU; m_i = 0 without neighbours.
+class GraphAttentionImpl : public torch::nn::Module {
+ public:
+  GraphAttentionImpl(int node_features, int edge_features, float leaky_relu_slope);
+  // x [N,F], edge_index [2,E], w [E,De] -> [N,F]
+  torch::Tensor forward(torch::Tensor x, torch::Tensor edge_index, torch::Tensor w);
+  // α_ij per edge, [E] (for tests and inspection).
+  torch::Tensor attention(torch::Tensor x, torch::Tensor edge_index, torch::Tensor w);
+
+ private:
+  torch::nn::Linear W_R{nullptr}, W_n{nullptr}, W_e{nullptr}, theta_n{nullptr},
+      theta_e{nullptr};
+  float slope_;
+};
+TORCH_MODULE(GraphAttention);
+
+// Softmax of `scores` [E] over the edges sharing a destination in `dst` [E].
+torch::Tensor edge_softmax(const torch::Tensor& scores, const torch::Tensor& dst,
+                           int64_t num_nodes);
+
+// MLP node_features -> decoder_hidden... -> 5 logits (ReLU between).
+class ActionDecoderImpl : public torch::nn::Module {
+ public:
+  explicit ActionDecoderImpl(const ModelConfig& config);
+  torch::Tensor forward(torch::Tensor x);
+
+ private:
+  torch::nn::ModuleList layers_;
+};
+TORCH_MODULE(ActionDecoder);
+
+class MagatImpl : public torch::nn::Module {
+ public:
+  MagatImpl(const ModelConfig& config, const ObsSpec& obs);
+  torch::Tensor forward(const GraphBatch& batch);  // -> logits [N, 5]
+  const ModelConfig& config() const { return config_; }
+  const ObsSpec& observation_spec() const { return obs_; }
+
+ private:
+  ModelConfig config_;
+  ObsSpec obs_;
+  CnnEncoder encoder_{nullptr};
+  EdgeEncoder edge_encoder_{nullptr};
+  torch::nn::ModuleList gat_;
+  ActionDecoder decoder_{nullptr};
+};
+TORCH_MODULE(Magat);
+
+int64_t count_parameters(const torch::nn::Module& module);
+
+// PyTorch's default initialisation (uniform ±1/sqrt(fan_in) for weights and
+// biases), drawn from a generator seeded with `seed`, so that a model's initial
+// weights are a function of the seed and not of torch's global RNG.
+void init_parameters(torch::nn::Module& module, uint64_t seed);
+
+}  // namespace lagat

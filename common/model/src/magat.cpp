@@ -1,0 +1,203 @@
+#include "lagat/model/magat.hpp"
+
+#include <ATen/CPUGeneratorImpl.h>
+#include <c10/util/Exception.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "lagat/util/error.hpp"
+
+namespace lagat {
+
+namespace nn = torch::nn;
+
+GraphBatch GraphBatch::to(const torch::Device& device) const {
+  return {observations.to(device), edge_index.to(device), edge_features.to(device)};
+}
+
+void GraphBatch::check(const ObsSpec& obs) const {
+  auto shape = [](const torch::Tensor& t) {
+    std::string s = "[";
+    for (int64_t k = 0; k < t.dim(); ++k) s += (k ? "," : "") + std::to_string(t.size(k));
+    return s + "]";
+  };
+  if (!observations.defined() || observations.dim() != 4 || observations.size(1) != ObsSpec::kChannels ||
+      observations.size(2) != obs.side() || observations.size(3) != obs.side())
+    throw Error("model input: observations must be float [N," + std::to_string(ObsSpec::kChannels) +
+                "," + std::to_string(obs.side()) + "," + std::to_string(obs.side()) + "], got " +
+                (observations.defined() ? shape(observations) : "undefined"));
+  if (!edge_index.defined() || edge_index.dim() != 2 || edge_index.size(0) != 2 ||
+      edge_index.scalar_type() != torch::kLong)
+    throw Error("model input: edge_index must be int64 [2,E]");
+  if (!edge_features.defined() || edge_features.dim() != 2 ||
+      edge_features.size(0) != edge_index.size(1) || edge_features.size(1) != kEdgeFeatures)
+    throw Error("model input: edge_features must be float [E," +
+                std::to_string(kEdgeFeatures) + "] with E = edge_index.size(1)");
+  if (observations.scalar_type() != torch::kFloat || edge_features.scalar_type() != torch::kFloat)
+    throw Error("model input: observations and edge features must be float32");
+  if (edge_index.numel() > 0) {
+    const int64_t lo = edge_index.min().item<int64_t>();
+    const int64_t hi = edge_index.max().item<int64_t>();
+    if (lo < 0 || hi >= num_agents())
+      throw Error("model input: edge endpoint out of range 0.." + std::to_string(num_agents() - 1));
+  }
+}
+
+// ---- CNN encoder ----
+
+CnnEncoderImpl::CnnEncoderImpl(const ModelConfig& config, const ObsSpec& obs)
+    : pool_after_(config.pool_after) {
+  config.validate(obs);
+  convs_ = register_module("convs", nn::ModuleList());
+  int in = ObsSpec::kChannels;
+  for (size_t k = 0; k < config.conv_channels.size(); ++k) {
+    const bool padded = pool_after_ == 0 || static_cast<int>(k) < pool_after_;
+    convs_->push_back(nn::Conv2d(
+        nn::Conv2dOptions(in, config.conv_channels[k], 3).padding(padded ? 1 : 0)));
+    in = config.conv_channels[k];
+  }
+  const int side = config.encoder_output_side(obs.side());
+  project_ = register_module("project", nn::Linear(in * side * side, config.node_features));
+}
+
+torch::Tensor CnnEncoderImpl::forward(torch::Tensor x) {
+  for (size_t k = 0; k < convs_->size(); ++k) {
+    if (pool_after_ > 0 && static_cast<int>(k) == pool_after_) x = torch::max_pool2d(x, 2);
+    x = torch::relu(convs_[k]->as<nn::Conv2d>()->forward(x));
+  }
+  if (pool_after_ > 0 && pool_after_ == static_cast<int>(convs_->size()))
+    x = torch::max_pool2d(x, 2);
+  return torch::relu(project_(x.flatten(1)));
+}
+
+// ---- edge MLP φ ----
+
+EdgeEncoderImpl::EdgeEncoderImpl(const ModelConfig& config) {
+  hidden_ = register_module("hidden", nn::Linear(kEdgeFeatures, config.edge_hidden));
+  out_ = register_module("out", nn::Linear(config.edge_hidden, config.edge_features));
+}
+
+torch::Tensor EdgeEncoderImpl::forward(torch::Tensor e) {
+  return torch::relu(out_(torch::relu(hidden_(e))));
+}
+
+// ---- graph attention ----
+
+namespace {
+// scatter_reduce is flagged "beta" in libtorch 1.13 and warns once; the op
+// itself is stable, so the notice is muted while it runs.
+class SilentWarnings : public c10::WarningHandler {
+ public:
+  void process(const c10::SourceLocation&, const std::string&, const bool) override {}
+};
+}  // namespace
+
+torch::Tensor edge_softmax(const torch::Tensor& scores, const torch::Tensor& dst,
+                           int64_t num_nodes) {
+  torch::Tensor max_per_node;
+  {
+    // The shift only keeps exp() in range; softmax's value and gradient do not depend on it.
+    torch::NoGradGuard no_grad;
+    SilentWarnings silent;
+    c10::Warning::WarningHandlerGuard guard(&silent);
+    max_per_node = torch::full({num_nodes}, -std::numeric_limits<float>::infinity(),
+                               scores.options())
+                       .scatter_reduce(0, dst, scores.detach(), "amax", /*include_self=*/true);
+  }
+  const torch::Tensor e = (scores - max_per_node.index_select(0, dst)).exp();
+  const torch::Tensor sum = torch::zeros({num_nodes}, scores.options()).index_add(0, dst, e);
+  return e / sum.index_select(0, dst);
+}
+
+GraphAttentionImpl::GraphAttentionImpl(int f, int de, float slope) : slope_(slope) {
+  W_R = register_module("W_R", nn::Linear(nn::LinearOptions(f, f)));
+  W_n = register_module("W_n", nn::Linear(nn::LinearOptions(f, f).bias(false)));
+  W_e = register_module("W_e", nn::Linear(nn::LinearOptions(de, f).bias(false)));
+  theta_n = register_module("theta_n", nn::Linear(nn::LinearOptions(f, f).bias(false)));
+  theta_e = register_module("theta_e", nn::Linear(nn::LinearOptions(de, f).bias(false)));
+}
+
+torch::Tensor GraphAttentionImpl::attention(torch::Tensor x, torch::Tensor edge_index,
+                                            torch::Tensor w) {
+  const torch::Tensor src = edge_index[0], dst = edge_index[1];
+  const torch::Tensor key = theta_n(x).index_select(0, src) + theta_e(w);  // [E,F]
+  const torch::Tensor a = (x.index_select(0, dst) * key).sum(1);         // a_ij, [E]
+  return edge_softmax(torch::leaky_relu(a, slope_), dst, x.size(0));
+}
+
+torch::Tensor GraphAttentionImpl::forward(torch::Tensor x, torch::Tensor edge_index,
+                                          torch::Tensor w) {
+  const torch::Tensor alpha = attention(x, edge_index, w);                    // [E]
+  const torch::Tensor value = W_n(x).index_select(0, edge_index[0]) + W_e(w);  // [E,F]
+  const torch::Tensor m =
+      torch::zeros_like(x).index_add(0, edge_index[1], alpha.unsqueeze(1) * value);
+  return torch::relu(W_R(x) + m);
+}
+
+// ---- decoder ----
+
+ActionDecoderImpl::ActionDecoderImpl(const ModelConfig& config) {
+  layers_ = register_module("layers", nn::ModuleList());
+  int in = config.node_features;
+  for (int width : config.decoder_hidden) {
+    layers_->push_back(nn::Linear(in, width));
+    in = width;
+  }
+  layers_->push_back(nn::Linear(in, kNumActions));
+}
+
+torch::Tensor ActionDecoderImpl::forward(torch::Tensor x) {
+  for (size_t k = 0; k < layers_->size(); ++k) {
+    x = layers_[k]->as<nn::Linear>()->forward(x);
+    if (k + 1 < layers_->size()) x = torch::relu(x);
+  }
+  return x;
+}
+
+// ---- MAGAT* ----
+
+MagatImpl::MagatImpl(const ModelConfig& config, const ObsSpec& obs)
+    : config_(config), obs_(obs) {
+  config.validate(obs);
+  encoder_ = register_module("encoder", CnnEncoder(config, obs));
+  edge_encoder_ = register_module("edge_mlp", EdgeEncoder(config));
+  gat_ = register_module("gat", nn::ModuleList());
+  for (int k = 0; k < config.gat_layers; ++k)
+    gat_->push_back(GraphAttention(config.node_features, config.edge_features,
+                                   config.leaky_relu_slope));
+  decoder_ = register_module("decoder", ActionDecoder(config));
+}
+
+torch::Tensor MagatImpl::forward(const GraphBatch& batch) {
+  torch::Tensor x = encoder_(batch.observations);
+  const torch::Tensor w = edge_encoder_(batch.edge_features);
+  for (size_t k = 0; k < gat_->size(); ++k)
+    x = gat_[k]->as<GraphAttention>()->forward(x, batch.edge_index, w);
+  return decoder_(x);
+}
+
+int64_t count_parameters(const torch::nn::Module& module) {
+  int64_t n = 0;
+  for (const auto& p : module.parameters()) n += p.numel();
+  return n;
+}
+
+void init_parameters(torch::nn::Module& module, uint64_t seed) {
+  torch::NoGradGuard no_grad;
+  at::Generator gen = at::detail::createCPUGenerator(seed);
+  for (auto& sub : module.modules(/*include_self=*/true)) {
+    // fan_in = weight.numel() / out_features (Linear: in; Conv: in * k * k).
+    auto* weight = sub->named_parameters(/*recurse=*/false).find("weight");
+    if (!weight) continue;
+    const double bound = 1.0 / std::sqrt(static_cast<double>(weight->numel() / weight->size(0)));
+    for (auto& p : sub->parameters(/*recurse=*/false)) {
+      torch::Tensor cpu = torch::empty(p.sizes(), torch::kFloat);
+      cpu.uniform_(-bound, bound, gen);
+      p.copy_(cpu);
+    }
+  }
+}
+
+}  // namespace lagat

@@ -1,0 +1,73 @@
+#include "lagat/model/model_config.hpp"
+
+#include <sstream>
+
+#include "lagat/util/error.hpp"
+
+namespace lagat {
+
+bool same_obs_spec(const ObsSpec& a, const ObsSpec& b) {
+  return a.fov_radius == b.fov_radius && a.comm_radius == b.comm_radius;
+}
+
+std::string describe(const ObsSpec& s) {
+  return "R_obs=" + std::to_string(s.fov_radius) + " R_comm=" + std::to_string(s.comm_radius);
+}
+
+bool ModelConfig::operator==(const ModelConfig& o) const {
+  return conv_channels == o.conv_channels && pool_after == o.pool_after &&
+         node_features == o.node_features && edge_hidden == o.edge_hidden &&
+         edge_features == o.edge_features && gat_layers == o.gat_layers &&
+         decoder_hidden == o.decoder_hidden && leaky_relu_slope == o.leaky_relu_slope;
+}
+
+namespace {
+std::string join(const std::vector<int>& v) {
+  std::string s;
+  for (size_t k = 0; k < v.size(); ++k) s += (k ? "," : "") + std::to_string(v[k]);
+  return s;
+}
+}  // namespace
+
+std::string ModelConfig::describe() const {
+  std::ostringstream s;
+  s << "conv=[" << join(conv_channels) << "] pool_after=" << pool_after
+    << " node_features=" << node_features << " edge_mlp=[" << edge_hidden << ","
+    << edge_features << "] gat_layers=" << gat_layers << " decoder=[" << join(decoder_hidden)
+    << "]";
+  return s.str();
+}
+
+int ModelConfig::encoder_output_side(int fov) const {
+  int side = fov;
+  for (size_t k = 0; k < conv_channels.size(); ++k) {
+    if (pool_after > 0 && static_cast<int>(k) == pool_after) side /= 2;
+    if (pool_after > 0 && static_cast<int>(k) >= pool_after) side -= 2;  // 3x3, no padding
+  }
+  if (pool_after > 0 && pool_after == static_cast<int>(conv_channels.size())) side /= 2;
+  return side;
+}
+
+void ModelConfig::validate(const ObsSpec& obs) const {
+  auto positive = [](const std::vector<int>& v) {
+    for (int x : v)
+      if (x <= 0) return false;
+    return true;
+  };
+  if (conv_channels.empty() || !positive(conv_channels))
+    throw Error("model config: conv_channels must be a non-empty list of positive widths");
+  if (!positive(decoder_hidden)) throw Error("model config: decoder widths must be positive");
+  if (node_features <= 0 || edge_hidden <= 0 || edge_features <= 0 || gat_layers < 0)
+    throw Error("model config: widths must be positive and gat_layers >= 0");
+  if (pool_after < 0 || pool_after > static_cast<int>(conv_channels.size()))
+    throw Error("model config: pool_after must lie in 0.." +
+                std::to_string(conv_channels.size()));
+  if (obs.fov_radius < 1 || obs.comm_radius < 0)
+    throw Error("observation spec: " + lagat::describe(obs) + " is not usable");
+  if (encoder_output_side(obs.side()) < 1)
+    throw Error("model config: the CNN (" + describe() + ") shrinks a " +
+                std::to_string(obs.side()) + "x" + std::to_string(obs.side()) +
+                " observation to nothing");
+}
+
+}  // namespace lagat

@@ -1,0 +1,150 @@
+#include "lagat/model/model_metadata.hpp"
+
+#include <filesystem>
+
+#include "lagat/util/atomic_file.hpp"
+#include "lagat/util/error.hpp"
+
+namespace lagat {
+
+using nlohmann::json;
+
+std::vector<std::string> default_action_order() {
+  std::vector<std::string> names;
+  for (int a = 0; a < kNumActions; ++a) names.push_back(to_string(static_cast<Action>(a)));
+  return names;
+}
+
+json to_json(const ModelConfig& c) {
+  return json{{"conv_channels", c.conv_channels},   {"pool_after", c.pool_after},
+              {"node_features", c.node_features},   {"edge_hidden", c.edge_hidden},
+              {"edge_features", c.edge_features},   {"gat_layers", c.gat_layers},
+              {"decoder_hidden", c.decoder_hidden}, {"leaky_relu_slope", c.leaky_relu_slope}};
+}
+
+json to_json(const ObsSpec& s) {
+  return json{{"r_obs", s.fov_radius},
+              {"r_comm", s.comm_radius},
+              {"channels", ObsSpec::kChannels},
+              {"edge_features", kEdgeFeatures},
+              {"layout", "[agent][channel][dy][dx]"},
+              {"channel_names", {"obstacles", "agents", "goal_direction", "cost_to_go"}},
+              {"edge_feature_names", {"dx", "dy", "manhattan"}}};
+}
+
+json to_json(const ModelMetadata& m) {
+  json params = json::array();
+  for (const auto& p : m.parameters) params.push_back({{"name", p.name}, {"shape", p.shape}});
+  json offsets = json::array();
+  for (int a = 0; a < kNumActions; ++a) offsets.push_back({kActionDx[a], kActionDy[a]});
+  return json{{"format_version", m.format_version},
+              {"created_by", m.created_by},
+              {"model", "MAGAT*"},
+              {"architecture", to_json(m.architecture)},
+              {"observation", to_json(m.observation)},
+              {"action_order", m.action_order},
+              {"action_offsets_dx_dy", offsets},
+              {"parameter_count", m.parameter_count},
+              {"parameters", params},
+              {"training_data", m.training_data},
+              {"metrics", m.metrics}};
+}
+
+namespace {
+
+// j[key] converted to T, or an Error naming the file and the field.
+template <typename T>
+T field(const json& j, const char* key, const std::string& source, const std::string& where) {
+  if (!j.is_object() || !j.contains(key))
+    throw Error(source + ": missing field \"" + where + key + "\"");
+  try {
+    return j.at(key).get<T>();
+  } catch (const json::exception&) {
+    throw Error(source + ": field \"" + where + key + "\" has the wrong type");
+  }
+}
+
+}  // namespace
+
+ModelConfig model_config_from_json(const json& j, const std::string& source) {
+  const std::string w = "architecture.";
+  ModelConfig c;
+  c.conv_channels = field<std::vector<int>>(j, "conv_channels", source, w);
+  c.pool_after = field<int>(j, "pool_after", source, w);
+  c.node_features = field<int>(j, "node_features", source, w);
+  c.edge_hidden = field<int>(j, "edge_hidden", source, w);
+  c.edge_features = field<int>(j, "edge_features", source, w);
+  c.gat_layers = field<int>(j, "gat_layers", source, w);
+  c.decoder_hidden = field<std::vector<int>>(j, "decoder_hidden", source, w);
+  c.leaky_relu_slope = field<float>(j, "leaky_relu_slope", source, w);
+  return c;
+}
+
+ObsSpec obs_spec_from_json(const json& j, const std::string& source) {
+  const std::string w = "observation.";
+  ObsSpec s;
+  s.fov_radius = field<int>(j, "r_obs", source, w);
+  s.comm_radius = field<int>(j, "r_comm", source, w);
+  const int channels = field<int>(j, "channels", source, w);
+  const int edge_features = field<int>(j, "edge_features", source, w);
+  if (channels != ObsSpec::kChannels || edge_features != kEdgeFeatures)
+    throw Error(source + ": the model takes " + std::to_string(channels) + " channels and " +
+                std::to_string(edge_features) + " edge features; this build's observations have " +
+                std::to_string(ObsSpec::kChannels) + " and " + std::to_string(kEdgeFeatures));
+  return s;
+}
+
+ModelMetadata model_metadata_from_json(const json& j, const std::string& source) {
+  if (!j.is_object()) throw Error(source + ": not a JSON object");
+  ModelMetadata m;
+  m.format_version = field<int>(j, "format_version", source, "");
+  m.created_by = j.value("created_by", std::string());
+  m.architecture = model_config_from_json(field<json>(j, "architecture", source, ""), source);
+  m.observation = obs_spec_from_json(field<json>(j, "observation", source, ""), source);
+  m.action_order = field<std::vector<std::string>>(j, "action_order", source, "");
+  m.parameter_count = field<int64_t>(j, "parameter_count", source, "");
+  for (const auto& p : field<json>(j, "parameters", source, ""))
+    m.parameters.push_back({field<std::string>(p, "name", source, "parameters[]."),
+                            field<std::vector<int64_t>>(p, "shape", source, "parameters[].")});
+  m.training_data = j.value("training_data", json::object());
+  m.metrics = j.value("metrics", json::object());
+  return m;
+}
+
+std::string metadata_path_for(const std::string& weights_path) {
+  return std::filesystem::path(weights_path).replace_extension(".json").string();
+}
+
+ModelMetadata read_model_metadata(const std::string& json_path) {
+  const std::string text = read_file(json_path);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw ParseError(json_path, 0, std::string("not valid JSON: ") + e.what());
+  }
+  return model_metadata_from_json(j, json_path);
+}
+
+void write_model_metadata(const std::string& json_path, const ModelMetadata& m) {
+  write_file_atomically(json_path, to_json(m).dump(2) + "\n");
+}
+
+void check_model_metadata(const ModelMetadata& m, const ModelExpectation& expected,
+                          const std::string& source) {
+  if (m.format_version > kModelFormatVersion || m.format_version < 1)
+    throw Error(source + ": model format version " + std::to_string(m.format_version) +
+                " is not supported (this build reads up to " +
+                std::to_string(kModelFormatVersion) + ")");
+  if (!same_obs_spec(m.observation, expected.observation))
+    throw Error(source + ": the model was trained on observations " + describe(m.observation) +
+                " but the caller builds " + describe(expected.observation));
+  if (m.action_order != default_action_order())
+    throw Error(source + ": the model's action order differs from stay,up,down,left,right");
+  if (expected.check_architecture && m.architecture != expected.architecture)
+    throw Error(source + ": the model's architecture (" + m.architecture.describe() +
+                ") differs from the expected one (" + expected.architecture.describe() + ")");
+  m.architecture.validate(m.observation);
+}
+
+}  // namespace lagat

@@ -1,0 +1,117 @@
+#include "lagat/model/policy.hpp"
+
+#include <ATen/Parallel.h>
+#include <torch/cuda.h>
+
+#include <algorithm>
+#include <thread>
+
+#include "lagat/model/model_io.hpp"
+#include "lagat/util/error.hpp"
+
+namespace lagat {
+
+namespace {
+
+torch::Device parse_device(const std::string& name) {
+  if (name.rfind("cuda", 0) == 0 && !torch::cuda::is_available())
+    throw Error("device \"" + name + "\": this libtorch has no usable CUDA device");
+  try {
+    return torch::Device(name);
+  } catch (const c10::Error&) {
+    throw Error("device \"" + name + "\": not a device name (use cpu or cuda[:k])");
+  }
+}
+
+}  // namespace
+
+struct Policy::Impl {
+  torch::Device device{torch::kCPU};
+  bool channels_last = false;
+  LoadedModel loaded;
+
+  // Wraps the caller's arrays without copying (valid only within this call).
+  GraphBatch to_batch(int n, const float* obs, const CommGraph& g) {
+    const ObsSpec& spec = loaded.metadata.observation;
+    const int64_t e = static_cast<int64_t>(g.src.size());
+    if (n < 0 || (n > 0 && obs == nullptr))
+      throw Error("policy input: no observations for " + std::to_string(n) + " agents");
+    if (g.dst.size() != g.src.size() || g.features.size() != static_cast<size_t>(e * kEdgeFeatures))
+      throw Error("policy input: the communication graph's src, dst and features disagree");
+    for (size_t k = 0; k < g.src.size(); ++k)
+      if (g.src[k] < 0 || g.src[k] >= n || g.dst[k] < 0 || g.dst[k] >= n)
+        throw Error("policy input: edge " + std::to_string(k) + " names an agent outside 0.." +
+                    std::to_string(n - 1));
+    const auto f32 = torch::TensorOptions().dtype(torch::kFloat);
+    const auto i64 = torch::TensorOptions().dtype(torch::kLong);
+    GraphBatch b;
+    b.observations = torch::from_blob(const_cast<float*>(obs),
+                                      {n, ObsSpec::kChannels, spec.side(), spec.side()}, f32);
+    b.edge_index = torch::stack({torch::from_blob(const_cast<int64_t*>(g.src.data()), {e}, i64),
+                                 torch::from_blob(const_cast<int64_t*>(g.dst.data()), {e}, i64)});
+    b.edge_features = torch::from_blob(const_cast<float*>(g.features.data()), {e, kEdgeFeatures}, f32);
+    b = b.to(device);
+    if (channels_last) b.observations = b.observations.contiguous(at::MemoryFormat::ChannelsLast);
+    return b;
+  }
+
+  torch::Tensor forward(int n, const float* obs, const CommGraph& g) {
+    torch::InferenceMode guard;
+    if (n == 0) return torch::empty({0, kNumActions});
+    return loaded.model->forward(to_batch(n, obs, g)).to(torch::kCPU).contiguous();
+  }
+};
+
+namespace {
+std::vector<ActionProbabilities> rows(const torch::Tensor& t) {
+  std::vector<ActionProbabilities> out(static_cast<size_t>(t.size(0)));
+  const float* p = t.data_ptr<float>();
+  for (size_t i = 0; i < out.size(); ++i) std::copy(p + i * kNumActions, p + (i + 1) * kNumActions, out[i].begin());
+  return out;
+}
+}  // namespace
+
+Policy::Policy(const std::string& weights_path, const ModelExpectation& expected,
+               const PolicyOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->device = parse_device(options.device);
+  impl_->channels_last = options.channels_last;
+  impl_->loaded = load_model(weights_path, expected, impl_->device);
+  if (options.channels_last) {
+    torch::NoGradGuard no_grad;
+    for (auto& p : impl_->loaded.model->parameters())
+      if (p.dim() == 4) p.set_data(p.contiguous(at::MemoryFormat::ChannelsLast));
+  }
+}
+
+Policy::~Policy() = default;
+Policy::Policy(Policy&&) noexcept = default;
+Policy& Policy::operator=(Policy&&) noexcept = default;
+
+std::vector<ActionProbabilities> Policy::action_probabilities(int n, const float* observations,
+                                                              const CommGraph& graph) const {
+  torch::InferenceMode guard;
+  return rows(torch::softmax(impl_->forward(n, observations, graph), 1));
+}
+
+std::vector<ActionProbabilities> Policy::logits(int n, const float* observations,
+                                                const CommGraph& graph) const {
+  return rows(impl_->forward(n, observations, graph));
+}
+
+const ModelMetadata& Policy::metadata() const { return impl_->loaded.metadata; }
+const ObsSpec& Policy::observation_spec() const {
+  return impl_->loaded.metadata.observation;
+}
+std::string Policy::device() const { return impl_->device.str(); }
+
+void set_torch_threads(int n) {
+  if (n <= 0) n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  at::set_num_threads(n);
+}
+
+int torch_threads() { return at::get_num_threads(); }
+
+std::string torch_parallel_info() { return at::get_parallel_info(); }
+
+}  // namespace lagat
