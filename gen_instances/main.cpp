@@ -190,6 +190,7 @@ int main(int argc, char** argv) {
       "gen_instances: MAPF instances in MovingAI format (maps/, scens/, index.csv): POGEMA-style pre-training "
       "mazes and random maps, target-map and evaluation instances, map layouts, statistics"};
   app.require_subcommand(1);
+  app.fallthrough();  // -v works after the subcommand too
   int verbosity = 1;
   app.add_option("-v,--verbosity", verbosity, "0 warnings, 1 info, 2 debug")->capture_default_str();
 
@@ -218,6 +219,7 @@ int main(int argc, char** argv) {
 
   auto* layout = app.add_subcommand("layout", "write a map layout (MovingAI .map)");
   layout->require_subcommand(1);
+  layout->fallthrough();
   std::string layout_out;
   gen::WarehouseParams wp;
   auto* wh = layout->add_subcommand("warehouse", "rows of shelf blocks with aisles and a free margin");

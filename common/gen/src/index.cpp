@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <set>
 
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/csv.hpp"
 #include "lagat/util/error.hpp"
+#include "lagat/util/strings.hpp"
 
 namespace fs = std::filesystem;
 
@@ -16,6 +16,20 @@ namespace lagat::gen {
 
 namespace {
 const std::vector<std::string> kHeader = {"id", "map", "scen", "agents", "seed", "kind"};
+
+// "index.shard-<i>-of-<N>.csv" -> (i, N); false for other names.
+bool parse_shard_file_name(const std::string& name, int* i, int* n) {
+  const std::string prefix = "index.shard-", suffix = ".csv";
+  if (!starts_with(name, prefix) || name.size() <= prefix.size() + suffix.size() ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return false;
+  const auto parts = split(name.substr(prefix.size(), name.size() - prefix.size() - suffix.size()), '-');
+  if (parts.size() != 3 || parts[1] != "of") return false;
+  const auto a = parse_int(parts[0]), b = parse_int(parts[2]);
+  if (!a || !b || *a < 0 || *b < 1 || *a >= *b || *b > 1000000) return false;
+  *i = static_cast<int>(*a), *n = static_cast<int>(*b);
+  return true;
+}
 
 std::string rebase(const std::string& rel, const fs::path& from_dir, const fs::path& to_dir) {
   if (fs::path(rel).is_absolute()) return rel;
@@ -79,13 +93,11 @@ size_t merge_index(const std::vector<std::string>& inputs, const std::string& ou
 }
 
 std::vector<std::string> shard_index_files(const std::string& dir) {
-  static const std::regex kName(R"(index\.shard-(\d+)-of-(\d+)\.csv)");
   std::map<int, std::set<int>> found;  // N -> shard indices
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
-    std::smatch m;
-    const std::string name = e.path().filename().string();
-    if (std::regex_match(name, m, kName)) found[std::stoi(m[2])].insert(std::stoi(m[1]));
+    int i = 0, n = 0;
+    if (parse_shard_file_name(e.path().filename().string(), &i, &n)) found[n].insert(i);
   }
   if (ec) throw Error(dir + ": cannot list directory: " + ec.message());
   if (found.empty()) throw Error(dir + ": no index.shard-<i>-of-<N>.csv files to merge");
