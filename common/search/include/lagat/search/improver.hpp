@@ -1,0 +1,66 @@
+#pragma once
+// lacam3's anytime helpers, run beside the search once it has a solution: each
+// helper thread repeatedly takes the best known solution and either refines it
+// (LNS: common/refine's refine_once, replanning a random group of agents with
+// SIPP, keeping non-worse plans) or, with probability recursive_rate, runs a
+// recursive LaCAM* from one of its intermediate configurations. Results are
+// handed to the search, which merges them into its graph (LaCAM* rewiring).
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "lagat/mapf/dist_table.hpp"
+#include "lagat/mapf/instance.hpp"
+#include "lagat/search/search_config.hpp"
+#include "lagat/util/deadline.hpp"
+
+namespace lagat {
+
+// True when this build links the LNS refiner (common/refine).
+bool refiner_available();
+
+class Improver {
+ public:
+  // Solves from `start` to the goals within `deadline`; empty when it fails.
+  using RecursiveCall = std::function<Solution(const Config& start, const Deadline& deadline,
+                                               uint64_t seed, const std::atomic<bool>* cancel)>;
+
+  Improver(const Instance& ins, const DistTable& dist, const SearchConfig& cfg, uint64_t seed,
+           RecursiveCall recursive);
+  ~Improver();
+  Improver(const Improver&) = delete;
+  Improver& operator=(const Improver&) = delete;
+
+  // Spawns `threads` helpers working from `best` until stop() or `deadline`.
+  void start(const Solution& best, const Deadline& deadline, int threads);
+  // The search found a better solution (its sum_of_loss is `loss`).
+  void publish(const Solution& best, int loss);
+  // Moves the helpers' results (oldest first) into *out; false when none.
+  bool take(std::vector<Solution>* out);
+  bool has_results() const { return pending_.load(std::memory_order_relaxed); }
+  void stop();  // signals and joins; idempotent
+  long long refine_steps() const { return refine_steps_; }
+  long long recursive_calls() const { return recursive_calls_; }
+
+ private:
+  void run(int worker, Deadline deadline);
+  void post(Solution sol);
+  const Instance& ins_;
+  const DistTable& dist_;
+  SearchConfig cfg_;
+  uint64_t seed_;
+  RecursiveCall recursive_;
+  std::vector<std::thread> threads_;
+  std::atomic<bool> stop_{false};
+  std::atomic<bool> pending_{false};
+  std::atomic<long long> refine_steps_{0}, recursive_calls_{0};
+  mutable std::mutex mu_;
+  Solution best_;
+  int best_loss_ = 0;
+  std::vector<Solution> results_;
+};
+
+}  // namespace lagat

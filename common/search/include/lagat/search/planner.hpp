@@ -1,0 +1,111 @@
+#pragma once
+// LaCAM* (Okumura 2023a/b, lacam3 2024): depth-first search over
+// configurations; each high-level node lazily generates successors through a
+// breadth-first tree of low-level constraints and PIBT (Monte-Carlo: the best
+// of several PIBT samples); the explored table is keyed by configuration;
+// re-discovering a configuration rewires parents Dijkstra-style, and the search
+// keeps going after the first solution (anytime, converging to optimal), helped
+// by LNS refinement and recursive LaCAM* calls (see improver.hpp).
+// Complete: an exhausted OPEN without a solution means there is none.
+#include <atomic>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <random>
+#include <unordered_map>
+#include <vector>
+
+#include "lagat/mapf/config.hpp"
+#include "lagat/mapf/dist_table.hpp"
+#include "lagat/mapf/instance.hpp"
+#include "lagat/search/hnode.hpp"
+#include "lagat/search/pibt.hpp"
+#include "lagat/search/preference.hpp"
+#include "lagat/search/scatter.hpp"
+#include "lagat/search/search_config.hpp"
+#include "lagat/search/search_result.hpp"
+#include "lagat/util/deadline.hpp"
+
+namespace lagat {
+
+class Planner;
+
+// Called after each new high-level node is created (e.g. LaGAT's deadlock
+// detection): may walk node.parent() ancestors, grow their `unguided` sets and
+// planner.reopen() them.
+class NodeHook {
+ public:
+  virtual ~NodeHook() = default;
+  virtual void on_new_node(Planner& planner, HNode& node) = 0;
+};
+
+struct PlannerHooks {
+  PreferenceProvider* preference = nullptr;  // nullptr: cost-to-go for everyone
+  NodeHook* node_hook = nullptr;
+  const std::atomic<bool>* cancel = nullptr;  // stops the search when set
+};
+
+class Planner {
+ public:
+  // Searches from ins.starts (any collision-free configuration, e.g. DAgger's
+  // current one) to ins.goals. `dist` must hold ins.goals' cost-to-go and
+  // outlive the planner; it may be shared between planners with equal goals.
+  Planner(const Instance& ins, const DistTable& dist, const SearchConfig& cfg, uint64_t seed,
+          PlannerHooks hooks = {});
+  ~Planner();
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  // Runs until the deadline (anytime), the first solution (cfg.star off), or
+  // until OPEN is exhausted. Call once.
+  SearchResult solve(const Deadline& deadline);
+
+  // For hooks: forget `node`'s low-level constraints and put it on top of OPEN.
+  void reopen(HNode* node);
+  const Instance& instance() const { return ins_; }
+  const DistTable& dist() const { return dist_; }
+  const SearchConfig& config() const { return cfg_; }
+  const HNode* goal_node() const { return goal_; }
+
+ private:
+  HNode* create_node(Config&& q, HNode* parent);
+  bool generate(HNode* h, const LNode& constraint, Config* out);
+  void ensure_guidance(HNode* h);
+  void rewire(HNode* from, HNode* to);
+  void merge_solution(const Solution& plan);
+  void merge_improvements();
+  void publish_if_better();
+  void start_improver(const Deadline& deadline);
+  void update_checkpoints(double now_ms);
+  Solution backtrack(const HNode* h) const;
+  int edge_cost(const Config& a, const Config& b) const;
+  int heuristic(const Config& q) const;
+  HNode* pick_node();
+
+  const Instance& ins_;
+  const DistTable& dist_;
+  SearchConfig cfg_;
+  uint64_t seed_;
+  PlannerHooks hooks_;
+  std::mt19937_64 rng_;
+  std::vector<const int*> rows_;
+  std::unique_ptr<Scatter> scatter_;
+  std::vector<std::unique_ptr<Pibt>> pibts_;
+  std::vector<Config> samples_;
+  std::vector<int> sample_f_;
+  std::unordered_map<Config, HNode*, ConfigHash> explored_;
+  std::vector<std::unique_ptr<HNode>> nodes_;
+  std::deque<HNode*> open_;
+  HNode* root_ = nullptr;
+  HNode* goal_ = nullptr;
+  int published_cost_ = -1;
+  std::unique_ptr<class Improver> improver_;
+  SearchResult result_;
+  double checkpoint_next_ms_ = 0;
+};
+
+// One call: plans from ins.starts with a fresh distance table.
+SearchResult solve_lacam(const Instance& ins, const SearchConfig& cfg, uint64_t seed, const Deadline& deadline,
+                         PlannerHooks hooks = {});
+
+}  // namespace lagat

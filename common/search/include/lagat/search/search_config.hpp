@@ -1,0 +1,35 @@
+#pragma once
+// Switches of the LaCAM* search, one per lacam3 enhancement (defaults = lacam3's
+// defaults). Passed by value to every planner: no global flags.
+namespace lagat {
+
+struct SearchConfig {
+  bool star = true;          // LaCAM*: keep searching after the first solution (anytime)
+  bool swap = true;          // lacam3's swap operation inside PIBT
+  bool multi_thread = true;  // Monte-Carlo samples in parallel (TBB) and helper threads
+  int pibt_num = 10;         // Monte-Carlo configuration generation: PIBT samples per expansion
+  bool scatter = true;       // space-utilisation optimisation (SUO)
+  int scatter_margin = 10;   // SUO allows paths up to dist + margin
+  bool refiner = true;       // anytime improvement helpers (LNS refinement + recursive LaCAM*)
+  int refiner_num = 0;       // helper threads; 0 = one per spare hardware thread (at least 1)
+  int refiner_group_size = 30;          // LNS: agents replanned together (at most)
+  double recursive_rate = 0.2;          // share of helper jobs that are recursive LaCAM* calls
+  double recursive_time_limit_ms = 1000;  // budget of one recursive call
+  double random_insert_prob1 = 0.001;   // on re-discovery, push the start node instead
+  double random_insert_prob2 = 0.01;    // after a solution, expand a random OPEN node
+  bool random_insert_init_node = false;  // ... the start node instead of a random one
+  double checkpoints_duration_ms = 5000;  // cost snapshot interval (result.txt checkpoints)
+  int depth = 0;                          // recursion depth (recursive calls use depth + 1)
+
+  // Vanilla LaCAM (lacam3 --no-all): no anytime part, no enhancements.
+  static SearchConfig vanilla() {
+    SearchConfig c;
+    c.star = c.swap = c.multi_thread = c.scatter = c.refiner = false;
+    c.pibt_num = 1;
+    c.recursive_rate = 0;
+    c.random_insert_prob1 = c.random_insert_prob2 = 0;
+    return c;
+  }
+};
+
+}  // namespace lagat

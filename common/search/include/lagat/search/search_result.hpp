@@ -1,0 +1,33 @@
+#pragma once
+// What one LaCAM(*) run reports, and its lacam3 result.txt statistics.
+#include <string>
+#include <vector>
+
+#include "lagat/mapf/config.hpp"
+#include "lagat/mapf/result_io.hpp"
+
+namespace lagat {
+
+struct SearchResult {
+  Solution solution;           // empty when none was found
+  bool solved() const { return !solution.empty(); }
+  bool exhausted = false;      // OPEN ran empty: optimal if solved, else no solution exists
+  int cost = -1;               // sum_of_loss of `solution` (what LaCAM* minimises)
+  double elapsed_ms = 0;
+  double time_initial_ms = -1;  // first solution (-1: none)
+  int cost_initial = -1;
+  std::vector<int> checkpoints;  // best cost every checkpoints_duration_ms (-1: none yet)
+  long long iterations = 0;
+  long long high_level_nodes = 0;
+  long long low_level_nodes = 0;
+  long long refine_steps = 0;       // LNS steps run by the helpers
+  long long recursive_calls = 0;    // recursive LaCAM* calls run by the helpers
+  long long improvements_applied = 0;  // helper solutions merged into the search graph
+};
+
+// lacam3's statistics lines (checkpoints, comp_time_initial_solution,
+// cost_initial_solution, search_iteration, num_high_level_node, num_low_level_node).
+std::vector<std::pair<std::string, std::string>> result_extra_fields(const SearchResult& r);
+SolveStats solve_stats(const SearchResult& r, const std::string& solver, int seed);
+
+}  // namespace lagat

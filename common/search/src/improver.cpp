@@ -1,0 +1,133 @@
+#include "lagat/search/improver.hpp"
+
+#include <memory>
+#include <random>
+
+#include "lagat/mapf/solution.hpp"
+#ifdef LAGAT_HAVE_REFINE
+#include "lagat/refine/lns.hpp"
+#include "lagat/refine/refiner.hpp"
+#endif
+
+namespace lagat {
+
+bool refiner_available() {
+#ifdef LAGAT_HAVE_REFINE
+  return true;
+#else
+  return false;
+#endif
+}
+
+Improver::Improver(const Instance& ins, const DistTable& dist, const SearchConfig& cfg, uint64_t seed,
+                   RecursiveCall recursive)
+    : ins_(ins), dist_(dist), cfg_(cfg), seed_(seed), recursive_(std::move(recursive)) {}
+
+Improver::~Improver() { stop(); }
+
+void Improver::start(const Solution& best, const Deadline& deadline, int threads) {
+  publish(best, sum_of_loss(best));
+  for (int k = 0; k < threads; ++k) threads_.emplace_back(&Improver::run, this, k, deadline);
+}
+
+void Improver::publish(const Solution& best, int loss) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (best_.empty() || loss < best_loss_) {
+    best_ = best;
+    best_loss_ = loss;
+  }
+}
+
+bool Improver::take(std::vector<Solution>* out) {
+  std::lock_guard<std::mutex> lock(mu_);
+  pending_ = false;
+  if (results_.empty()) return false;
+  for (auto& s : results_) out->push_back(std::move(s));
+  results_.clear();
+  return true;
+}
+
+void Improver::post(Solution sol) {
+  std::lock_guard<std::mutex> lock(mu_);
+  results_.push_back(std::move(sol));
+  pending_ = true;
+}
+
+void Improver::stop() {
+  stop_ = true;
+  for (auto& t : threads_) t.join();
+  threads_.clear();
+}
+
+void Improver::run(int worker, Deadline deadline) {
+  std::mt19937_64 rng(seed_ * 0x9e3779b97f4a7c15ULL + 7919ULL * (worker + 1));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const bool can_recurse = cfg_.depth < 1 && cfg_.recursive_rate > 0 && recursive_;
+  const bool can_refine = refiner_available();
+  if (!can_recurse && !can_refine) return;
+  Solution local;  // the best solution this helper knows (stale while `unposted`)
+  int local_loss = 0;
+  bool have_local = false;
+  bool unposted = false;  // `local` is better than what the search was told
+  double last_post_ms = deadline.elapsed_ms();
+#ifdef LAGAT_HAVE_REFINE
+  RefinerConfig rc;
+  rc.max_group_size = cfg_.refiner_group_size;
+  std::unique_ptr<LnsSession> session;  // paths + collision table, kept across steps
+  const StopCondition stop{&deadline, &stop_};
+#endif
+  auto post_local = [&] {
+    post(local);
+    unposted = false;
+    last_post_ms = deadline.elapsed_ms();
+  };
+  while (!stop_ && !deadline.expired()) {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (!have_local || best_loss_ < local_loss) {
+        have_local = true;
+        local = best_;
+        local_loss = best_loss_;
+        unposted = false;
+#ifdef LAGAT_HAVE_REFINE
+        if (session) session->reset(local);
+#endif
+      }
+    }
+    const bool recurse = can_recurse && local.size() > 3 && (!can_refine || unit(rng) < cfg_.recursive_rate);
+    if (recurse) {
+      if (unposted) {  // the search must know the start configuration
+#ifdef LAGAT_HAVE_REFINE
+        local = session->solution();
+#endif
+        post_local();
+      }
+      std::uniform_int_distribution<size_t> pick(1, local.size() - 2);
+      const Config start = local[pick(rng)];
+      Solution sol = recursive_(start, deadline.sub(cfg_.recursive_time_limit_ms), rng(), &stop_);
+      ++recursive_calls_;
+      if (!sol.empty()) post(std::move(sol));
+      continue;
+    }
+#ifdef LAGAT_HAVE_REFINE
+    if (!session) session = std::make_unique<LnsSession>(ins_, dist_, local, rc);
+    const LnsStepResult res = session->step(rng, stop);
+    ++refine_steps_;
+    if (res.accepted && res.loss_after < local_loss) {
+      local_loss = res.loss_after;
+      unposted = true;
+    }
+    // Hand improvements over at most every 20 ms: merging costs the search time.
+    if (unposted && deadline.elapsed_ms() - last_post_ms >= 20) {
+      local = session->solution();
+      post_local();
+    }
+#endif
+  }
+#ifdef LAGAT_HAVE_REFINE
+  if (unposted && session) local = session->solution();
+#endif
+  if (unposted) post(local);
+}
+
+}  // namespace lagat

@@ -1,0 +1,289 @@
+#include "lagat/search/planner.hpp"
+
+#include <spdlog/spdlog.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <climits>
+#include <thread>
+
+#include "lagat/search/improver.hpp"
+
+namespace lagat {
+
+namespace {
+
+uint64_t mix_seed(uint64_t seed, uint64_t k) {
+  uint64_t z = seed + 0x9e3779b97f4a7c15ULL * (k + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+int hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+}  // namespace
+
+Planner::Planner(const Instance& ins, const DistTable& dist, const SearchConfig& cfg, uint64_t seed,
+                 PlannerHooks hooks)
+    : ins_(ins), dist_(dist), cfg_(cfg), seed_(seed), hooks_(hooks), rng_(mix_seed(seed, 1000003)) {
+  cfg_.pibt_num = std::max(1, cfg_.pibt_num);
+  rows_.resize(ins.num_agents());
+  for (int i = 0; i < ins.num_agents(); ++i) rows_[i] = dist.table(i).data();
+}
+
+Planner::~Planner() = default;
+
+int Planner::edge_cost(const Config& a, const Config& b) const {
+  int c = 0;
+  const int n = static_cast<int>(a.size());
+  for (int i = 0; i < n; ++i) c += (a[i] != ins_.goals[i] || b[i] != ins_.goals[i]);
+  return c;
+}
+
+int Planner::heuristic(const Config& q) const {
+  int h = 0;
+  const int n = static_cast<int>(q.size());
+  for (int i = 0; i < n; ++i) h += rows_[i][q[i]];
+  return h;
+}
+
+HNode* Planner::create_node(Config&& q, HNode* parent) {
+  const int g = parent == nullptr ? 0 : parent->g() + edge_cost(parent->config(), q);
+  const int h = heuristic(q);
+  auto it = explored_.emplace(std::move(q), nullptr).first;
+  nodes_.push_back(std::make_unique<HNode>(it->first, parent, g, h, dist_, rng_));
+  HNode* node = nodes_.back().get();
+  node->id_ = static_cast<long long>(nodes_.size()) - 1;
+  it->second = node;
+  return node;
+}
+
+void Planner::ensure_guidance(HNode* h) {
+  if (h->guidance_done) return;
+  h->guidance_done = true;
+  if (hooks_.preference != nullptr) h->guidance = hooks_.preference->guide(*h);
+}
+
+bool Planner::generate(HNode* h, const LNode& constraint, Config* out) {
+  ensure_guidance(h);
+  const StepPreference pref{h->guidance.get(), &h->unguided};
+  const int k_max = static_cast<int>(pibts_.size());
+  const int n = ins_.num_agents();
+  auto sample = [&](int k) {
+    Config& q = samples_[k];
+    q.assign(n, kNoVertex);
+    for (int d = 0; d < constraint.depth(); ++d) q[constraint.who[d]] = constraint.where[d];
+    const bool ok = pibts_[k]->step(h->config(), q, h->order(), pref);
+    sample_f_[k] = ok ? edge_cost(h->config(), q) + heuristic(q) : INT_MAX;
+  };
+  // Once helpers run they own the spare cores; samples then run on this thread.
+  const bool parallel = cfg_.multi_thread && k_max > 1 && (improver_ == nullptr || hardware_threads() > 2);
+  if (parallel) {
+    tbb::parallel_for(0, k_max, sample);
+  } else {
+    for (int k = 0; k < k_max; ++k) sample(k);
+  }
+  int best = -1;
+  for (int k = 0; k < k_max; ++k)
+    if (sample_f_[k] < INT_MAX && (best < 0 || sample_f_[k] < sample_f_[best])) best = k;
+  if (best < 0) return false;
+  *out = samples_[best];
+  return true;
+}
+
+void Planner::rewire(HNode* from, HNode* to) {
+  from->add_neighbor(to);
+  std::deque<HNode*> queue{from};
+  while (!queue.empty()) {
+    HNode* a = queue.front();
+    queue.pop_front();
+    for (HNode* b : a->neighbors_) {
+      const int g = a->g_ + edge_cost(a->config(), b->config());
+      if (g >= b->g_) continue;
+      b->g_ = g;
+      b->parent_ = a;
+      queue.push_back(b);
+      if (goal_ != nullptr && b->f() < goal_->f()) open_.push_front(b);
+    }
+  }
+}
+
+void Planner::merge_solution(const Solution& plan) {
+  if (plan.empty()) return;
+  auto it = explored_.find(plan[0]);
+  if (it == explored_.end()) return;
+  HNode* from = it->second;
+  for (size_t t = 1; t < plan.size(); ++t) {
+    HNode* to;
+    auto known = explored_.find(plan[t]);
+    if (known != explored_.end()) {
+      to = known->second;
+      if (to != from) rewire(from, to);
+    } else {
+      to = create_node(Config(plan[t]), from);
+      open_.push_front(to);
+    }
+    from = to;
+  }
+  ++result_.improvements_applied;
+}
+
+void Planner::merge_improvements() {
+  std::vector<Solution> sols;
+  if (!improver_->take(&sols)) return;
+  for (const Solution& s : sols) merge_solution(s);
+  publish_if_better();
+}
+
+void Planner::publish_if_better() {
+  if (improver_ == nullptr || goal_ == nullptr || goal_->g() >= published_cost_) return;
+  if (cfg_.depth == 0) spdlog::debug("search: cost {} -> {}", published_cost_, goal_->g());
+  published_cost_ = goal_->g();
+  improver_->publish(backtrack(goal_), published_cost_);
+}
+
+void Planner::start_improver(const Deadline& deadline) {
+  if (!cfg_.refiner || !cfg_.multi_thread) return;
+  const int threads = cfg_.refiner_num > 0 ? cfg_.refiner_num : std::max(1, hardware_threads() - 1);
+  auto recursive = [this](const Config& start, const Deadline& d, uint64_t seed,
+                          const std::atomic<bool>* cancel) {
+    Instance sub = ins_;
+    sub.starts = start;
+    SearchConfig c = cfg_;
+    c.depth = cfg_.depth + 1;
+    c.refiner = false;
+    c.multi_thread = false;
+    PlannerHooks hk;
+    hk.cancel = cancel;
+    Planner p(sub, dist_, c, seed, hk);
+    return p.solve(d).solution;
+  };
+  improver_ = std::make_unique<Improver>(ins_, dist_, cfg_, mix_seed(seed_, 77), recursive);
+  published_cost_ = goal_->g();
+  improver_->start(backtrack(goal_), deadline, threads);
+}
+
+void Planner::update_checkpoints(double now_ms) {
+  if (cfg_.checkpoints_duration_ms <= 0) return;
+  while (now_ms >= checkpoint_next_ms_) {
+    result_.checkpoints.push_back(goal_ != nullptr ? goal_->f() : -1);
+    checkpoint_next_ms_ = result_.checkpoints.size() * cfg_.checkpoints_duration_ms;
+  }
+}
+
+Solution Planner::backtrack(const HNode* h) const {
+  Solution plan;
+  for (; h != nullptr; h = h->parent()) plan.push_back(h->config());
+  std::reverse(plan.begin(), plan.end());
+  return plan;
+}
+
+void Planner::reopen(HNode* node) {
+  node->reset_constraints();
+  open_.push_front(node);
+}
+
+HNode* Planner::pick_node() {
+  if (goal_ != nullptr && cfg_.random_insert_prob2 > 0 &&
+      std::uniform_real_distribution<double>(0, 1)(rng_) < cfg_.random_insert_prob2) {
+    if (cfg_.random_insert_init_node) return root_;
+    return open_[std::uniform_int_distribution<size_t>(0, open_.size() - 1)(rng_)];
+  }
+  return open_.front();
+}
+
+SearchResult Planner::solve(const Deadline& deadline) {
+  update_checkpoints(deadline.elapsed_ms());
+  root_ = create_node(Config(ins_.starts), nullptr);
+  open_.push_front(root_);
+  if (cfg_.scatter && !deadline.expired()) {
+    scatter_ = std::make_unique<Scatter>(ins_, dist_, cfg_.scatter_margin, mix_seed(seed_, 3));
+    scatter_->build(deadline.sub(deadline.remaining_ms() / 2));
+    if (cfg_.depth == 0)
+      spdlog::debug("search: scatter done at {:.0f} ms, {} collisions", deadline.elapsed_ms(),
+                    scatter_->collisions());
+  }
+  for (int k = 0; k < cfg_.pibt_num; ++k)
+    pibts_.push_back(std::make_unique<Pibt>(ins_, dist_, mix_seed(seed_, k), cfg_.swap, scatter_.get()));
+  samples_.assign(cfg_.pibt_num, Config());
+  sample_f_.assign(cfg_.pibt_num, INT_MAX);
+  std::uniform_real_distribution<double> unit(0, 1);
+  LNode constraint;
+  Config q;
+  bool stopped_early = false;
+  while (!open_.empty()) {
+    if (deadline.expired() || (hooks_.cancel != nullptr && hooks_.cancel->load(std::memory_order_relaxed))) {
+      stopped_early = true;
+      break;
+    }
+    ++result_.iterations;
+    update_checkpoints(deadline.elapsed_ms());
+    if (improver_ != nullptr && improver_->has_results()) merge_improvements();
+    HNode* h = pick_node();
+    const bool front = h == open_.front();
+    if (goal_ != nullptr && h->f() >= goal_->f()) {
+      if (front) open_.pop_front();
+      continue;
+    }
+    if (goal_ == nullptr && h->h() == 0) {  // every agent at its goal
+      goal_ = h;
+      result_.time_initial_ms = deadline.elapsed_ms();
+      result_.cost_initial = h->g();
+      if (cfg_.depth == 0)
+        spdlog::debug("search: first solution, cost {} at {:.0f} ms", h->g(), result_.time_initial_ms);
+      if (!cfg_.star) {
+        stopped_early = true;
+        break;
+      }
+      start_improver(deadline);
+      continue;
+    }
+    if (!h->next_constraint(&constraint, *ins_.grid, rng_, &result_.low_level_nodes)) {
+      if (front) open_.pop_front();
+      continue;
+    }
+    if (!generate(h, constraint, &q)) continue;
+    auto it = explored_.find(q);
+    if (it != explored_.end()) {
+      rewire(h, it->second);
+      publish_if_better();
+      open_.push_front(unit(rng_) >= cfg_.random_insert_prob1 ? it->second : root_);
+    } else {
+      HNode* node = create_node(std::move(q), h);
+      open_.push_front(node);
+      if (hooks_.node_hook != nullptr) hooks_.node_hook->on_new_node(*this, *node);
+    }
+  }
+  if (cfg_.depth == 0) spdlog::debug("search: loop ended at {:.0f} ms", deadline.elapsed_ms());
+  if (improver_ != nullptr) {
+    improver_->stop();
+    if (cfg_.depth == 0) spdlog::debug("search: helpers joined at {:.0f} ms", deadline.elapsed_ms());
+    merge_improvements();
+    result_.refine_steps = improver_->refine_steps();
+    result_.recursive_calls = improver_->recursive_calls();
+  }
+  result_.exhausted = !stopped_early && open_.empty();
+  update_checkpoints(deadline.elapsed_ms());
+  result_.high_level_nodes = static_cast<long long>(nodes_.size());
+  result_.low_level_nodes += result_.high_level_nodes;  // every node starts with an empty constraint
+  if (goal_ != nullptr) {
+    result_.solution = backtrack(goal_);
+    result_.cost = goal_->g();
+  }
+  result_.elapsed_ms = deadline.elapsed_ms();
+  if (cfg_.depth == 0)
+    spdlog::debug("search: done at {:.0f} ms: {} iterations, {} nodes, {} refine steps, {} recursive calls, {} merged",
+                  result_.elapsed_ms, result_.iterations, result_.high_level_nodes, result_.refine_steps,
+                  result_.recursive_calls, result_.improvements_applied);
+  return result_;
+}
+
+SearchResult solve_lacam(const Instance& ins, const SearchConfig& cfg, uint64_t seed, const Deadline& deadline,
+                         PlannerHooks hooks) {
+  const DistTable dist(ins);
+  Planner planner(ins, dist, cfg, seed, hooks);
+  return planner.solve(deadline);
+}
+
+}  // namespace lagat

@@ -1,0 +1,30 @@
+#include "lagat/search/search_result.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace lagat {
+
+std::vector<std::pair<std::string, std::string>> result_extra_fields(const SearchResult& r) {
+  std::string cps;
+  for (int c : r.checkpoints) cps += std::to_string(c) + ",";
+  std::ostringstream t;
+  t << std::round(r.time_initial_ms);
+  return {{"checkpoints", cps},
+          {"comp_time_initial_solution", r.time_initial_ms < 0 ? "-1" : t.str()},
+          {"cost_initial_solution", std::to_string(r.cost_initial)},
+          {"search_iteration", std::to_string(r.iterations)},
+          {"num_high_level_node", std::to_string(r.high_level_nodes)},
+          {"num_low_level_node", std::to_string(r.low_level_nodes)}};
+}
+
+SolveStats solve_stats(const SearchResult& r, const std::string& solver, int seed) {
+  SolveStats s;
+  s.solver = solver;
+  s.comp_time_ms = r.elapsed_ms;
+  s.seed = seed;
+  s.extra = result_extra_fields(r);
+  return s;
+}
+
+}  // namespace lagat

@@ -1,0 +1,132 @@
+// The extension points LaGAT uses: a preference provider queried once per
+// high-level node, per-node unguided agents, and a hook on every new node that
+// may reopen ancestors.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "lagat/mapf/solution.hpp"
+#include "lagat/search/planner.hpp"
+#include "search_cases.hpp"
+
+namespace lagat {
+namespace {
+
+SearchConfig single() {
+  SearchConfig c;
+  c.star = false;
+  c.refiner = false;
+  c.multi_thread = false;
+  c.pibt_num = 1;
+  c.scatter = false;
+  return c;
+}
+
+// Scores every agent's "stay" highest: the search must still solve through its
+// constraints (completeness does not rest on the preference).
+class StayProvider : public PreferenceProvider {
+ public:
+  std::shared_ptr<const Guidance> guide(const HNode& node) override {
+    EXPECT_TRUE(seen.insert(node.id()).second) << "guidance asked twice for node " << node.id();
+    auto g = std::make_shared<Guidance>();
+    const int n = static_cast<int>(node.config().size());
+    g->scores.assign(n * kNumActions, 0.0f);
+    for (int i = 0; i < n; ++i) g->scores[i * kNumActions] = 1.0f;
+    return g;
+  }
+  std::set<long long> seen;
+};
+
+TEST(Hooks, PreferenceIsComputedOncePerNode) {
+  const Instance ins = test::random_instance(10, 10, 0.1, 6, 5);
+  StayProvider provider;
+  PlannerHooks hooks;
+  hooks.preference = &provider;
+  const DistTable dist(ins);
+  Planner planner(ins, dist, single(), 1, hooks);
+  const auto r = planner.solve(Deadline(20000));
+  ASSERT_TRUE(r.solved());
+  EXPECT_FALSE(find_violation(ins, r.solution));
+  EXPECT_GT(provider.seen.size(), 0u);
+  EXPECT_LE(static_cast<long long>(provider.seen.size()), r.high_level_nodes);
+}
+
+// Marks every agent unguided at every new node: the search then behaves like
+// the default-preference search (which solves this instance quickly).
+class UnguideAll : public NodeHook {
+ public:
+  void on_new_node(Planner&, HNode& node) override {
+    ++calls;
+    node.unguided.assign(node.config().size(), 1);
+  }
+  int calls = 0;
+};
+
+TEST(Hooks, NodeHookSeesEveryNewNodeAndUnguidedAgentsUseTheDefault) {
+  const Instance ins = test::random_instance(12, 12, 0.1, 20, 6);
+  StayProvider provider;
+  UnguideAll hook;
+  PlannerHooks hooks;
+  hooks.preference = &provider;
+  hooks.node_hook = &hook;
+  const DistTable dist(ins);
+  Planner planner(ins, dist, single(), 1, hooks);
+  const auto r = planner.solve(Deadline(20000));
+  ASSERT_TRUE(r.solved());
+  EXPECT_FALSE(find_violation(ins, r.solution));
+  EXPECT_EQ(hook.calls, r.high_level_nodes - 1);  // every node but the root
+  // Default preference reaches the goal in a few steps per agent, staying would not.
+  EXPECT_LT(static_cast<int>(r.solution.size()), 60);
+}
+
+// Walks up to d ancestors (as deadlock detection does), flags agents that did
+// not move and reopens the ancestor once per growth of its unguided set.
+class ReopenAncestors : public NodeHook {
+ public:
+  void on_new_node(Planner& planner, HNode& node) override {
+    HNode* anc = node.parent();
+    for (int d = 0; d < 2 && anc != nullptr; ++d, anc = anc->parent()) {
+      const int n = static_cast<int>(node.config().size());
+      if (anc->unguided.empty()) anc->unguided.assign(n, 0);
+      bool grew = false;
+      for (int i = 0; i < n; ++i)
+        if (node.config()[i] == anc->config()[i] && node.config()[i] != planner.instance().goals[i] &&
+            !anc->unguided[i])
+          anc->unguided[i] = 1, grew = true;
+      if (grew) {
+        planner.reopen(anc);
+        ++reopened;
+      }
+    }
+  }
+  int reopened = 0;
+};
+
+TEST(Hooks, ReopeningAncestorsKeepsTheSearchComplete) {
+  const Instance ins = test::random_instance(12, 12, 0.2, 25, 7);
+  StayProvider provider;
+  ReopenAncestors hook;
+  PlannerHooks hooks;
+  hooks.preference = &provider;
+  hooks.node_hook = &hook;
+  const DistTable dist(ins);
+  Planner planner(ins, dist, single(), 3, hooks);
+  const auto r = planner.solve(Deadline(30000));
+  ASSERT_TRUE(r.solved());
+  EXPECT_FALSE(find_violation(ins, r.solution));
+  EXPECT_GT(hook.reopened, 0);
+}
+
+TEST(Hooks, CancelFlagStopsTheSearch) {
+  const Instance ins = test::random_instance(16, 16, 0.2, 40, 1);
+  std::atomic<bool> cancel{true};
+  PlannerHooks hooks;
+  hooks.cancel = &cancel;
+  SearchConfig cfg;
+  const auto r = solve_lacam(ins, cfg, 1, Deadline(60000), hooks);
+  EXPECT_FALSE(r.solved());
+  EXPECT_FALSE(r.exhausted);
+}
+
+}  // namespace
+}  // namespace lagat

@@ -1,0 +1,215 @@
+#include "lagat/search/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <queue>
+#include <set>
+
+#include "lagat/mapf/solution.hpp"
+#include "search_cases.hpp"
+
+namespace lagat {
+namespace {
+
+using test::grid_of;
+using test::instance_of;
+
+SearchConfig quick(bool star) {
+  SearchConfig c;
+  c.star = star;
+  c.refiner = false;
+  c.multi_thread = false;
+  return c;
+}
+
+// Optimal sum_of_loss by Dijkstra over the joint configuration space (tiny instances only).
+int optimal_loss(const Instance& ins) {
+  const Grid& g = *ins.grid;
+  const int n = ins.num_agents();
+  std::map<Config, int> best;
+  using Item = std::pair<int, Config>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  open.push({0, ins.starts});
+  best[ins.starts] = 0;
+  while (!open.empty()) {
+    auto [d, q] = open.top();
+    open.pop();
+    if (d > best[q]) continue;
+    if (q == ins.goals) return d;
+    // Enumerate all joint moves.
+    std::vector<std::vector<VertexId>> moves(n);
+    for (int i = 0; i < n; ++i) {
+      moves[i] = g.neighbors(q[i]);
+      moves[i].push_back(q[i]);
+    }
+    std::vector<size_t> k(n, 0);
+    while (true) {
+      Config r(n);
+      for (int i = 0; i < n; ++i) r[i] = moves[i][k[i]];
+      bool ok = true;
+      for (int i = 0; i < n && ok; ++i)
+        for (int j = i + 1; j < n && ok; ++j) ok = r[i] != r[j] && !(r[i] == q[j] && r[j] == q[i]);
+      if (ok) {
+        int c = 0;
+        for (int i = 0; i < n; ++i) c += q[i] != ins.goals[i] || r[i] != ins.goals[i];
+        auto it = best.find(r);
+        if (it == best.end() || d + c < it->second) {
+          best[r] = d + c;
+          open.push({d + c, r});
+        }
+      }
+      int i = 0;
+      while (i < n && ++k[i] == moves[i].size()) k[i++] = 0;
+      if (i == n) break;
+    }
+  }
+  return -1;
+}
+
+TEST(Planner, SolvesRandomInstancesValidly) {
+  for (uint64_t seed = 0; seed < 6; ++seed) {
+    const Instance ins = test::random_instance(16, 16, 0.2, 40, seed);
+    const auto r = solve_lacam(ins, quick(false), seed, Deadline(5000));
+    ASSERT_TRUE(r.solved()) << "seed " << seed;
+    EXPECT_FALSE(find_violation(ins, r.solution)) << "seed " << seed;
+    EXPECT_EQ(r.cost, sum_of_loss(r.solution));
+    EXPECT_GE(r.time_initial_ms, 0);
+    EXPECT_EQ(r.cost_initial, r.cost);
+  }
+}
+
+TEST(Planner, AllEnhancementsGiveValidSolutions) {
+  const Instance ins = test::random_instance(20, 20, 0.2, 80, 11);
+  SearchConfig cfg;  // lacam3 defaults: MC, scatter, helpers, reinsertion
+  const auto r = solve_lacam(ins, cfg, 5, Deadline(1500));
+  ASSERT_TRUE(r.solved());
+  EXPECT_FALSE(find_violation(ins, r.solution));
+  EXPECT_LE(r.cost, r.cost_initial);  // anytime: never worse than the first solution
+  EXPECT_EQ(r.cost, sum_of_loss(r.solution));
+  EXPECT_FALSE(r.checkpoints.empty());
+}
+
+TEST(Planner, VanillaLacamIsValid) {
+  const Instance ins = test::random_instance(16, 16, 0.25, 60, 2);
+  const auto r = solve_lacam(ins, SearchConfig::vanilla(), 1, Deadline(5000));
+  ASSERT_TRUE(r.solved());
+  EXPECT_FALSE(find_violation(ins, r.solution));
+}
+
+TEST(Planner, ReportsUnsolvableInstances) {
+  // Two agents swapping in a dead-end corridor: no solution exists.
+  const auto g = grid_of({"....."});
+  const Instance ins = instance_of(g, {{0, 0}, {4, 0}}, {{4, 0}, {0, 0}});
+  for (bool star : {false, true}) {
+    SearchConfig cfg = quick(star);
+    const auto r = solve_lacam(ins, cfg, 0, Deadline(10000));
+    EXPECT_FALSE(r.solved());
+    EXPECT_TRUE(r.exhausted) << "the complete search must exhaust the space";
+  }
+  // Same with every enhancement on.
+  const auto r = solve_lacam(ins, SearchConfig(), 0, Deadline(10000));
+  EXPECT_FALSE(r.solved());
+  EXPECT_TRUE(r.exhausted);
+}
+
+TEST(Planner, SolvesCorridorSwapCases) {
+  struct Case {
+    std::vector<std::string> rows;
+    std::vector<Cell> starts, goals;
+  };
+  const std::vector<Case> cases = {
+      {{".......", "@@@.@@@"}, {{0, 0}, {6, 0}}, {{6, 0}, {0, 0}}},           // pocket in the middle
+      {{"......", "@@@@.@"}, {{0, 0}, {5, 0}}, {{5, 0}, {0, 0}}},             // pocket near the end
+      {{"........", "@.@@@@.@"}, {{0, 0}, {2, 0}, {7, 0}}, {{7, 0}, {5, 0}, {0, 0}}},  // three agents
+      {{"@.@", "...", "@.@", "@.@"}, {{1, 0}, {1, 3}}, {{1, 3}, {1, 0}}},     // cross junction
+  };
+  for (size_t k = 0; k < cases.size(); ++k) {
+    const Instance ins = instance_of(grid_of(cases[k].rows), cases[k].starts, cases[k].goals);
+    for (bool swap : {true, false}) {
+      SearchConfig cfg = quick(false);
+      cfg.swap = swap;
+      const auto r = solve_lacam(ins, cfg, 3, Deadline(10000));
+      ASSERT_TRUE(r.solved()) << "case " << k << " swap " << swap;
+      EXPECT_FALSE(find_violation(ins, r.solution)) << "case " << k;
+    }
+  }
+}
+
+TEST(Planner, LacamStarReachesTheOptimumOnTinyInstances) {
+  const auto g = grid_of({"...", ".@.", "..."});
+  const std::vector<std::pair<std::vector<Cell>, std::vector<Cell>>> cases = {
+      {{{0, 0}, {2, 0}, {2, 2}}, {{2, 2}, {0, 2}, {0, 0}}},
+      {{{0, 0}, {1, 0}, {2, 0}}, {{2, 0}, {0, 0}, {1, 0}}},
+      {{{0, 0}, {1, 0}}, {{1, 0}, {2, 0}}},
+  };
+  for (const auto& [s, t] : cases) {
+    const Instance ins = instance_of(g, s, t);
+    const auto r = solve_lacam(ins, quick(true), 1, Deadline(20000));
+    ASSERT_TRUE(r.solved());
+    EXPECT_TRUE(r.exhausted);
+    EXPECT_EQ(r.cost, optimal_loss(ins));
+    EXPECT_EQ(sum_of_loss(r.solution), r.cost);
+  }
+}
+
+TEST(Planner, SameSeedSameSolutionWithoutMultithreading) {
+  const Instance ins = test::random_instance(16, 16, 0.2, 50, 4);
+  for (int pibt_num : {1, 10}) {
+    SearchConfig cfg = quick(false);
+    cfg.pibt_num = pibt_num;
+    const auto a = solve_lacam(ins, cfg, 42, Deadline(10000));
+    const auto b = solve_lacam(ins, cfg, 42, Deadline(10000));
+    ASSERT_TRUE(a.solved());
+    EXPECT_EQ(a.solution, b.solution);
+    EXPECT_EQ(a.high_level_nodes, b.high_level_nodes);
+    // Monte-Carlo samples have their own random streams: threads do not change the result.
+    cfg.multi_thread = true;
+    cfg.refiner = false;
+    const auto c = solve_lacam(ins, cfg, 42, Deadline(10000));
+    EXPECT_EQ(a.solution, c.solution);
+  }
+  // Anytime search that exhausts its space is deterministic too.
+  const auto g = grid_of({"...", ".@.", "..."});
+  const Instance tiny = instance_of(g, {{0, 0}, {2, 0}, {2, 2}}, {{2, 2}, {0, 2}, {0, 0}});
+  const auto a = solve_lacam(tiny, quick(true), 9, Deadline(20000));
+  const auto b = solve_lacam(tiny, quick(true), 9, Deadline(20000));
+  EXPECT_EQ(a.solution, b.solution);
+  EXPECT_EQ(a.iterations, b.iterations);
+}
+
+TEST(Planner, StartsFromAnArbitraryConfiguration) {
+  const Instance ins = test::random_instance(16, 16, 0.2, 30, 8);
+  const auto first = solve_lacam(ins, quick(false), 1, Deadline(5000));
+  ASSERT_TRUE(first.solved());
+  ASSERT_GT(first.solution.size(), 3u);
+  Instance mid = ins;
+  mid.starts = first.solution[first.solution.size() / 2];
+  const DistTable dist(ins);  // same goals: the table is shared
+  Planner planner(mid, dist, quick(false), 2);
+  const auto r = planner.solve(Deadline(5000));
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.solution.front(), mid.starts);
+  EXPECT_FALSE(find_violation(mid, r.solution));
+}
+
+TEST(Planner, ImmediateDeadlineReturnsUnsolvedNotExhausted) {
+  const Instance ins = test::random_instance(16, 16, 0.2, 30, 8);
+  const auto r = solve_lacam(ins, SearchConfig(), 1, Deadline(0));
+  EXPECT_FALSE(r.solved());
+  EXPECT_FALSE(r.exhausted);
+}
+
+TEST(Planner, ResultFieldsFollowLacam3) {
+  const Instance ins = test::random_instance(12, 12, 0.1, 10, 1);
+  const auto r = solve_lacam(ins, quick(false), 1, Deadline(5000));
+  const auto extra = result_extra_fields(r);
+  std::vector<std::string> keys;
+  for (const auto& kv : extra) keys.push_back(kv.first);
+  EXPECT_EQ(keys, (std::vector<std::string>{"checkpoints", "comp_time_initial_solution", "cost_initial_solution",
+                                            "search_iteration", "num_high_level_node", "num_low_level_node"}));
+  EXPECT_EQ(extra[2].second, std::to_string(r.cost_initial));
+}
+
+}  // namespace
+}  // namespace lagat
