@@ -88,7 +88,7 @@ std::vector<InstanceSpec> eval_plan(const FixedMapOptions& o) {
 }
 
 Instance make_pretrain_instance(const InstanceSpec& s, const PretrainOptions& o) {
-  Rng rng(s.seed);
+  Rng rng = instance_rng(s.seed, s.id);
   const std::string name = s.id + ".map";
   for (int draw = 0; draw < o.max_map_draws; ++draw) {
     std::shared_ptr<const Grid> grid;
@@ -107,7 +107,7 @@ Instance make_pretrain_instance(const InstanceSpec& s, const PretrainOptions& o)
 }
 
 Instance make_fixed_map_instance(const InstanceSpec& s, std::shared_ptr<const Grid> grid, Placement p) {
-  Rng rng(s.seed);
+  Rng rng = instance_rng(s.seed, s.id);
   return place_agents(std::move(grid), s.agents, p, rng);
 }
 

@@ -11,15 +11,24 @@ uint64_t splitmix64(uint64_t z) {
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
 }
-}  // namespace
 
-uint64_t instance_seed(uint64_t run_seed, std::string_view id) {
-  uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64
-  for (const char c : id) {
+uint64_t fnv1a(std::string_view s) {
+  uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : s) {
     h ^= static_cast<unsigned char>(c);
     h *= 0x100000001b3ULL;
   }
-  return splitmix64(splitmix64(run_seed) ^ h) >> 1;
+  return h;
+}
+
+}  // namespace
+
+uint64_t instance_seed(uint64_t run_seed, std::string_view id) {
+  return splitmix64(splitmix64(run_seed) ^ fnv1a(id)) >> 33;
+}
+
+Rng instance_rng(uint64_t seed, std::string_view id) {
+  return Rng(splitmix64(splitmix64(seed + 0x632be59bd9b4e019ULL) ^ fnv1a(id)));
 }
 
 int64_t uniform_int(Rng& rng, int64_t lo, int64_t hi) {

@@ -64,7 +64,10 @@ TEST(Random, InstanceSeedDependsOnRunSeedAndId) {
   EXPECT_EQ(instance_seed(0, "pretrain-000001"), instance_seed(0, "pretrain-000001"));
   EXPECT_NE(instance_seed(0, "pretrain-000001"), instance_seed(1, "pretrain-000001"));
   EXPECT_NE(instance_seed(0, "pretrain-000001"), instance_seed(0, "pretrain-000002"));
-  EXPECT_LT(instance_seed(123, "x"), 1ULL << 63);
+  EXPECT_LT(instance_seed(123, "x"), 1ULL << 31);
+  // equal index seeds with different ids still give different generators
+  EXPECT_NE(instance_rng(77, "a")(), instance_rng(77, "b")());
+  EXPECT_EQ(instance_rng(77, "a")(), instance_rng(77, "a")());
 }
 
 TEST(Maze, SidesAreOddAndPogemaSized) {

@@ -56,9 +56,9 @@ std::vector<InstanceSpec> eval_plan(const FixedMapOptions& o);
 
 // The pre-training instance of `spec`: its map (maze or random, redrawn while the
 // maze ratio is outside the band or the map cannot hold the agents) and agents,
-// all from Rng(spec.seed). Throws lagat::Error after max_map_draws failures.
+// all from instance_rng(spec.seed, spec.id). Throws lagat::Error after max_map_draws failures.
 Instance make_pretrain_instance(const InstanceSpec& spec, const PretrainOptions& o);
-// Agents for `spec` on a fixed map, from Rng(spec.seed).
+// Agents for `spec` on a fixed map, from instance_rng(spec.seed, spec.id).
 Instance make_fixed_map_instance(const InstanceSpec& spec, std::shared_ptr<const Grid> grid, Placement p);
 
 }  // namespace lagat::gen

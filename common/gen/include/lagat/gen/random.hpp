@@ -12,10 +12,13 @@ namespace lagat::gen {
 
 using Rng = std::mt19937_64;
 
-// The per-instance seed: a splitmix64 mix of the run's seed and the instance id
-// (FNV-1a), in [0, 2^63). Instance `id` is generated from Rng(instance_seed(...)), so
-// it does not depend on the count, the shard or the other instances.
+// The per-instance seed (index.csv's seed column): a splitmix64 mix of the run's seed
+// and the instance id (FNV-1a), in [0, 2^31) so that it also serves as a lacam3-style
+// int solver seed. It does not depend on the count, the shard or other instances.
 uint64_t instance_seed(uint64_t run_seed, std::string_view id);
+// The generator of instance `id` with index seed `seed`: both enter the state, so two
+// ids whose 31-bit seeds collide still get different instances.
+Rng instance_rng(uint64_t seed, std::string_view id);
 
 // Uniform integer in [lo, hi] (inclusive); unbiased (rejection sampling).
 int64_t uniform_int(Rng& rng, int64_t lo, int64_t hi);
