@@ -1,0 +1,184 @@
+// model_bench: MAGAT* inference time per step (one batched forward pass over all
+// agents of a configuration), as LaGAT's PIBT preference provider pays it.
+// Scenario: a random 32x32 map with 10% obstacles (or --width/--height), agents
+// on distinct random cells with random goals, the real ObservationBuilder and
+// communication graph (R_comm 7); 32/64/128 agents, 1 and 2 intra-op threads,
+// NCHW and channels-last convolutions. Also: featurisation time, and the share
+// of the forward pass spent in the CNN encoder. The paper's figure: <= 5 ms per
+// step for 128 agents on a GPU.
+#include <CLI/CLI.hpp>
+#include <torch/nn.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "lagat/mapf/dist_table.hpp"
+#include "lagat/model/magat.hpp"
+#include "lagat/model/model_io.hpp"
+#include "lagat/model/policy.hpp"
+#include "lagat/obs/comm_graph.hpp"
+#include "lagat/obs/observation.hpp"
+#include "lagat/util/error.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace lagat;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct Stats {
+  double median = 0, p90 = 0;
+};
+
+Stats summarise(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return {v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 9 / 10)]};
+}
+
+std::shared_ptr<const Grid> random_map(int w, int h, double ratio, std::mt19937_64& rng) {
+  std::vector<bool> free_cells(w * h, true);
+  std::vector<int> cells(w * h);
+  std::iota(cells.begin(), cells.end(), 0);
+  std::shuffle(cells.begin(), cells.end(), rng);
+  for (int k = 0; k < static_cast<int>(w * h * ratio); ++k) free_cells[cells[k]] = false;
+  return std::make_shared<const Grid>(w, h, free_cells, "bench-random");
+}
+
+Config random_config(const Grid& g, int n, std::mt19937_64& rng) {
+  std::vector<VertexId> vs(g.num_vertices());
+  std::iota(vs.begin(), vs.end(), 0);
+  std::shuffle(vs.begin(), vs.end(), rng);
+  return Config(vs.begin(), vs.begin() + n);
+}
+
+struct Scenario {
+  int agents = 0;
+  Config q;
+  std::vector<float> obs;
+  CommGraph graph;
+  double featurise_ms = 0;
+};
+
+Scenario make_scenario(const std::shared_ptr<const Grid>& grid, int n, int reps,
+                       std::mt19937_64& rng) {
+  Scenario s;
+  s.agents = n;
+  s.q = random_config(*grid, n, rng);
+  DistTable dist(grid, random_config(*grid, n, rng));
+  for (int i = 0; i < n; ++i) dist.table(i);  // BFS once per agent (search caches them too)
+  ObservationBuilder builder(grid);
+  ObsWorkspace ws;
+  s.obs.resize(static_cast<size_t>(n) * builder.spec().floats_per_agent());
+  std::vector<double> t;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = Clock::now();
+    builder.build(s.q, dist, s.obs.data(), &ws);
+    s.graph.clear();
+    append_comm_graph(*grid, s.q, builder.spec().comm_radius, 0, &s.graph);
+    t.push_back(ms_since(t0));
+  }
+  s.featurise_ms = summarise(t).median;
+  return s;
+}
+
+Stats time_policy(const Policy& policy, const Scenario& s, int warmup, int reps) {
+  std::vector<double> t;
+  for (int r = 0; r < warmup + reps; ++r) {
+    const auto t0 = Clock::now();
+    const auto probs = policy.action_probabilities(s.agents, s.obs.data(), s.graph);
+    if (r >= warmup) t.push_back(ms_since(t0));
+    if (probs.size() != static_cast<size_t>(s.agents)) throw Error("wrong output size");
+  }
+  return summarise(t);
+}
+
+double time_encoder(Magat& model, const Scenario& s, int warmup, int reps) {
+  const int side = ObsSpec{}.side();
+  torch::Tensor obs = torch::from_blob(const_cast<float*>(s.obs.data()),
+                                       {s.agents, ObsSpec::kChannels, side, side});
+  auto encoder = model->named_children()["encoder"];
+  std::vector<double> t;
+  torch::InferenceMode guard;
+  for (int r = 0; r < warmup + reps; ++r) {
+    const auto t0 = Clock::now();
+    torch::Tensor x = encoder->as<CnnEncoder>()->forward(obs);
+    if (r >= warmup) t.push_back(ms_since(t0));
+  }
+  return summarise(t).median;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"model_bench: MAGAT* inference ms per step (all agents, one forward pass)"};
+  std::vector<int> agents = {32, 64, 128}, threads = {1, 2};
+  int width = 32, height = 32, warmup = 5, reps = 30;
+  double obstacles = 0.1;
+  uint64_t seed = 0;
+  std::string model_path, device = "cpu";
+  app.add_option("--agents", agents, "agent counts")->delimiter(',');
+  app.add_option("--threads", threads, "torch intra-op thread counts")->delimiter(',');
+  app.add_option("--width", width, "map width")->check(CLI::Range(8, 512));
+  app.add_option("--height", height, "map height")->check(CLI::Range(8, 512));
+  app.add_option("--obstacles", obstacles, "obstacle ratio")->check(CLI::Range(0.0, 0.6));
+  app.add_option("--warmup", warmup, "untimed passes per row")->check(CLI::NonNegativeNumber);
+  app.add_option("--reps", reps, "timed passes per row")->check(CLI::PositiveNumber);
+  app.add_option("--model", model_path, "model.pt to time (default: a fresh 763K-parameter MAGAT*)");
+  app.add_option("--device", device, "cpu or cuda[:k]");
+  app.add_option("--seed", seed, "scenario seed");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    std::mt19937_64 rng(seed);
+    const auto grid = random_map(width, height, obstacles, rng);
+    const std::string tmp = (std::filesystem::temp_directory_path() /
+                             ("lagat_model_bench_" + std::to_string(::getpid())))
+                                .string();
+    if (model_path.empty()) {
+      Magat fresh(ModelConfig{}, ObsSpec{});
+      init_parameters(*fresh, seed);
+      model_path = tmp + "/model.pt";
+      save_model(fresh, model_path, {});
+    }
+    LoadedModel raw = load_model(model_path, ModelExpectation{});
+    PolicyOptions nchw, nhwc;
+    nchw.device = nhwc.device = device;
+    nhwc.channels_last = true;
+    Policy policy(model_path, ModelExpectation{}, nchw), policy_nhwc(model_path, ModelExpectation{}, nhwc);
+    std::filesystem::remove_all(tmp);
+
+    std::printf("MAGAT* %lld parameters (%s), map %dx%d %.0f%% obstacles, R_obs=5 R_comm=7, device %s\n",
+                static_cast<long long>(raw.metadata.parameter_count),
+                raw.metadata.architecture.describe().c_str(), width, height, 100 * obstacles,
+                policy.device().c_str());
+    std::printf("ms per step: median (p90) of %d passes after %d warm-up\n\n", reps, warmup);
+    std::printf("%6s %6s %7s %10s %16s %16s %10s\n", "agents", "edges", "threads", "featurise",
+                "model NCHW", "model NHWC", "encoder");
+    for (int n : agents) {
+      if (n > grid->num_vertices()) throw Error("more agents than free cells");
+      const Scenario s = make_scenario(grid, n, reps, rng);
+      for (int th : threads) {
+        set_torch_threads(th);
+        const Stats a = time_policy(policy, s, warmup, reps);
+        const Stats b = time_policy(policy_nhwc, s, warmup, reps);
+        const double enc = device == "cpu" ? time_encoder(raw.model, s, warmup, reps) : 0.0;
+        std::printf("%6d %6zu %7d %8.3fms %8.2f (%5.2f) %8.2f (%5.2f) %8.2fms\n", n,
+                    s.graph.num_edges(), th, s.featurise_ms, a.median, a.p90, b.median, b.p90, enc);
+      }
+    }
+    std::printf("\npaper (GPU): <= 5 ms per step for 128 agents\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "model_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
