@@ -1,2 +1,7 @@
-add_executable(train main.cpp)
-target_link_libraries(train PRIVATE lagat_util)
+# train: pre-training MAGAT* (needs libtorch through lagat_training).
+if(TARGET lagat_training)
+  add_executable(train main.cpp)
+  target_link_libraries(train PRIVATE lagat_training CLI11::CLI11)
+else()
+  message(STATUS "train: skipped (libtorch not found; set Torch_DIR)")
+endif()

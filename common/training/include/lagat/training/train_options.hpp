@@ -1,0 +1,49 @@
+#pragma once
+// Options of the train stage (pre-training MAGAT* on expert trajectories) and
+// its two profiles. Torch-free.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "lagat/model/model_config.hpp"
+
+namespace lagat {
+
+// quick: a few epochs that fit CPU minutes on ~1000 instances; paper: 200 epochs
+// (the paper's pre-training, 100 h on one L40S).
+struct TrainProfile {
+  std::string name;
+  int epochs = 0;
+};
+// Throws lagat::Error for an unknown name (valid: quick, paper).
+TrainProfile train_profile(const std::string& name);
+
+struct TrainOptions {
+  std::string data_path;  // HDF5 store (dataset pack)
+  std::string out_dir;    // model.pt, model.json, checkpoint.pt, train.csv
+  std::string profile = "quick";
+  int epochs = 0;         // 0: the profile's
+  int batch_size = 64;    // configurations per batch (the paper's 64)
+  double lr_max = 1e-3;   // cosine schedule per step, lr_max -> lr_min over all epochs
+  double lr_min = 1e-6;
+  double weight_decay = 1e-2;  // AdamW (PyTorch's default)
+  double validation_fraction = 0.05;  // episodes held out for validation accuracy
+  uint64_t seed = 0;      // initial weights, split, shuffling
+  std::string device = "cpu";
+  bool resume = false;    // continue from out_dir/checkpoint.pt
+  int stop_after = 0;     // run at most this many epochs in this invocation (0: all)
+  bool progress = true;
+  std::string created_by = "lagat train";
+  ModelConfig architecture;
+  ObsSpec obs;
+  // Called after each epoch's checkpoint is written (tests inject faults here).
+  std::function<void(int epoch)> after_checkpoint;
+
+  int total_epochs() const { return epochs > 0 ? epochs : train_profile(profile).epochs; }
+};
+
+// The learning rate at optimiser step `step` of `total_steps`:
+// lr_min + (lr_max - lr_min) (1 + cos(pi step / total_steps)) / 2.
+double cosine_lr(int64_t step, int64_t total_steps, double lr_max, double lr_min);
+
+}  // namespace lagat

@@ -1,0 +1,310 @@
+#include "lagat/training/trainer.hpp"
+
+#include <spdlog/spdlog.h>
+#include <torch/cuda.h>
+#include <torch/nn.h>
+#include <torch/optim/adamw.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <numeric>
+
+#include "lagat/dataset/loader.hpp"
+#include "lagat/dataset/store.hpp"
+#include "lagat/model/model_io.hpp"
+#include "lagat/training/checkpoint.hpp"
+#include "lagat/util/atomic_file.hpp"
+#include "lagat/util/error.hpp"
+#include "lagat/util/progress.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace lagat {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Split {
+  std::shared_ptr<const TrajectoryData> train, validation;
+};
+
+// Episodes held out for validation: a seeded shuffle, so the split is a function
+// of the data and the seed (DAgger episodes, appended later, all go to training).
+Split split_episodes(const TrajectoryData& data, double fraction, uint64_t seed) {
+  std::vector<size_t> order(data.episodes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 rng(seed ^ 0x76616c5f73706c74ULL);
+  std::shuffle(order.begin(), order.end(), rng);
+  size_t held = static_cast<size_t>(std::lround(fraction * order.size()));
+  if (fraction > 0 && held == 0 && order.size() >= 2) held = 1;
+  if (held >= order.size()) held = order.size() - 1;
+  std::sort(order.begin(), order.begin() + held);
+  std::sort(order.begin() + held, order.end());
+  auto train = std::make_shared<TrajectoryData>(), val = std::make_shared<TrajectoryData>();
+  train->maps = val->maps = data.maps;
+  for (size_t k = 0; k < order.size(); ++k)
+    (k < held ? val : train)->episodes.push_back(data.episodes[order[k]]);
+  return {train, val->episodes.empty() ? nullptr : val};
+}
+
+torch::Device parse_device(const std::string& name) {
+  if (name.rfind("cuda", 0) == 0 && !torch::cuda::is_available())
+    throw Error("--device " + name + ": this libtorch has no usable CUDA device");
+  try {
+    return torch::Device(name);
+  } catch (const c10::Error&) {
+    throw Error("--device " + name + ": not a device (use cpu or cuda[:k])");
+  }
+}
+
+// The loader's buffers as tensors on `device` (from_blob: no copy on the CPU).
+struct BatchTensors {
+  GraphBatch graph;
+  torch::Tensor labels;
+};
+
+BatchTensors to_tensors(Batch& b, const ObsSpec& obs, const torch::Device& device) {
+  const auto f32 = torch::TensorOptions().dtype(torch::kFloat);
+  const auto i64 = torch::TensorOptions().dtype(torch::kLong);
+  const int64_t n = b.num_nodes, e = b.num_edges;
+  BatchTensors t;
+  t.graph.observations =
+      torch::from_blob(b.node_features.data(), {n, ObsSpec::kChannels, obs.side(), obs.side()}, f32);
+  t.graph.edge_index = torch::stack(
+      {torch::from_blob(b.edge_src.data(), {e}, i64), torch::from_blob(b.edge_dst.data(), {e}, i64)});
+  t.graph.edge_features = torch::from_blob(b.edge_features.data(), {e, kEdgeFeatures}, f32);
+  t.labels = torch::from_blob(b.labels.data(), {n}, i64);
+  t.graph = t.graph.to(device);
+  t.labels = t.labels.to(device);
+  return t;
+}
+
+struct EpochTotals {
+  double loss_sum = 0;  // summed over agents
+  long long correct = 0, samples = 0;
+  double loss() const { return samples ? loss_sum / samples : NAN; }
+  double accuracy() const { return samples ? static_cast<double>(correct) / samples : NAN; }
+  void add(const torch::Tensor& loss_sum_t, const torch::Tensor& logits, const torch::Tensor& y) {
+    loss_sum += loss_sum_t.item<double>();
+    correct += logits.argmax(1).eq(y).sum().item<int64_t>();
+    samples += y.size(0);
+  }
+};
+
+EpochTotals evaluate(Magat& model, Loader& loader, const ObsSpec& obs, const torch::Device& dev) {
+  EpochTotals totals;
+  torch::InferenceMode guard;
+  model->eval();
+  Batch b;
+  loader.start_epoch(0);
+  while (loader.next(&b)) {
+    if (b.num_nodes == 0) continue;
+    const BatchTensors t = to_tensors(b, obs, dev);
+    const torch::Tensor logits = model->forward(t.graph);
+    namespace F = torch::nn::functional;
+    totals.add(F::cross_entropy(logits, t.labels, F::CrossEntropyFuncOptions().reduction(torch::kSum)),
+               logits, t.labels);
+  }
+  model->train();
+  return totals;
+}
+
+void set_lr(torch::optim::Optimizer& opt, double lr) {
+  for (auto& group : opt.param_groups())
+    static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
+}
+
+// Settings a resumed run must share with the run that wrote the checkpoint.
+json resume_settings(const TrainOptions& o, const std::string& data_path) {
+  return {{"data", fs::absolute(data_path).lexically_normal().string()},
+          {"architecture", to_json(o.architecture)},
+          {"observation", to_json(o.obs)},
+          {"batch_size", o.batch_size},
+          {"lr_max", o.lr_max},
+          {"lr_min", o.lr_min},
+          {"weight_decay", o.weight_decay},
+          {"validation_fraction", o.validation_fraction},
+          {"seed", o.seed},
+          {"epochs", o.total_epochs()}};
+}
+
+void check_resume_settings(const json& saved, const json& now, const std::string& path) {
+  for (auto it = now.begin(); it != now.end(); ++it)
+    if (!saved.contains(it.key()) || saved.at(it.key()) != it.value())
+      throw Error(path + ": the checkpoint was written with " + it.key() + " = " +
+                  (saved.contains(it.key()) ? saved.at(it.key()).dump() : "(none)") +
+                  ", this run has " + it.value().dump() + " (use the same options, or a new --out)");
+}
+
+// The finished model's model.json fields.
+ModelMetadata final_metadata(const TrainOptions& o, const TrajectoryData& data,
+                             const Split& split, const std::vector<EpochRecord>& history) {
+  ModelMetadata info;
+  info.created_by = o.created_by;
+  info.training_data = {{"files", {o.data_path}},
+                        {"episodes", data.episodes.size()},
+                        {"maps", data.maps.size()},
+                        {"agent_steps", data.num_agent_steps()},
+                        {"train_episodes", split.train->episodes.size()},
+                        {"validation_episodes", split.validation ? split.validation->episodes.size() : 0},
+                        {"dagger", "not run (needs the expert's search core; not implemented yet)"}};
+  const EpochRecord& last = history.back();
+  info.metrics = {{"profile", o.profile},
+                  {"epochs", last.epoch},
+                  {"batch_size", o.batch_size},
+                  {"lr", {{"schedule", "cosine per step"}, {"max", o.lr_max}, {"min", o.lr_min}}},
+                  {"optimizer", {{"name", "AdamW"}, {"weight_decay", o.weight_decay}}},
+                  {"seed", o.seed},
+                  {"train_loss", to_json(last)["train_loss"]},
+                  {"train_accuracy", to_json(last)["train_accuracy"]},
+                  {"val_loss", to_json(last)["val_loss"]},
+                  {"val_accuracy", to_json(last)["val_accuracy"]}};
+  return info;
+}
+
+}  // namespace
+
+TrainSummary train_policy(const TrainOptions& o) {
+  const int total_epochs = o.total_epochs();
+  if (total_epochs <= 0) throw Error("--epochs must be positive");
+  if (o.batch_size <= 0) throw Error("--batch-size must be positive");
+  if (o.validation_fraction < 0 || o.validation_fraction >= 1)
+    throw Error("--val-fraction must lie in [0, 1)");
+  const std::string model_path = (fs::path(o.out_dir) / "model.pt").string();
+  const std::string ckpt_path = (fs::path(o.out_dir) / "checkpoint.pt").string();
+  const std::string csv_path = (fs::path(o.out_dir) / "train.csv").string();
+  TrainSummary summary;
+
+  const torch::Device device = parse_device(o.device);
+  const TrajectoryData data = read_store(o.data_path);
+  if (data.num_configurations() == 0) throw Error(o.data_path + ": no training samples");
+  const Split split = split_episodes(data, o.validation_fraction, o.seed);
+  LoaderOptions lo;
+  lo.batch_size = o.batch_size;
+  lo.seed = o.seed;
+  lo.obs = o.obs;
+  Loader train_loader(split.train, lo);
+  lo.shuffle = false;
+  std::unique_ptr<Loader> val_loader =
+      split.validation ? std::make_unique<Loader>(split.validation, lo) : nullptr;
+
+  Magat model(o.architecture, o.obs);
+  init_parameters(*model, o.seed);
+  model->to(device);
+  torch::optim::AdamW optimizer(
+      model->parameters(), torch::optim::AdamWOptions(o.lr_max).weight_decay(o.weight_decay));
+  TrainingState state;
+  state.rng.seed(o.seed);
+  state.settings = resume_settings(o, o.data_path);
+
+  if (fs::exists(ckpt_path)) {
+    if (!o.resume && fs::exists(model_path) &&
+        read_model_metadata(metadata_path_for(model_path)).metrics.value("epochs", 0) >=
+            total_epochs) {
+      spdlog::info("{} is complete: nothing to do", model_path);
+      summary.skipped = true;
+      summary.model_path = model_path;
+      summary.epochs_done = total_epochs;
+      return summary;
+    }
+    if (!o.resume)
+      throw Error(ckpt_path + " exists: pass --resume to continue it, or choose a new --out");
+    state = load_checkpoint(ckpt_path, model, optimizer, device);
+    check_resume_settings(state.settings, resume_settings(o, o.data_path), ckpt_path);
+    spdlog::info("resuming {} after epoch {} (step {})", ckpt_path, state.epoch, state.step);
+  } else if (o.resume) {
+    spdlog::info("no checkpoint in {}: starting from scratch", o.out_dir);
+  }
+  if (state.epoch >= total_epochs && fs::exists(model_path)) {
+    spdlog::info("{} is complete ({} epochs): nothing to do", model_path, state.epoch);
+    summary.skipped = true;
+    summary.epochs_done = state.epoch;
+    summary.history = state.history;
+    summary.model_path = model_path;
+    return summary;
+  }
+
+  const int64_t steps_per_epoch = train_loader.batches_per_epoch();
+  const int64_t total_steps = steps_per_epoch * total_epochs;
+  spdlog::info("training MAGAT* ({} parameters) on {}: {} train / {} validation episodes, {} "
+               "batches of {} configurations per epoch, epochs {}..{}, device {}",
+               count_parameters(*model), o.data_path, split.train->episodes.size(),
+               split.validation ? split.validation->episodes.size() : 0, steps_per_epoch,
+               o.batch_size, state.epoch + 1, total_epochs, device.str());
+  model->train();
+  Batch batch;
+  while (state.epoch < total_epochs &&
+         (o.stop_after <= 0 || summary.epochs_this_run < o.stop_after)) {
+    const int epoch = state.epoch + 1;
+    const auto t0 = Clock::now();
+    EpochTotals totals;
+    ProgressBar bar("epoch " + std::to_string(epoch) + "/" + std::to_string(total_epochs),
+                    steps_per_epoch, o.progress);
+    train_loader.start_epoch(epoch);
+    double lr = o.lr_max;
+    while (train_loader.next(&batch)) {
+      if (batch.num_nodes == 0) continue;
+      const BatchTensors t = to_tensors(batch, o.obs, device);
+      lr = cosine_lr(state.step, total_steps, o.lr_max, o.lr_min);
+      set_lr(optimizer, lr);
+      optimizer.zero_grad();
+      const torch::Tensor logits = model->forward(t.graph);
+      namespace F = torch::nn::functional;
+      const torch::Tensor loss_sum =
+          F::cross_entropy(logits, t.labels, F::CrossEntropyFuncOptions().reduction(torch::kSum));
+      (loss_sum / static_cast<double>(batch.num_nodes)).backward();
+      optimizer.step();
+      ++state.step;
+      totals.add(loss_sum.detach(), logits.detach(), t.labels);
+      const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
+      char status[128];
+      std::snprintf(status, sizeof status, "loss %.4f acc %.1f%% %.0f samples/s", totals.loss(),
+                    100 * totals.accuracy(), totals.samples / std::max(secs, 1e-9));
+      bar.set_status(status);
+      bar.tick();
+    }
+    bar.finish();
+    EpochRecord r;
+    r.epoch = epoch;
+    r.train_loss = totals.loss();
+    r.train_accuracy = totals.accuracy();
+    r.samples = totals.samples;
+    r.lr = lr;
+    r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (val_loader) {
+      const EpochTotals v = evaluate(model, *val_loader, o.obs, device);
+      r.val_loss = v.loss();
+      r.val_accuracy = v.accuracy();
+    } else {
+      r.val_loss = r.val_accuracy = NAN;
+    }
+    state.epoch = epoch;
+    state.history.push_back(r);
+    ensure_directory(o.out_dir);
+    save_checkpoint(ckpt_path, model, optimizer, state);
+    write_train_csv(csv_path, state.history);
+    ++summary.epochs_this_run;
+    spdlog::info("epoch {}/{}: loss {:.4f} acc {:.2f}% | val loss {:.4f} acc {:.2f}% | lr {:.3g} | "
+                 "{:.0f} samples/s",
+                 epoch, total_epochs, r.train_loss, 100 * r.train_accuracy, r.val_loss,
+                 100 * r.val_accuracy, r.lr, r.samples / std::max(r.seconds, 1e-9));
+    if (o.after_checkpoint) o.after_checkpoint(epoch);
+  }
+  summary.epochs_done = state.epoch;
+  summary.history = state.history;
+  if (state.epoch >= total_epochs) {
+    save_model(model, model_path, final_metadata(o, data, split, state.history));
+    summary.model_path = model_path;
+    spdlog::info("wrote {} and {}", model_path, metadata_path_for(model_path));
+  } else {
+    spdlog::info("stopped after epoch {} of {}: continue with --resume", state.epoch, total_epochs);
+  }
+  return summary;
+}
+
+}  // namespace lagat
