@@ -8,6 +8,8 @@
 // step for 128 agents on a GPU.
 #include <CLI/CLI.hpp>
 #include <torch/nn.h>
+#include <torch/optim/adamw.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -116,6 +118,39 @@ double time_encoder(Magat& model, const Scenario& s, int warmup, int reps) {
   return summarise(t).median;
 }
 
+// One training step's throughput: a batch of `configs` pre-training-like
+// configurations (19x19 maps, `agents` agents each) through forward, backward and
+// AdamW, as the train stage runs it (featurisation excluded: see loader_bench).
+double train_samples_per_second(int configs, int agents, int warmup, int reps, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<float> obs;
+  CommGraph graph;
+  for (int c = 0; c < configs; ++c) {
+    const auto grid = random_map(19, 19, 0.2, rng);
+    const Scenario s = make_scenario(grid, agents, 1, rng);
+    obs.insert(obs.end(), s.obs.begin(), s.obs.end());
+    append_comm_graph(*grid, s.q, 7, static_cast<int64_t>(c) * agents, &graph);
+  }
+  const int64_t n = static_cast<int64_t>(configs) * agents, e = graph.num_edges();
+  const int side = ObsSpec{}.side();
+  GraphBatch b{torch::from_blob(obs.data(), {n, ObsSpec::kChannels, side, side}),
+               torch::stack({torch::tensor(graph.src, torch::kLong), torch::tensor(graph.dst, torch::kLong)}),
+               torch::from_blob(graph.features.data(), {e, 3})};
+  const torch::Tensor labels = torch::randint(0, kNumActions, {n}, torch::kLong);
+  Magat model(ModelConfig{}, ObsSpec{});
+  init_parameters(*model, seed);
+  torch::optim::AdamW opt(model->parameters(), torch::optim::AdamWOptions(1e-3));
+  std::vector<double> t;
+  for (int r = 0; r < warmup + reps; ++r) {
+    const auto t0 = Clock::now();
+    opt.zero_grad();
+    torch::nn::functional::cross_entropy(model->forward(b), labels).backward();
+    opt.step();
+    if (r >= warmup) t.push_back(ms_since(t0));
+  }
+  return n / (summarise(t).median / 1000.0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -125,6 +160,7 @@ int main(int argc, char** argv) {
   double obstacles = 0.1;
   uint64_t seed = 0;
   std::string model_path, device = "cpu";
+  bool train = false;
   app.add_option("--agents", agents, "agent counts")->delimiter(',');
   app.add_option("--threads", threads, "torch intra-op thread counts")->delimiter(',');
   app.add_option("--width", width, "map width")->check(CLI::Range(8, 512));
@@ -135,6 +171,7 @@ int main(int argc, char** argv) {
   app.add_option("--model", model_path, "model.pt to time (default: a fresh 763K-parameter MAGAT*)");
   app.add_option("--device", device, "cpu or cuda[:k]");
   app.add_option("--seed", seed, "scenario seed");
+  app.add_flag("--train", train, "also time training steps (64 configurations x 24 agents)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -176,6 +213,14 @@ int main(int argc, char** argv) {
       }
     }
     std::printf("\npaper (GPU): <= 5 ms per step for 128 agents\n");
+    if (train) {
+      std::printf("\ntraining (forward + backward + AdamW), batch 64 configurations x 24 agents:\n");
+      for (int th : threads) {
+        set_torch_threads(th);
+        std::printf("  %d thread(s): %8.0f agent-samples/s\n", th,
+                    train_samples_per_second(64, 24, 2, std::max(3, reps / 10), seed));
+      }
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "model_bench: %s\n", e.what());
     return 1;
