@@ -1,12 +1,24 @@
 #include "lagat/refine/collision_table.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 
 namespace lagat {
 
+namespace {
+uint64_t next_table_id() {
+  static std::atomic<uint64_t> counter{0};  // only tells live tables apart
+  return ++counter;
+}
+}  // namespace
+
 CollisionTable::CollisionTable(int num_vertices)
-    : num_vertices_(num_vertices), rest_from_(num_vertices, kNever), rest_agent_(num_vertices, -1) {
+    : id_(next_table_id()),
+      num_vertices_(num_vertices),
+      rest_from_(num_vertices, kNever),
+      rest_agent_(num_vertices, -1),
+      version_(num_vertices, 0) {
   reserve_times(64);
 }
 
@@ -29,6 +41,7 @@ void CollisionTable::enroll(int agent, const Path& path) {
     int32_t& cell = cells_[static_cast<size_t>(path[t]) * capacity_ + t];
     assert(agent_at(path[t], t) < 0 || agent_at(path[t], t) == agent);
     cell = agent;
+    ++version_[path[t]];
   }
   const VertexId goal = path.back();
   assert(rest_from_[goal] == kNever);
@@ -47,6 +60,7 @@ void CollisionTable::clear(int agent, const Path& path) {
     assert(cell == agent);
     (void)agent;
     cell = -1;
+    ++version_[path[t]];
   }
   const VertexId goal = path.back();
   rest_from_[goal] = kNever;

@@ -10,13 +10,18 @@ namespace lagat {
 
 namespace {
 
-// Paths for agents in `order`, or empty when one of them has none.
+// Paths for agents in `order`, or empty when one of them has none. With
+// `reserve_starts`, agents not planned yet block their start vertex (as if they
+// stayed there forever), so that earlier agents do not trap them.
 Paths plan_in_order(const Instance& ins, const DistTable& dist, const std::vector<int>& order,
-                    SippPlanner& sipp, const StopCondition& stop) {
+                    bool reserve_starts, SippPlanner& sipp, const StopCondition& stop) {
   const int n = ins.num_agents();
   CollisionTable ct(ins.grid->num_vertices());
   Paths paths(n);
+  if (reserve_starts)
+    for (int agent : order) ct.enroll(agent, Path{ins.starts[agent]});
   for (int agent : order) {
+    if (reserve_starts) ct.clear(agent, Path{ins.starts[agent]});
     SippRequest req;
     req.start = ins.starts[agent];
     req.goal = ins.goals[agent];
@@ -41,8 +46,8 @@ Solution plan_prioritized(const Instance& ins, const DistTable& dist, std::mt199
   });
   SippPlanner sipp(*ins.grid);
   for (int attempt = 0; attempt < attempts && !stop.reached(); ++attempt) {
-    if (attempt > 0) std::shuffle(order.begin(), order.end(), rng);
-    Paths paths = plan_in_order(ins, dist, order, sipp, stop);
+    if (attempt > 1) std::shuffle(order.begin(), order.end(), rng);
+    Paths paths = plan_in_order(ins, dist, order, attempt % 2 == 0, sipp, stop);
     if (!paths.empty()) return to_solution(paths);
   }
   return {};

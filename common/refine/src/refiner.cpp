@@ -65,6 +65,7 @@ struct IterativeRefiner::Impl {
   std::atomic<uint64_t> version{0};  // bumped on every change of best
   std::atomic<bool> stop_flag{false};
   std::atomic<long long> iterations{0};
+  std::atomic<int> live_threads{0};
   std::vector<std::thread> threads;
   uint64_t starts = 0;  // start() calls so far, so restarts draw fresh seeds
 
@@ -81,7 +82,11 @@ struct IterativeRefiner::Impl {
     return true;
   }
 
-  void run(int index, uint64_t thread_seed, Deadline deadline) {
+  void run(uint64_t thread_seed, Deadline deadline) {
+    struct Leave {
+      std::atomic<int>& live;
+      ~Leave() { live.fetch_sub(1); }
+    } leave{live_threads};
     std::mt19937_64 rng(thread_seed);
     const StopCondition stop{&deadline, &stop_flag};
     uint64_t seen_version;
@@ -92,7 +97,6 @@ struct IterativeRefiner::Impl {
       seen_version = version.load();
     }
     LnsSession session(ins, dist, start, cfg);
-    (void)index;
     while (!stop.reached()) {
       if (version.load() != seen_version && best_loss.load() < session.loss()) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -133,7 +137,8 @@ void IterativeRefiner::start(const Deadline& deadline) {
   const uint64_t round = impl_->starts++;
   for (int k = 0; k < impl_->cfg.num_refiners; ++k) {
     const uint64_t thread_seed = splitmix64(impl_->seed ^ splitmix64(round * 1024 + k + 1));
-    impl_->threads.emplace_back(&Impl::run, impl_.get(), k, thread_seed, deadline);
+    impl_->live_threads.fetch_add(1);
+    impl_->threads.emplace_back(&Impl::run, impl_.get(), thread_seed, deadline);
   }
 }
 
@@ -151,5 +156,7 @@ Solution IterativeRefiner::best() const {
 int IterativeRefiner::best_loss() const { return impl_->best_loss.load(); }
 
 long long IterativeRefiner::iterations() const { return impl_->iterations.load(); }
+
+bool IterativeRefiner::running() const { return impl_->live_threads.load() > 0; }
 
 }  // namespace lagat

@@ -15,14 +15,8 @@ SippPlanner::SippPlanner(const Grid& grid)
     : grid_(grid),
       stamp_(grid.num_vertices(), 0),
       first_interval_(grid.num_vertices(), 0),
-      num_intervals_(grid.num_vertices(), 0) {}
-
-// Heap order: lowest f first, then highest g (deeper), then oldest node.
-bool SippPlanner::worse(const HeapEntry& a, const HeapEntry& b) {
-  if (a.f != b.f) return a.f > b.f;
-  if (a.g != b.g) return a.g < b.g;
-  return a.node > b.node;
-}
+      num_intervals_(grid.num_vertices(), 0),
+      cache_(grid.num_vertices()) {}
 
 void SippPlanner::reset_search() {
   ++search_id_;
@@ -33,25 +27,37 @@ void SippPlanner::reset_search() {
   open_.clear();
 }
 
+void SippPlanner::compute_intervals(VertexId v, const CollisionTable& ct,
+                                    std::vector<Interval>* out) const {
+  out->clear();
+  const int rest = ct.rest_from(v);
+  const int limit = std::min(ct.horizon(), rest);
+  const int32_t* row = ct.row(v);
+  int begin = 0;
+  for (int t = 0; t < limit; ++t) {
+    if (row[t] < 0) continue;
+    if (begin < t) out->push_back({begin, t - 1});
+    begin = t + 1;
+  }
+  if (rest == CollisionTable::kNever) {
+    out->push_back({begin, kOpenEnd});
+  } else if (begin < rest) {
+    out->push_back({begin, rest - 1});
+  }
+}
+
 std::pair<int, int> SippPlanner::intervals_of(VertexId v, const CollisionTable& ct) {
   if (stamp_[v] != search_id_) {
     stamp_[v] = search_id_;
+    CachedIntervals& c = cache_[v];
+    if (c.table_id != ct.id() || c.version != ct.version(v)) {
+      compute_intervals(v, ct, &c.intervals);
+      c.table_id = ct.id();
+      c.version = ct.version(v);
+    }
     first_interval_[v] = static_cast<int>(intervals_.size());
-    const int rest = ct.rest_from(v);
-    const int limit = std::min(ct.horizon(), rest);
-    const int32_t* row = ct.row(v);
-    int begin = 0;
-    for (int t = 0; t < limit; ++t) {
-      if (row[t] < 0) continue;
-      if (begin < t) intervals_.push_back({begin, t - 1});
-      begin = t + 1;
-    }
-    if (rest == CollisionTable::kNever) {
-      intervals_.push_back({begin, kOpenEnd});
-    } else if (begin < rest) {
-      intervals_.push_back({begin, rest - 1});
-    }
-    num_intervals_[v] = static_cast<int>(intervals_.size()) - first_interval_[v];
+    num_intervals_[v] = static_cast<int>(c.intervals.size());
+    intervals_.insert(intervals_.end(), c.intervals.begin(), c.intervals.end());
     earliest_node_.resize(intervals_.size(), -1);
     slack_node_.resize(intervals_.size(), -1);
   }
@@ -86,7 +92,7 @@ void SippPlanner::push(VertexId v, int interval, int t, int g, int parent, int h
   nodes_.push_back({v, interval, t, g, parent});
   record(interval, node);
   open_.push_back({g + h, g, node});
-  std::push_heap(open_.begin(), open_.end(), worse);
+  std::push_heap(open_.begin(), open_.end(), Worse{});
 }
 
 void SippPlanner::expand(int node_index, const SippRequest& req, const CollisionTable& ct) {
@@ -112,9 +118,10 @@ void SippPlanner::expand(int node_index, const SippRequest& req, const Collision
       if (g + hu > req.max_loss) continue;
       push(u, k, depart + 1, g, node_index, hu);
       if (!at_goal) continue;
-      // Waiting at the goal is free: leaving later costs nothing.
-      for (int late = depart + 1; late <= last; ++late)
-        if (late >= horizon || !ct.swap_conflict(cur.v, u, late)) push(u, k, late + 1, g, node_index, hu);
+      // Waiting at the goal is free: also leave as late as possible.
+      int late = last;
+      while (late > depart && late < horizon && ct.swap_conflict(cur.v, u, late)) --late;
+      if (late > depart) push(u, k, late + 1, g, node_index, hu);
     }
   }
 }
@@ -138,7 +145,8 @@ Path SippPlanner::plan(const SippRequest& req, const CollisionTable& ct, const S
   push(req.start, lo, 0, 0, -1, h_start);
   for (long long pops = 0; !open_.empty(); ++pops) {
     if (pops % kStopCheckPeriod == 0 && stop.reached()) return {};
-    std::pop_heap(open_.begin(), open_.end(), worse);
+    if (static_cast<long long>(nodes_.size()) > req.max_nodes) return {};
+    std::pop_heap(open_.begin(), open_.end(), Worse{});
     const int node = open_.back().node;
     open_.pop_back();
     const Node& n = nodes_[node];

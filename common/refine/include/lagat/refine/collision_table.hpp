@@ -43,10 +43,15 @@ class CollisionTable {
   // Occupancy row of v for t = 0..horizon()-1 (-1 = free; resting not included).
   const int32_t* row(VertexId v) const { return cells_.data() + static_cast<size_t>(v) * capacity_; }
   int num_vertices() const { return num_vertices_; }
+  // Changes whenever anything at v changes, so callers can cache per-vertex data;
+  // with id(), which tells tables apart.
+  uint32_t version(VertexId v) const { return version_[v]; }
+  uint64_t id() const { return id_; }
 
  private:
   void reserve_times(int length);
 
+  uint64_t id_;
   int num_vertices_;
   int capacity_ = 0;            // times stored per vertex row
   int horizon_ = 0;             // longest enrolled path length
@@ -54,6 +59,7 @@ class CollisionTable {
   std::vector<int> rest_from_;
   std::vector<int> rest_agent_;
   std::vector<int> paths_of_length_;  // enrolled path count per path length
+  std::vector<uint32_t> version_;
 };
 
 }  // namespace lagat

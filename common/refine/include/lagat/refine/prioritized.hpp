@@ -11,8 +11,9 @@
 
 namespace lagat {
 
-// A valid solution, or an empty one when `attempts` random orders (the first
-// one: longest distance first) all failed or `stop` was reached.
+// A valid solution, or an empty one when `attempts` orders (the first two:
+// longest distance first, then random ones) all failed or `stop` was reached.
+// Every other attempt reserves the starts of agents not planned yet.
 Solution plan_prioritized(const Instance& ins, const DistTable& dist, std::mt19937_64& rng,
                           int attempts = 10, const StopCondition& stop = {});
 

@@ -53,6 +53,7 @@ class IterativeRefiner {
   Solution best() const;                  // snapshot (empty before any offer)
   int best_loss() const;                  // sum_of_loss of best(); INT_MAX before any offer
   long long iterations() const;           // LNS steps done so far, all threads
+  bool running() const;                   // some thread still refining (false after the deadline)
 
  private:
   struct Impl;

@@ -32,6 +32,7 @@ struct SippRequest {
   VertexId goal = kNoVertex;
   const std::vector<int>* cost_to_go = nullptr;  // distances to `goal` (DistTable row)
   int max_loss = INT_MAX;                        // prune plans whose loss would exceed this
+  long long max_nodes = 1'000'000;               // give up (no path) past this many labels
 };
 
 class SippPlanner {
@@ -58,9 +59,24 @@ class SippPlanner {
   struct HeapEntry {
     int f, g, node;
   };
+  // Heap order: lowest f first, then highest g (deeper), then oldest node.
+  struct Worse {
+    bool operator()(const HeapEntry& a, const HeapEntry& b) const {
+      if (a.f != b.f) return a.f > b.f;
+      if (a.g != b.g) return a.g < b.g;
+      return a.node > b.node;
+    }
+  };
+  // Safe intervals of one vertex, kept across searches while the vertex's
+  // entries in the collision table stay the same.
+  struct CachedIntervals {
+    uint64_t table_id = 0;
+    uint32_t version = 0;
+    std::vector<Interval> intervals;
+  };
   static constexpr int kOpenEnd = INT_MAX / 2;
 
-  static bool worse(const HeapEntry& a, const HeapEntry& b);
+  void compute_intervals(VertexId v, const CollisionTable& ct, std::vector<Interval>* out) const;
 
   void reset_search();
   // Index range of v's safe intervals in intervals_, computed on first use per search.
@@ -75,7 +91,8 @@ class SippPlanner {
   int search_id_ = 0;
   std::vector<int> stamp_;  // per vertex: search_id_ when its intervals are valid
   std::vector<int> first_interval_, num_intervals_;
-  std::vector<Interval> intervals_;
+  std::vector<Interval> intervals_;  // this search's intervals, copied from cache_
+  std::vector<CachedIntervals> cache_;  // per vertex
   // Per interval, the generated labels kept for dominance: earliest arrival and
   // most free waiting at the goal (t - g), as node indices (-1 = none).
   std::vector<int> earliest_node_, slack_node_;

@@ -1,0 +1,162 @@
+// Throughput and effect of the LNS refiner (common/refine): for each agent
+// count, a prioritized-planning (SIPP) start, then refinement for a fixed
+// time, single-threaded (LnsSession, per neighbourhood) and with the
+// concurrent IterativeRefiner. Prints one table row per run.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+#include <cstdio>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "lagat/mapf/result_io.hpp"
+#include "lagat/mapf/solution.hpp"
+#include "lagat/refine/lns.hpp"
+#include "lagat/refine/prioritized.hpp"
+#include "lagat/refine/refiner.hpp"
+#include "lagat/util/error.hpp"
+
+namespace {
+
+using namespace lagat;
+
+Neighborhood parse_neighborhood(const std::string& s) {
+  for (Neighborhood n : {Neighborhood::kAdaptive, Neighborhood::kRandom, Neighborhood::kAgentWalk,
+                         Neighborhood::kMapArea})
+    if (s == to_string(n)) return n;
+  throw Error("unknown neighbourhood '" + s + "' (adaptive, random, agent-walk, map-area)");
+}
+
+struct Row {
+  std::string mode;
+  long long iterations = 0;
+  double seconds = 0;
+  int loss = 0;
+};
+
+void print_row(int n, int lb, double pp_ms, int initial, const Row& r) {
+  // pp_ms < 0: the start came from a file.
+  const double reduction = initial > lb ? 100.0 * (initial - r.loss) / (initial - lb) : 0.0;
+  std::printf("%5d %-16s %8.1f %8d %8d %8d %10lld %10.0f %12.1f%% %8.4f\n", n, r.mode.c_str(),
+              pp_ms, lb, initial, r.loss, r.iterations, r.iterations / r.seconds, reduction,
+              static_cast<double>(r.loss) / lb);
+  std::fflush(stdout);
+}
+
+Row run_session(const Instance& ins, const DistTable& dist, const Solution& init,
+                RefinerConfig cfg, double seconds, uint64_t seed) {
+  LnsSession session(ins, dist, init, cfg);
+  std::mt19937_64 rng(seed);
+  const Deadline deadline(seconds * 1000);
+  const StopCondition stop{&deadline, nullptr};
+  Row r;
+  r.mode = std::string("1 thread ") + to_string(cfg.neighborhood);
+  while (!deadline.expired()) {
+    session.step(rng, stop);
+    ++r.iterations;
+  }
+  r.seconds = deadline.elapsed_ms() / 1000;
+  const Solution out = session.solution();
+  if (auto v = find_violation(ins, out)) throw Error("refined solution invalid: " + v->describe());
+  r.loss = sum_of_loss(out);
+  return r;
+}
+
+Row run_concurrent(const Instance& ins, const DistTable& dist, const Solution& init,
+                   RefinerConfig cfg, double seconds, uint64_t seed) {
+  IterativeRefiner refiner(ins, dist, cfg, seed);
+  refiner.offer(init);
+  const Deadline deadline(seconds * 1000);
+  refiner.start(deadline);
+  while (refiner.running()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  Row r;
+  r.seconds = deadline.elapsed_ms() / 1000;
+  refiner.stop();
+  r.mode = std::to_string(cfg.num_refiners) + " threads " + to_string(cfg.neighborhood);
+  r.iterations = refiner.iterations();
+  const Solution out = refiner.best();
+  if (auto v = find_violation(ins, out)) throw Error("refined solution invalid: " + v->describe());
+  r.loss = sum_of_loss(out);
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Benchmark of the LNS refiner: iterations/s and sum_of_loss reduction from a "
+               "prioritized-planning start"};
+  std::string shared = LAGAT_SHARED_DIR;
+  std::string map = shared + "/maps/movingai/random-32-32-10.map";
+  std::string scen = shared + "/maps/movingai/random-32-32-10-random-1.scen";
+  std::vector<int> agents{100, 200, 300};
+  double seconds = 2;
+  uint64_t seed = 0;
+  int group = 30;
+  int threads = 2;
+  std::vector<std::string> modes{"adaptive", "random"};
+  std::vector<std::string> starts{
+      shared + "/fixtures/lacam3_random-32-32-10_random-1_N100_t1.txt",
+      shared + "/fixtures/lacam3_random-32-32-10_random-1_N400_t10.txt"};
+  app.add_option("-m,--map", map, "MovingAI map")->capture_default_str();
+  app.add_option("-i,--scen", scen, "MovingAI scen")->capture_default_str();
+  app.add_option("-N,--agents", agents, "agent counts")->delimiter(',')->capture_default_str();
+  app.add_option("-t,--seconds", seconds, "refinement time per run")->capture_default_str();
+  app.add_option("-s,--seed", seed, "seed")->capture_default_str();
+  app.add_option("--group", group, "max group size")->capture_default_str();
+  app.add_option("--threads", threads, "IterativeRefiner threads (0: skip)")->capture_default_str();
+  app.add_option("--modes", modes, "neighbourhoods: adaptive, random, agent-walk, map-area")
+      ->delimiter(',');
+  app.add_option("--start", starts,
+                 "lacam3 result.txt files on --map/--scen to refine as well (missing ones skipped)")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    std::printf("%5s %-16s %8s %8s %8s %8s %10s %10s %13s %8s\n", "N", "mode", "pp_ms", "loss_lb",
+                "initial", "final", "iters", "iters/s", "gap_closed", "loss/lb");
+    const auto bench = [&](const Instance& ins, const DistTable& dist, const Solution& init,
+                           double pp_ms) {
+      if (auto v = find_violation(ins, init)) throw Error("initial solution invalid: " + v->describe());
+      const int n = ins.num_agents();
+      const int lb = sum_of_costs_lower_bound(ins, dist);
+      const int initial = sum_of_loss(init);
+      for (const auto& m : modes) {
+        RefinerConfig cfg;
+        cfg.max_group_size = group;
+        cfg.neighborhood = parse_neighborhood(m);
+        print_row(n, lb, pp_ms, initial, run_session(ins, dist, init, cfg, seconds, seed));
+        if (threads > 0) {
+          cfg.num_refiners = threads;
+          print_row(n, lb, pp_ms, initial, run_concurrent(ins, dist, init, cfg, seconds, seed));
+        }
+      }
+    };
+    for (int n : agents) {
+      const Instance ins = load_instance(map, scen, n);
+      const DistTable dist(ins);
+      std::mt19937_64 rng(seed);
+      const Deadline pp_clock;
+      const Solution init = plan_prioritized(ins, dist, rng, 50);
+      const double pp_ms = pp_clock.elapsed_ms();
+      if (init.empty()) {
+        std::printf("%5d prioritized planning failed after 50 orders\n", n);
+        continue;
+      }
+      bench(ins, dist, init, pp_ms);
+    }
+    for (const auto& file : starts) {
+      if (!std::filesystem::exists(file)) continue;
+      const ResultFile r = read_result(file);
+      const Instance ins = load_instance(map, scen, static_cast<int>(r.get_int("agents", file)));
+      const ResultCheck check = check_result(ins, r);
+      if (!check.valid) throw Error(file + ": " + check.problem);
+      const DistTable dist(ins);
+      std::printf("      start: %s\n", file.c_str());
+      bench(ins, dist, to_solution(*ins.grid, r.solution), -1);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "refine_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
