@@ -70,6 +70,8 @@ void Improver::run(int worker, Deadline deadline) {
   bool have_local = false;
   bool unposted = false;  // `local` is better than what the search was told
   double last_post_ms = deadline.elapsed_ms();
+  const double started_ms = last_post_ms;
+  double recursive_ms = 0;  // time spent in recursive calls
 #ifdef LAGAT_HAVE_REFINE
   RefinerConfig rc;
   rc.max_group_size = cfg_.refiner_group_size;
@@ -94,8 +96,15 @@ void Improver::run(int worker, Deadline deadline) {
 #endif
       }
     }
-    const bool recurse = can_recurse && local.size() > 3 && (!can_refine || unit(rng) < cfg_.recursive_rate);
+    // lacam3 draws "recursive call or refinement" per job, but a recursive call
+    // runs up to its full limit while an LNS step takes milliseconds: here
+    // recursive_rate is the share of this helper's time, drawn at random.
+    const double busy_ms = deadline.elapsed_ms() - started_ms;
+    const bool recurse = can_recurse && local.size() > 3 &&
+                         (!can_refine || (recursive_ms <= cfg_.recursive_rate * busy_ms &&
+                                          unit(rng) < cfg_.recursive_rate));
     if (recurse) {
+      const double t0 = deadline.elapsed_ms();
       if (unposted) {  // the search must know the start configuration
 #ifdef LAGAT_HAVE_REFINE
         local = session->solution();
@@ -107,6 +116,7 @@ void Improver::run(int worker, Deadline deadline) {
       Solution sol = recursive_(start, deadline.sub(cfg_.recursive_time_limit_ms), rng(), &stop_);
       ++recursive_calls_;
       if (!sol.empty()) post(std::move(sol));
+      recursive_ms += deadline.elapsed_ms() - t0;
       continue;
     }
 #ifdef LAGAT_HAVE_REFINE
@@ -117,8 +127,8 @@ void Improver::run(int worker, Deadline deadline) {
       local_loss = res.loss_after;
       unposted = true;
     }
-    // Hand improvements over at most every 20 ms: merging costs the search time.
-    if (unposted && deadline.elapsed_ms() - last_post_ms >= 20) {
+    // Hand improvements over at most every 100 ms: merging costs the search time.
+    if (unposted && deadline.elapsed_ms() - last_post_ms >= 100) {
       local = session->solution();
       post_local();
     }

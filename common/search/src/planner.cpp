@@ -7,6 +7,7 @@
 #include <climits>
 #include <thread>
 
+#include "lagat/mapf/solution.hpp"
 #include "lagat/search/improver.hpp"
 
 namespace lagat {
@@ -256,10 +257,20 @@ SearchResult Planner::solve(const Deadline& deadline) {
     }
   }
   if (cfg_.depth == 0) spdlog::debug("search: loop ended at {:.0f} ms", deadline.elapsed_ms());
+  Solution helper_best;  // a helper's last word, when better than the graph's best
   if (improver_ != nullptr) {
     improver_->stop();
     if (cfg_.depth == 0) spdlog::debug("search: helpers joined at {:.0f} ms", deadline.elapsed_ms());
-    merge_improvements();
+    // No more merging (it would cost time past the deadline): keep the best
+    // complete solution handed over since the last merge, if it beats the graph.
+    std::vector<Solution> late;
+    improver_->take(&late);
+    int best = goal_ != nullptr ? goal_->g() : INT_MAX;
+    for (Solution& s : late)
+      if (!s.empty() && s.front() == ins_.starts && sum_of_loss(s) < best) {
+        best = sum_of_loss(s);
+        helper_best = std::move(s);
+      }
     result_.refine_steps = improver_->refine_steps();
     result_.recursive_calls = improver_->recursive_calls();
   }
@@ -267,7 +278,10 @@ SearchResult Planner::solve(const Deadline& deadline) {
   update_checkpoints(deadline.elapsed_ms());
   result_.high_level_nodes = static_cast<long long>(nodes_.size());
   result_.low_level_nodes += result_.high_level_nodes;  // every node starts with an empty constraint
-  if (goal_ != nullptr) {
+  if (!helper_best.empty()) {
+    result_.cost = sum_of_loss(helper_best);
+    result_.solution = std::move(helper_best);
+  } else if (goal_ != nullptr) {
     result_.solution = backtrack(goal_);
     result_.cost = goal_->g();
   }

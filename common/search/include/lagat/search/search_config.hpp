@@ -13,7 +13,7 @@ struct SearchConfig {
   bool refiner = true;       // anytime improvement helpers (LNS refinement + recursive LaCAM*)
   int refiner_num = 0;       // helper threads; 0 = one per spare hardware thread (at least 1)
   int refiner_group_size = 30;          // LNS: agents replanned together (at most)
-  double recursive_rate = 0.2;          // share of helper jobs that are recursive LaCAM* calls
+  double recursive_rate = 0.2;          // share of helper time spent in recursive LaCAM* calls
   double recursive_time_limit_ms = 1000;  // budget of one recursive call
   double random_insert_prob1 = 0.001;   // on re-discovery, push the start node instead
   double random_insert_prob2 = 0.01;    // after a solution, expand a random OPEN node
