@@ -6,6 +6,8 @@
 #include <tbb/global_control.h>
 
 #include <chrono>
+#include <ctime>
+#include <fstream>
 #include <cstdio>
 #include <random>
 
@@ -48,7 +50,23 @@ lagat::TrajectoryData synthetic(int episodes, int agents, int size, int steps, u
   return d;
 }
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// Wall and process CPU time: on a shared machine the wall figure drops with the
+// load while agent-obs per CPU-second does not (it scales with dedicated cores).
+struct Timer {
+  Clock::time_point wall = Clock::now();
+  double cpu = cpu_seconds();
+  static double cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+  }
+  double wall_s() const { return std::chrono::duration<double>(Clock::now() - wall).count(); }
+  double cpu_s() const { return cpu_seconds() - cpu; }
+};
+
+void report(int threads, const char* what, long long nodes, const Timer& t) {
+  std::printf("%-8d %-34s %10lld %14.0f %16.0f\n", threads, what, nodes, nodes / t.wall_s(), nodes / t.cpu_s());
+}
 
 }  // namespace
 
@@ -71,7 +89,10 @@ int main(int argc, char** argv) {
       data_path.empty() ? synthetic(episodes, agents, size, steps, seed) : lagat::read_store(data_path));
   std::printf("data: %zu episodes, %lld configurations, %lld agent-steps%s\n", data->episodes.size(),
               data->num_configurations(), data->num_agent_steps(), data_path.empty() ? " (synthetic)" : "");
-  std::printf("%-8s %-34s %12s %16s\n", "threads", "what", "nodes", "agent-obs/s");
+  std::string load;
+  std::getline(std::ifstream("/proc/loadavg"), load);
+  std::printf("load average: %s\n", load.c_str());
+  std::printf("%-8s %-34s %10s %14s %16s\n", "threads", "what", "nodes", "agent-obs/s", "agent-obs/CPU-s");
   for (int threads : {1, 2}) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     lagat::LoaderOptions opt;
@@ -81,9 +102,9 @@ int main(int argc, char** argv) {
     lagat::Batch b;
     // cold: the first batches also run the BFS of every agent they meet
     long long nodes = 0;
-    auto t0 = Clock::now();
+    Timer cold;
     for (int k = 0; k < batches && loader.next(&b); ++k) nodes += b.num_nodes;
-    std::printf("%-8d %-34s %12lld %16.0f\n", threads, "batch, cold DistTable cache", nodes, nodes / seconds_since(t0));
+    report(threads, "batch, cold DistTable cache", nodes, cold);
     // warm: every episode's DistTable computed once
     {
       std::vector<int64_t> all(loader.num_samples());
@@ -95,13 +116,12 @@ int main(int argc, char** argv) {
     }
     loader.start_epoch(1);
     nodes = 0;
-    t0 = Clock::now();
+    Timer warm;
     for (int k = 0; k < batches; ++k) {
       if (!loader.next(&b)) loader.start_epoch(2 + k), loader.next(&b);
       nodes += b.num_nodes;
     }
-    std::printf("%-8d %-34s %12lld %16.0f\n", threads, "batch (obs+graph+labels), warm", nodes,
-                nodes / seconds_since(t0));
+    report(threads, "batch (obs+graph+labels), warm", nodes, warm);
     // bare observation builder, one thread per configuration block
     {
       const lagat::Episode& e = data->episodes[0];
@@ -111,12 +131,10 @@ int main(int argc, char** argv) {
       lagat::ObsWorkspace ws;
       const lagat::Config q = e.config(0);
       const int reps = 20000;
-      t0 = Clock::now();
+      Timer bare;
       for (int r = 0; r < reps; ++r) builder.build(q, *dist, out.data(), &ws);
-      const double s = seconds_since(t0);
       if (threads == 1)
-        std::printf("%-8d %-34s %12lld %16.0f\n", 1, "ObservationBuilder::build only",
-                    static_cast<long long>(reps) * e.num_agents(), reps * e.num_agents() / s);
+        report(1, "ObservationBuilder::build, 1 config", static_cast<long long>(reps) * e.num_agents(), bare);
     }
   }
   return 0;

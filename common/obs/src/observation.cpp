@@ -60,7 +60,7 @@ void ObservationBuilder::build_agent(int i, const Config& q, const DistTable& di
   const Cell at = grid_->cell(q[i]);
   const int* d = dist.table(i).data();
   const int d0 = d[q[i]];
-  const bool reachable = d0 < DistTable::kUnreachable;  // else the whole channel is 0
+  const int reachable = d0 < DistTable::kUnreachable;  // else the whole channel is 0
   const float scale = 1.0f / static_cast<float>(2 * r);
   float* obstacles = out + ObsSpec::kObstacles * cells;
   float* agents = out + ObsSpec::kAgents * cells;
@@ -76,13 +76,15 @@ void ObservationBuilder::build_agent(int i, const Config& q, const DistTable& di
     float* o3 = ctg + row * s;
     std::memcpy(obstacles + row * s, obstacle_rows + base, sizeof(float) * s);
     for (int k = 0; k < s; ++k) {
+      // branch-free (the patterns change from agent to agent, so branches mispredict):
+      // blocked cells read d[0] and are masked out with integer 0/1 factors
       const VertexId v = pv[k];
       const int32_t who = po[k];
-      o1[k] = (who >= 0) & (who != i) ? 1.0f : 0.0f;
-      // branch-free: blocked cells read d[0] and are then masked out
-      const int dv = d[v < 0 ? 0 : v];
-      const bool known = (v >= 0) & (dv < DistTable::kUnreachable) & reachable;
-      o3[k] = known ? static_cast<float>(dv - d0) * scale : 0.0f;
+      const int other = (who >= 0) & (who != i);
+      o1[k] = static_cast<float>(other);
+      const int dv = d[v & ~(v >> 31)];
+      const int known = (v >= 0) & (dv < DistTable::kUnreachable) & reachable;
+      o3[k] = static_cast<float>((dv - d0) * known) * scale;
     }
   }
   std::memset(goal, 0, sizeof(float) * cells);
