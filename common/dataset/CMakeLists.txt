@@ -9,13 +9,18 @@ target_include_directories(lagat_dataset PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(lagat_dataset PUBLIC lagat_obs TBB::tbb PRIVATE ${HDF5_C_LIBRARIES})
 target_compile_definitions(lagat_dataset PRIVATE ${HDF5_DEFINITIONS})
 
-# Provenance written into every file: the source commit at configure time.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                OUTPUT_VARIABLE LAGAT_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE LAGAT_GIT_RC)
-if(NOT LAGAT_GIT_RC EQUAL 0 OR LAGAT_GIT_COMMIT STREQUAL "")
-  set(LAGAT_GIT_COMMIT "unknown")
+# Provenance written into every file: the source commit, refreshed at every build
+# (generated header, rewritten only when the commit changes), and the version.
+set(LAGAT_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(lagat_source_commit
+  COMMAND ${CMAKE_COMMAND} -DOUT=${LAGAT_GENERATED}/lagat_source_commit.h -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/source_commit.cmake
+  BYPRODUCTS ${LAGAT_GENERATED}/lagat_source_commit.h
+  COMMENT "lagat_dataset: recording the source commit")
+add_dependencies(lagat_dataset lagat_source_commit)
+target_include_directories(lagat_dataset PRIVATE ${LAGAT_GENERATED})
+set(LAGAT_DATASET_VERSION "${PROJECT_VERSION}")
+if(LAGAT_DATASET_VERSION STREQUAL "")
+  set(LAGAT_DATASET_VERSION "unknown")
 endif()
-set_source_files_properties(src/store.cpp PROPERTIES COMPILE_DEFINITIONS
-  "LAGAT_SOURCE_COMMIT=\"${LAGAT_GIT_COMMIT}\";LAGAT_VERSION=\"${PROJECT_VERSION}\"")
+set_source_files_properties(src/store.cpp PROPERTIES COMPILE_DEFINITIONS "LAGAT_VERSION=\"${LAGAT_DATASET_VERSION}\"")

@@ -10,6 +10,9 @@
 #include "lagat/mapf/solution.hpp"
 #include "lagat/util/error.hpp"
 
+#if __has_include("lagat_source_commit.h")
+#include "lagat_source_commit.h"  // generated at build time (common/dataset/cmake/source_commit.cmake)
+#endif
 #ifndef LAGAT_SOURCE_COMMIT
 #define LAGAT_SOURCE_COMMIT "unknown"
 #endif
