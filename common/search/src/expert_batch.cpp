@@ -29,8 +29,9 @@ ExpertRun run_expert(const Instance& ins, const SearchConfig& cfg, int seed, dou
                      const std::string& solver) {
   const Deadline deadline(time_limit_ms);
   ExpertRun out;
+  // search.elapsed_ms: until the search returned its answer (freeing a large
+  // search graph afterwards is not counted).
   out.search = solve_lacam(ins, cfg, static_cast<uint64_t>(seed), deadline);
-  out.search.elapsed_ms = deadline.elapsed_ms();
   if (out.search.solved()) {
     if (auto v = find_violation(ins, out.search.solution)) {
       out.problem = "search returned an invalid solution: " + v->describe();

@@ -28,7 +28,7 @@ HNode::HNode(const Config& config, HNode* parent, int g, int h, const DistTable&
   std::iota(order_.begin(), order_.end(), 0);
   std::stable_sort(order_.begin(), order_.end(),
                    [&](int a, int b) { return priorities_[a] > priorities_[b]; });
-  tree_.emplace_back();
+  tree_.push_back({-1, -1, kNoVertex, 0});
 }
 
 void HNode::add_neighbor(HNode* n) {
@@ -37,27 +37,31 @@ void HNode::add_neighbor(HNode* n) {
 
 void HNode::reset_constraints() {
   tree_.clear();
-  tree_.emplace_back();
+  tree_.push_back({-1, -1, kNoVertex, 0});
+  head_ = 0;
 }
 
 bool HNode::next_constraint(LNode* out, const Grid& g, std::mt19937_64& rng, long long* created) {
-  if (tree_.empty()) return false;
-  *out = std::move(tree_.front());
-  tree_.pop_front();
-  const int d = out->depth();
-  if (d < static_cast<int>(order_.size())) {
-    const int i = order_[d];
+  if (head_ >= tree_.size()) return false;
+  const size_t index = head_++;
+  const TreeEntry e = tree_[index];
+  out->who.resize(e.depth);
+  out->where.resize(e.depth);
+  for (int32_t k = static_cast<int32_t>(index); tree_[k].parent >= 0; k = tree_[k].parent) {
+    out->who[tree_[k].depth - 1] = tree_[k].agent;
+    out->where[tree_[k].depth - 1] = tree_[k].where;
+  }
+  if (e.depth < static_cast<int>(order_.size())) {
+    const int i = order_[e.depth];
     const VertexId v = (*config_)[i];
-    std::vector<VertexId> cands = g.neighbors(v);
-    cands.push_back(v);
-    std::shuffle(cands.begin(), cands.end(), rng);
-    for (VertexId u : cands) {
-      LNode child = *out;
-      child.who.push_back(i);
-      child.where.push_back(u);
-      tree_.push_back(std::move(child));
-    }
-    *created += static_cast<long long>(cands.size());
+    const auto& nbrs = g.neighbors(v);
+    VertexId cands[5];
+    int k = 0;
+    for (VertexId u : nbrs) cands[k++] = u;
+    cands[k++] = v;
+    std::shuffle(cands, cands + k, rng);
+    for (int m = 0; m < k; ++m) tree_.push_back({static_cast<int32_t>(index), i, cands[m], e.depth + 1});
+    *created += k;
   }
   return true;
 }

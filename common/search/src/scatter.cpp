@@ -5,7 +5,6 @@
 #include <queue>
 #include <random>
 
-#include <spdlog/spdlog.h>
 
 namespace lagat {
 
@@ -92,7 +91,6 @@ void Scatter::build(const Deadline& deadline) {
     }
     kept = paths_;
     collisions_ = table.collisions();
-    spdlog::debug("scatter: round {} at {:.0f} ms, {} collisions", round, deadline.elapsed_ms(), collisions_);
     if (table.collisions() == 0 || deadline.expired()) break;
   }
   paths_ = std::move(kept);

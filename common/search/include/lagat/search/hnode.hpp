@@ -3,7 +3,7 @@
 // its LaCAM* bookkeeping (g, h, parent, neighbours for rewiring), PIBT
 // priorities, and a breadth-first tree of low-level constraints (LNode: "agent
 // who[d] must move to where[d]", for the first depth agents in priority order).
-#include <deque>
+#include <cstdint>
 #include <memory>
 #include <random>
 #include <vector>
@@ -41,7 +41,7 @@ class HNode {
   bool next_constraint(LNode* out, const Grid& g, std::mt19937_64& rng, long long* created);
   // Forget all generated constraints and start again from the empty one.
   void reset_constraints();
-  bool constraints_exhausted() const { return tree_.empty(); }
+  bool constraints_exhausted() const { return head_ >= tree_.size(); }
 
   // PIBT guidance of this node (computed at most once), and the agents that
   // ignore it. Both are read by the planner; hooks may grow `unguided`.
@@ -59,7 +59,16 @@ class HNode {
   long long id_ = 0;
   std::vector<float> priorities_;
   std::vector<int> order_;
-  std::deque<LNode> tree_;
+  // The constraint tree, breadth-first: entries [head_, end) are the queue.
+  // Each entry adds one (agent, vertex) to its parent entry's constraints.
+  struct TreeEntry {
+    int32_t parent;  // index in tree_, -1 for the empty root
+    int32_t agent;
+    VertexId where;
+    int32_t depth;
+  };
+  std::vector<TreeEntry> tree_;
+  size_t head_ = 0;
 };
 
 }  // namespace lagat
