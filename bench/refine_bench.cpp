@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   std::vector<int> agents{100, 200, 300};
   double seconds = 2;
   uint64_t seed = 0;
-  int group = 30;
+  int group = RefinerConfig{}.max_group_size;
   int threads = 2;
   std::vector<std::string> modes{"adaptive", "random"};
   std::vector<std::string> starts{

@@ -18,7 +18,9 @@
 namespace lagat {
 
 struct RefinerConfig {
-  int max_group_size = 30;  // lacam3: groups of up to 30 agents
+  // Largest group replanned in one step. lacam3 uses 30; 8 (as MAPF-LNS) removed
+  // several times more loss per second in bench/refine_bench (docs/refine.md).
+  int max_group_size = 8;
   int num_refiners = 4;     // concurrent refiner threads in IterativeRefiner (lacam3: 4)
   // Group size drawn uniformly in [min_group_size, max_group_size] (capped at N) per step.
   int min_group_size = 1;
