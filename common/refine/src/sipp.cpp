@@ -20,9 +20,7 @@ SippPlanner::SippPlanner(const Grid& grid)
 
 void SippPlanner::reset_search() {
   ++search_id_;
-  intervals_.clear();
-  earliest_node_.clear();
-  slack_node_.clear();
+  keys_.clear();
   nodes_.clear();
   open_.clear();
 }
@@ -55,11 +53,9 @@ std::pair<int, int> SippPlanner::intervals_of(VertexId v, const CollisionTable& 
       c.table_id = ct.id();
       c.version = ct.version(v);
     }
-    first_interval_[v] = static_cast<int>(intervals_.size());
+    first_interval_[v] = static_cast<int>(keys_.size());
     num_intervals_[v] = static_cast<int>(c.intervals.size());
-    intervals_.insert(intervals_.end(), c.intervals.begin(), c.intervals.end());
-    earliest_node_.resize(intervals_.size(), -1);
-    slack_node_.resize(intervals_.size(), -1);
+    for (const Interval& iv : c.intervals) keys_.push_back({iv, -1, -1});
   }
   return {first_interval_[v], first_interval_[v] + num_intervals_[v]};
 }
@@ -68,7 +64,7 @@ std::pair<int, int> SippPlanner::intervals_of(VertexId v, const CollisionTable& 
 // later and, after waiting until t, has no higher loss: g_a + (t - t_a) <= g
 // (waiting elsewhere than the goal costs one per step).
 bool SippPlanner::dominated(int interval, int t, int g, int except_node) const {
-  for (int s : {earliest_node_[interval], slack_node_[interval]}) {
+  for (int s : {keys_[interval].earliest_node, keys_[interval].slack_node}) {
     if (s < 0 || s == except_node) continue;
     const Node& a = nodes_[s];
     if (a.t <= t && a.g - a.t <= g - t) return true;
@@ -78,9 +74,9 @@ bool SippPlanner::dominated(int interval, int t, int g, int except_node) const {
 
 void SippPlanner::record(int interval, int node) {
   const Node& n = nodes_[node];
-  int& e = earliest_node_[interval];
+  int& e = keys_[interval].earliest_node;
   if (e < 0 || n.t < nodes_[e].t || (n.t == nodes_[e].t && n.g < nodes_[e].g)) e = node;
-  int& s = slack_node_[interval];
+  int& s = keys_[interval].slack_node;
   if (s < 0 || n.t - n.g > nodes_[s].t - nodes_[s].g ||
       (n.t - n.g == nodes_[s].t - nodes_[s].g && n.t < nodes_[s].t))
     s = node;
@@ -97,7 +93,7 @@ void SippPlanner::push(VertexId v, int interval, int t, int g, int parent, int h
 
 void SippPlanner::expand(int node_index, const SippRequest& req, const CollisionTable& ct) {
   const Node cur = nodes_[node_index];
-  const int cur_end = intervals_[cur.interval].end;
+  const int cur_end = keys_[cur.interval].interval.end;
   const bool at_goal = cur.v == req.goal;
   const int horizon = ct.horizon();
   const std::vector<int>& h = *req.cost_to_go;
@@ -106,7 +102,7 @@ void SippPlanner::expand(int node_index, const SippRequest& req, const Collision
     if (hu >= DistTable::kUnreachable) continue;
     const auto [lo, hi] = intervals_of(u, ct);
     for (int k = lo; k < hi; ++k) {
-      const Interval next = intervals_[k];
+      const Interval next = keys_[k].interval;
       if (next.begin > cur_end + 1) break;
       if (next.end < cur.t + 1) continue;
       const int first = std::max(cur.t, next.begin - 1);
@@ -141,7 +137,7 @@ Path SippPlanner::plan(const SippRequest& req, const CollisionTable& ct, const S
   const int h_start = (*req.cost_to_go)[req.start];
   if (h_start >= DistTable::kUnreachable || h_start > req.max_loss) return {};
   const auto [lo, hi] = intervals_of(req.start, ct);
-  if (lo == hi || intervals_[lo].begin != 0) return {};  // start taken at t = 0
+  if (lo == hi || keys_[lo].interval.begin != 0) return {};  // start taken at t = 0
   push(req.start, lo, 0, 0, -1, h_start);
   for (long long pops = 0; !open_.empty(); ++pops) {
     if (pops % kStopCheckPeriod == 0 && stop.reached()) return {};
@@ -151,7 +147,7 @@ Path SippPlanner::plan(const SippRequest& req, const CollisionTable& ct, const S
     open_.pop_back();
     const Node& n = nodes_[node];
     if (dominated(n.interval, n.t, n.g, node)) continue;
-    if (n.v == req.goal && intervals_[n.interval].end == kOpenEnd) return backtrack(node);
+    if (n.v == req.goal && keys_[n.interval].interval.end == kOpenEnd) return backtrack(node);
     ++expansions_;
     expand(node, req, ct);
   }

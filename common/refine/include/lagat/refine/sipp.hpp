@@ -51,7 +51,7 @@ class SippPlanner {
   };
   struct Node {
     VertexId v;
-    int interval;  // index into intervals_
+    int interval;  // index into keys_
     int t;         // arrival time at v
     int g;         // loss so far
     int parent;    // node index, -1 at the start
@@ -79,7 +79,7 @@ class SippPlanner {
   void compute_intervals(VertexId v, const CollisionTable& ct, std::vector<Interval>* out) const;
 
   void reset_search();
-  // Index range of v's safe intervals in intervals_, computed on first use per search.
+  // Index range of v's safe intervals in keys_, set up on first use per search.
   std::pair<int, int> intervals_of(VertexId v, const CollisionTable& ct);
   bool dominated(int interval, int t, int g, int except_node) const;
   void record(int interval, int node);
@@ -91,11 +91,15 @@ class SippPlanner {
   int search_id_ = 0;
   std::vector<int> stamp_;  // per vertex: search_id_ when its intervals are valid
   std::vector<int> first_interval_, num_intervals_;
-  std::vector<Interval> intervals_;  // this search's intervals, copied from cache_
+  // This search's (vertex, interval) keys, intervals copied from cache_, with the
+  // generated labels kept for dominance: earliest arrival and most free waiting
+  // at the goal (t - g), as node indices (-1 = none).
+  struct Key {
+    Interval interval;
+    int earliest_node = -1, slack_node = -1;
+  };
+  std::vector<Key> keys_;
   std::vector<CachedIntervals> cache_;  // per vertex
-  // Per interval, the generated labels kept for dominance: earliest arrival and
-  // most free waiting at the goal (t - g), as node indices (-1 = none).
-  std::vector<int> earliest_node_, slack_node_;
   std::vector<Node> nodes_;
   std::vector<HeapEntry> open_;
   long long expansions_ = 0;
