@@ -4,8 +4,8 @@
 // concurrent IterativeRefiner. Prints one table row per run.
 #include <CLI/CLI.hpp>
 #include <chrono>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <thread>
 #include <vector>
@@ -44,8 +44,8 @@ void print_row(int n, int lb, double pp_ms, int initial, const Row& r) {
   std::fflush(stdout);
 }
 
-Row run_session(const Instance& ins, const DistTable& dist, const Solution& init,
-                RefinerConfig cfg, double seconds, uint64_t seed) {
+Row run_session(const Instance& ins, const DistTable& dist, const Solution& init, RefinerConfig cfg,
+                double seconds, uint64_t seed) {
   LnsSession session(ins, dist, init, cfg);
   std::mt19937_64 rng(seed);
   const Deadline deadline(seconds * 1000);
@@ -84,8 +84,9 @@ Row run_concurrent(const Instance& ins, const DistTable& dist, const Solution& i
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Benchmark of the LNS refiner: iterations/s and sum_of_loss reduction from a "
-               "prioritized-planning start"};
+  CLI::App app{
+      "Benchmark of the LNS refiner: iterations/s and sum_of_loss reduction from a "
+      "prioritized-planning start"};
   std::string shared = LAGAT_SHARED_DIR;
   std::string map = shared + "/maps/movingai/random-32-32-10.map";
   std::string scen = shared + "/maps/movingai/random-32-32-10-random-1.scen";
@@ -116,7 +117,8 @@ int main(int argc, char** argv) {
                 "initial", "final", "iters", "iters/s", "gap_closed", "loss/lb");
     const auto bench = [&](const Instance& ins, const DistTable& dist, const Solution& init,
                            double pp_ms) {
-      if (auto v = find_violation(ins, init)) throw Error("initial solution invalid: " + v->describe());
+      if (auto v = find_violation(ins, init))
+        throw Error("initial solution invalid: " + v->describe());
       const int n = ins.num_agents();
       const int lb = sum_of_costs_lower_bound(ins, dist);
       const int initial = sum_of_loss(init);

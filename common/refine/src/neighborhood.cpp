@@ -6,9 +6,9 @@
 namespace lagat {
 
 namespace {
-constexpr double kReaction = 0.1;     // adaptive weights: share of the newest outcome
-constexpr double kMinWeight = 1e-3;   // no strategy is ever ruled out
-constexpr int kWalkTournament = 8;    // agents sampled to find a delayed one to start from
+constexpr double kReaction = 0.1;    // adaptive weights: share of the newest outcome
+constexpr double kMinWeight = 1e-3;  // no strategy is ever ruled out
+constexpr int kWalkTournament = 8;   // agents sampled to find a delayed one to start from
 constexpr int kWalkTriesPerMember = 4;
 
 int uniform(std::mt19937_64& rng, int lo, int hi) {  // inclusive
@@ -18,10 +18,14 @@ int uniform(std::mt19937_64& rng, int lo, int hi) {  // inclusive
 
 const char* to_string(Neighborhood n) {
   switch (n) {
-    case Neighborhood::kAdaptive: return "adaptive";
-    case Neighborhood::kRandom: return "random";
-    case Neighborhood::kAgentWalk: return "agent-walk";
-    case Neighborhood::kMapArea: return "map-area";
+    case Neighborhood::kAdaptive:
+      return "adaptive";
+    case Neighborhood::kRandom:
+      return "random";
+    case Neighborhood::kAgentWalk:
+      return "agent-walk";
+    case Neighborhood::kMapArea:
+      return "map-area";
   }
   return "?";
 }
@@ -54,9 +58,15 @@ Neighborhood GroupSelector::pick(Neighborhood mode, int size, const Paths& paths
     mode = static_cast<Neighborhood>(draw(rng) + 1);
   }
   switch (mode) {
-    case Neighborhood::kAgentWalk: pick_agent_walk(size, paths, delay, ct, rng, group); break;
-    case Neighborhood::kMapArea: pick_map_area(size, paths, ct, rng, group); break;
-    default: mode = Neighborhood::kRandom; break;
+    case Neighborhood::kAgentWalk:
+      pick_agent_walk(size, paths, delay, ct, rng, group);
+      break;
+    case Neighborhood::kMapArea:
+      pick_map_area(size, paths, ct, rng, group);
+      break;
+    default:
+      mode = Neighborhood::kRandom;
+      break;
   }
   // Too few agents found (e.g. nobody delayed): top up with random ones.
   if (static_cast<int>(group->size()) < size) pick_random(size, rng, group);

@@ -22,7 +22,9 @@ uint64_t splitmix64(uint64_t x) {
   return x ^ (x >> 31);
 }
 
-[[maybe_unused]] bool is_valid(const Instance& ins, const Solution& sol) { return !find_violation(ins, sol); }
+[[maybe_unused]] bool is_valid(const Instance& ins, const Solution& sol) {
+  return !find_violation(ins, sol);
+}
 
 }  // namespace
 

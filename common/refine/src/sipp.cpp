@@ -131,7 +131,8 @@ Path SippPlanner::backtrack(int node_index) const {
   return path;
 }
 
-Path SippPlanner::plan(const SippRequest& req, const CollisionTable& ct, const StopCondition& stop) {
+Path SippPlanner::plan(const SippRequest& req, const CollisionTable& ct,
+                       const StopCondition& stop) {
   assert(req.cost_to_go != nullptr);
   reset_search();
   const int h_start = (*req.cost_to_go)[req.start];

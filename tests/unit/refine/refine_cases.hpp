@@ -70,7 +70,8 @@ inline Instance instance_of(std::shared_ptr<const Grid> grid, const std::vector<
 // Minimum path loss from start to goal against `ct` by Dijkstra over the whole
 // time-expanded graph (no safe intervals): the reference SIPP must match.
 // INT_MAX when there is no path.
-inline int brute_force_loss(const Grid& g, const CollisionTable& ct, VertexId start, VertexId goal) {
+inline int brute_force_loss(const Grid& g, const CollisionTable& ct, VertexId start,
+                            VertexId goal) {
   const int nv = g.num_vertices();
   const int t_max = ct.horizon() + nv + 2;
   if (ct.occupied(start, 0)) return INT_MAX;

@@ -156,7 +156,8 @@ TEST(IterativeRefiner, KeepsTheBestOfferAndRejectsInvalidOnes) {
   ASSERT_LT(sum_of_loss(broken), sum_of_loss(p.initial));
   EXPECT_THROW(refiner.offer(broken), Error);
   EXPECT_EQ(refiner.best(), p.initial);
-  const Solution better = refine_until(p.ins, *p.dist, p.initial, Deadline(), RefinerConfig{}, 1, 100);
+  const Solution better =
+      refine_until(p.ins, *p.dist, p.initial, Deadline(), RefinerConfig{}, 1, 100);
   ASSERT_LT(sum_of_loss(better), sum_of_loss(p.initial));
   refiner.offer(better);
   EXPECT_EQ(refiner.best(), better);

@@ -62,7 +62,8 @@ TEST(Sipp, WaitsForAGapInMovingTraffic) {
   CollisionTable ct(grid->num_vertices());
   ct.enroll(1, Path{grid->vertex(0, 1), grid->vertex(1, 1), grid->vertex(2, 1)});
   const Path p = plan(*grid, dist, 0, ins.starts[0], ct);
-  const Path expected{grid->vertex(1, 0), grid->vertex(1, 0), grid->vertex(1, 1), grid->vertex(1, 2)};
+  const Path expected{grid->vertex(1, 0), grid->vertex(1, 0), grid->vertex(1, 1),
+                      grid->vertex(1, 2)};
   EXPECT_EQ(p, expected);
 }
 
@@ -76,7 +77,8 @@ TEST(Sipp, NeverSwapsWithAnEnrolledAgent) {
   CollisionTable ct(grid->num_vertices());
   ct.enroll(1, Path{grid->vertex(1, 0), grid->vertex(2, 0)});
   const Path p = plan(*grid, dist, 0, ins.starts[0], ct);
-  const Path expected{grid->vertex(2, 0), grid->vertex(2, 1), grid->vertex(1, 1), grid->vertex(1, 0)};
+  const Path expected{grid->vertex(2, 0), grid->vertex(2, 1), grid->vertex(1, 1),
+                      grid->vertex(1, 0)};
   EXPECT_EQ(p, expected);
   EXPECT_EQ(test::brute_force_loss(*grid, ct, ins.starts[0], ins.goals[0]), 3);
 }
@@ -105,7 +107,7 @@ TEST(Sipp, CannotRestAtGoalBeforeOthersHavePassed) {
   ASSERT_FALSE(p.empty());
   EXPECT_EQ(p.back(), centre);
   EXPECT_GE(static_cast<int>(p.size()) - 1, 6);  // arrives for good only after t = 5
-  EXPECT_EQ(path_loss(p), 3);  // in, out before t = 5, back in
+  EXPECT_EQ(path_loss(p), 3);                    // in, out before t = 5, back in
   EXPECT_EQ(test::brute_force_loss(*grid, ct, top, centre), 3);
   const Solution sol = to_solution(Paths{p, Path{left, left, left, left, left, centre, right}});
   EXPECT_FALSE(find_violation(ins, sol)) << find_violation(ins, sol)->describe();

@@ -41,7 +41,9 @@ class CollisionTable {
   // Times 0..horizon()-1 may hold moving agents; later only resting ones.
   int horizon() const { return horizon_; }
   // Occupancy row of v for t = 0..horizon()-1 (-1 = free; resting not included).
-  const int32_t* row(VertexId v) const { return cells_.data() + static_cast<size_t>(v) * capacity_; }
+  const int32_t* row(VertexId v) const {
+    return cells_.data() + static_cast<size_t>(v) * capacity_;
+  }
   int num_vertices() const { return num_vertices_; }
   // Changes whenever anything at v changes, so callers can cache per-vertex data;
   // with id(), which tells tables apart.

@@ -21,7 +21,7 @@ struct RefinerConfig {
   // Largest group replanned in one step. lacam3 uses 30; 8 (as MAPF-LNS) removed
   // several times more loss per second in bench/refine_bench (docs/refine.md).
   int max_group_size = 8;
-  int num_refiners = 4;     // concurrent refiner threads in IterativeRefiner (lacam3: 4)
+  int num_refiners = 4;  // concurrent refiner threads in IterativeRefiner (lacam3: 4)
   // Group size drawn uniformly in [min_group_size, max_group_size] (capped at N) per step.
   int min_group_size = 1;
   // How groups are picked; kRandom is lacam3's choice (see neighborhood.hpp).
@@ -36,26 +36,28 @@ Solution refine_once(const Instance& ins, const DistTable& dist, const Solution&
 
 // Sequential refinement until the deadline or `max_iterations` steps (< 0: no
 // cap). Deterministic given the seed when the deadline does not cut it short.
-Solution refine_until(const Instance& ins, const DistTable& dist, Solution sol, const Deadline& deadline,
-                      const RefinerConfig& cfg, uint64_t seed, long long max_iterations = -1);
+Solution refine_until(const Instance& ins, const DistTable& dist, Solution sol,
+                      const Deadline& deadline, const RefinerConfig& cfg, uint64_t seed,
+                      long long max_iterations = -1);
 
 // cfg.num_refiners threads refining concurrently until stop() or the deadline.
 // Keeps the best (lowest sum_of_loss) valid solution seen, from its own work or
 // offered from outside (e.g. a better solution the search just found).
 class IterativeRefiner {
  public:
-  IterativeRefiner(const Instance& ins, const DistTable& dist, const RefinerConfig& cfg, uint64_t seed);
+  IterativeRefiner(const Instance& ins, const DistTable& dist, const RefinerConfig& cfg,
+                   uint64_t seed);
   ~IterativeRefiner();  // stops and joins
   IterativeRefiner(const IterativeRefiner&) = delete;
   IterativeRefiner& operator=(const IterativeRefiner&) = delete;
 
-  void offer(const Solution& sol);        // kept if better than the current best
-  void start(const Deadline& deadline);   // spawns the threads; needs an offered solution
-  void stop();                            // signals and joins; idempotent
-  Solution best() const;                  // snapshot (empty before any offer)
-  int best_loss() const;                  // sum_of_loss of best(); INT_MAX before any offer
-  long long iterations() const;           // LNS steps done so far, all threads
-  bool running() const;                   // some thread still refining (false after the deadline)
+  void offer(const Solution& sol);       // kept if better than the current best
+  void start(const Deadline& deadline);  // spawns the threads; needs an offered solution
+  void stop();                           // signals and joins; idempotent
+  Solution best() const;                 // snapshot (empty before any offer)
+  int best_loss() const;                 // sum_of_loss of best(); INT_MAX before any offer
+  long long iterations() const;          // LNS steps done so far, all threads
+  bool running() const;                  // some thread still refining (false after the deadline)
 
  private:
   struct Impl;
