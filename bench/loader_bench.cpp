@@ -2,13 +2,13 @@
 // bare ObservationBuilder), at 1 and 2 threads. Data: a file (--data) or
 // synthetic episodes on random maps like the pre-training ones (random walks:
 // the loader never validates, and featurisation cost does not depend on it).
-#include <CLI/CLI.hpp>
 #include <tbb/global_control.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <fstream>
-#include <cstdio>
 #include <random>
 
 #include "lagat/dataset/loader.hpp"
@@ -65,7 +65,8 @@ struct Timer {
 };
 
 void report(int threads, const char* what, long long nodes, const Timer& t) {
-  std::printf("%-8d %-34s %10lld %14.0f %16.0f\n", threads, what, nodes, nodes / t.wall_s(), nodes / t.cpu_s());
+  std::printf("%-8d %-34s %10lld %14.0f %16.0f\n", threads, what, nodes, nodes / t.wall_s(),
+              nodes / t.cpu_s());
 }
 
 }  // namespace
@@ -86,13 +87,16 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   auto data = std::make_shared<const lagat::TrajectoryData>(
-      data_path.empty() ? synthetic(episodes, agents, size, steps, seed) : lagat::read_store(data_path));
-  std::printf("data: %zu episodes, %lld configurations, %lld agent-steps%s\n", data->episodes.size(),
-              data->num_configurations(), data->num_agent_steps(), data_path.empty() ? " (synthetic)" : "");
+      data_path.empty() ? synthetic(episodes, agents, size, steps, seed)
+                        : lagat::read_store(data_path));
+  std::printf("data: %zu episodes, %lld configurations, %lld agent-steps%s\n",
+              data->episodes.size(), data->num_configurations(), data->num_agent_steps(),
+              data_path.empty() ? " (synthetic)" : "");
   std::string load;
   std::getline(std::ifstream("/proc/loadavg"), load);
   std::printf("load average: %s\n", load.c_str());
-  std::printf("%-8s %-34s %10s %14s %16s\n", "threads", "what", "nodes", "agent-obs/s", "agent-obs/CPU-s");
+  std::printf("%-8s %-34s %10s %14s %16s\n", "threads", "what", "nodes", "agent-obs/s",
+              "agent-obs/CPU-s");
   for (int threads : {1, 2}) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     lagat::LoaderOptions opt;
@@ -134,7 +138,8 @@ int main(int argc, char** argv) {
       Timer bare;
       for (int r = 0; r < reps; ++r) builder.build(q, *dist, out.data(), &ws);
       if (threads == 1)
-        report(1, "ObservationBuilder::build, 1 config", static_cast<long long>(reps) * e.num_agents(), bare);
+        report(1, "ObservationBuilder::build, 1 config",
+               static_cast<long long>(reps) * e.num_agents(), bare);
     }
   }
   return 0;

@@ -3,7 +3,6 @@
 //   dataset merge A.h5 B.h5 --out C.h5
 //   dataset inspect data.h5
 #include <CLI/CLI.hpp>
-
 #include <filesystem>
 #include <iostream>
 
@@ -26,8 +25,9 @@ struct PackArgs {
 
 int run_pack(const PackArgs& a) {
   if (a.index.size() != a.solutions.size())
-    throw lagat::Error("pack: give one --solutions DIR per --index CSV (got " + std::to_string(a.index.size()) +
-                       " and " + std::to_string(a.solutions.size()) + ")");
+    throw lagat::Error("pack: give one --solutions DIR per --index CSV (got " +
+                       std::to_string(a.index.size()) + " and " +
+                       std::to_string(a.solutions.size()) + ")");
   if (fs::exists(a.out) && !a.append && !a.force) {
     spdlog::info("{} exists: nothing to do (--append adds to it, --force rebuilds it)", a.out);
     return 0;
@@ -38,21 +38,26 @@ int run_pack(const PackArgs& a) {
   const lagat::TrajectoryData data = lagat::collect_episodes(sources, &report, a.progress);
   for (const auto& r : report.rejected) spdlog::warn("rejected {}: {}", r.id, r.reason);
   const std::string rejected = a.rejected.empty() ? a.out + ".rejected.csv" : a.rejected;
-  if (!report.rejected.empty()) lagat::write_file_atomically(rejected, lagat::rejections_csv(report));
-  spdlog::info("{} instances: {} packed, {} rejected{}, {} unsolved by the expert, {} without a solution file",
-               report.instances, report.packed, report.rejected.size(),
-               report.rejected.empty() ? "" : " (listed in " + rejected + ")", report.unsolved, report.missing);
+  if (!report.rejected.empty())
+    lagat::write_file_atomically(rejected, lagat::rejections_csv(report));
+  spdlog::info(
+      "{} instances: {} packed, {} rejected{}, {} unsolved by the expert, {} without a solution "
+      "file",
+      report.instances, report.packed, report.rejected.size(),
+      report.rejected.empty() ? "" : " (listed in " + rejected + ")", report.unsolved,
+      report.missing);
   if (report.packed == 0) {
     spdlog::error("no valid solution to pack");
     return 1;
   }
   if (a.append && fs::exists(a.out)) {
     lagat::append_store(a.out, data);
-    spdlog::info("appended {} episodes ({} agent-steps) to {}", data.episodes.size(), data.num_agent_steps(), a.out);
+    spdlog::info("appended {} episodes ({} agent-steps) to {}", data.episodes.size(),
+                 data.num_agent_steps(), a.out);
   } else {
     lagat::write_store(a.out, data);
-    spdlog::info("wrote {}: {} maps, {} episodes, {} agent-steps", a.out, data.maps.size(), data.episodes.size(),
-                 data.num_agent_steps());
+    spdlog::info("wrote {}: {} maps, {} episodes, {} agent-steps", a.out, data.maps.size(),
+                 data.episodes.size(), data.num_agent_steps());
   }
   return 0;
 }
@@ -60,28 +65,40 @@ int run_pack(const PackArgs& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"dataset: pack expert solutions into one HDF5 file, merge files, inspect them (docs/dataset.md)"};
+  CLI::App app{
+      "dataset: pack expert solutions into one HDF5 file, merge files, inspect them "
+      "(docs/dataset.md)"};
   app.require_subcommand(1);
   int verbosity = 1;
-  app.add_option("-v,--verbose", verbosity, "log level: 0 warnings, 1 info, 2 debug")->capture_default_str();
+  app.add_option("-v,--verbose", verbosity, "log level: 0 warnings, 1 info, 2 debug")
+      ->capture_default_str();
 
   PackArgs pack;
   auto* p = app.add_subcommand("pack", "validate expert solutions and store them as episodes");
-  p->add_option("--index", pack.index, "index.csv of the instances (repeatable)")->required()->check(CLI::ExistingFile);
-  p->add_option("--solutions", pack.solutions, "expert output dir with solutions/ and expert.csv (one per --index)")
+  p->add_option("--index", pack.index, "index.csv of the instances (repeatable)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  p->add_option("--solutions", pack.solutions,
+                "expert output dir with solutions/ and expert.csv (one per --index)")
       ->required()
       ->check(CLI::ExistingDirectory);
   p->add_option("-o,--out", pack.out, "the HDF5 file to write")->required();
-  p->add_flag("--append", pack.append, "append to --out in place if it exists (crash-safe, no rewrite)");
+  p->add_flag("--append", pack.append,
+              "append to --out in place if it exists (crash-safe, no rewrite)");
   p->add_flag("--force", pack.force, "rebuild --out even if it exists");
-  p->add_option("--rejected", pack.rejected, "where to list rejected solutions (default <out>.rejected.csv)");
+  p->add_option("--rejected", pack.rejected,
+                "where to list rejected solutions (default <out>.rejected.csv)");
   p->add_flag("!--no-progress", pack.progress, "no progress bar");
 
   std::vector<std::string> merge_in;
   std::string merge_out;
   bool merge_force = false;
-  auto* m = app.add_subcommand("merge", "concatenate dataset files (maps deduplicated) into a new one");
-  m->add_option("inputs", merge_in, "input files")->required()->expected(1, -1)->check(CLI::ExistingFile);
+  auto* m =
+      app.add_subcommand("merge", "concatenate dataset files (maps deduplicated) into a new one");
+  m->add_option("inputs", merge_in, "input files")
+      ->required()
+      ->expected(1, -1)
+      ->check(CLI::ExistingFile);
   m->add_option("-o,--out", merge_out, "the merged file")->required();
   m->add_flag("--force", merge_force, "overwrite --out if it exists");
 

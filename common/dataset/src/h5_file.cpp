@@ -24,24 +24,36 @@ Handle string_type() {
 
 hid_t file_type(Type t) {
   switch (t) {
-    case Type::kU8: return H5T_STD_U8LE;
-    case Type::kI16: return H5T_STD_I16LE;
-    case Type::kI32: return H5T_STD_I32LE;
-    case Type::kI64: return H5T_STD_I64LE;
-    case Type::kF64: return H5T_IEEE_F64LE;
-    case Type::kString: break;
+    case Type::kU8:
+      return H5T_STD_U8LE;
+    case Type::kI16:
+      return H5T_STD_I16LE;
+    case Type::kI32:
+      return H5T_STD_I32LE;
+    case Type::kI64:
+      return H5T_STD_I64LE;
+    case Type::kF64:
+      return H5T_IEEE_F64LE;
+    case Type::kString:
+      break;
   }
   return -1;
 }
 
 hid_t memory_type(Type t) {
   switch (t) {
-    case Type::kU8: return H5T_NATIVE_UINT8;
-    case Type::kI16: return H5T_NATIVE_INT16;
-    case Type::kI32: return H5T_NATIVE_INT32;
-    case Type::kI64: return H5T_NATIVE_INT64;
-    case Type::kF64: return H5T_NATIVE_DOUBLE;
-    case Type::kString: break;
+    case Type::kU8:
+      return H5T_NATIVE_UINT8;
+    case Type::kI16:
+      return H5T_NATIVE_INT16;
+    case Type::kI32:
+      return H5T_NATIVE_INT32;
+    case Type::kI64:
+      return H5T_NATIVE_INT64;
+    case Type::kF64:
+      return H5T_NATIVE_DOUBLE;
+    case Type::kString:
+      break;
   }
   return -1;
 }
@@ -79,7 +91,8 @@ File File::open(const std::string& path, bool writable) {
   File f;
   f.path_ = path;
   if (H5Fis_hdf5(path.c_str()) <= 0) f.fail("not an HDF5 file (or unreadable)");
-  f.file_ = Handle(H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  f.file_ = Handle(H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT),
+                   H5Fclose);
   if (!f.file_.valid()) f.fail(writable ? "cannot open for writing" : "cannot open");
   return f;
 }
@@ -103,8 +116,9 @@ void File::create_column(const std::string& name, Type type, hsize_t chunk) {
     H5Pset_shuffle(props.get());
     H5Pset_deflate(props.get(), 4);
   }
-  Handle d(H5Dcreate2(id(), name.c_str(), ftype, space.get(), H5P_DEFAULT, props.get(), H5P_DEFAULT),
-           H5Dclose);
+  Handle d(
+      H5Dcreate2(id(), name.c_str(), ftype, space.get(), H5P_DEFAULT, props.get(), H5P_DEFAULT),
+      H5Dclose);
   if (!d.valid()) fail("cannot create dataset " + name);
 }
 
@@ -120,7 +134,7 @@ hsize_t File::extent(const std::string& name) const {
 
 namespace {
 
-// Opens `name`, sets its extent to offset + count, selects those rows; returns the file space.
+// The file space of dset with rows [offset, offset + count) selected.
 Handle select_rows(hid_t dset, hsize_t offset, hsize_t count) {
   Handle space(H5Dget_space(dset), H5Sclose);
   H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, &offset, nullptr, &count, nullptr);
@@ -148,13 +162,15 @@ void File::write_rows(const std::string& name, Type type, hsize_t offset, hsize_
     fail("cannot write " + name);
 }
 
-void File::write_strings(const std::string& name, hsize_t offset, const std::vector<std::string>& rows) {
+void File::write_strings(const std::string& name, hsize_t offset,
+                         const std::vector<std::string>& rows) {
   std::vector<const char*> ptrs(rows.size());
   for (size_t k = 0; k < rows.size(); ++k) ptrs[k] = rows[k].c_str();
   write_rows(name, Type::kString, offset, rows.size(), ptrs.data());
 }
 
-void File::read_rows(const std::string& name, Type type, hsize_t offset, hsize_t count, void* data) const {
+void File::read_rows(const std::string& name, Type type, hsize_t offset, hsize_t count,
+                     void* data) const {
   Handle d(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose);
   if (!d.valid()) fail("missing dataset " + name);
   if (extent(name) < offset + count) fail(name + " holds fewer rows than committed");
@@ -168,14 +184,16 @@ void File::read_rows(const std::string& name, Type type, hsize_t offset, hsize_t
     mtype = str.get();
   } else {
     Handle ft(H5Dget_type(d.get()), H5Tclose);
-    if (H5Tget_class(ft.get()) != H5Tget_class(mtype) || H5Tget_size(ft.get()) != H5Tget_size(mtype))
+    if (H5Tget_class(ft.get()) != H5Tget_class(mtype) ||
+        H5Tget_size(ft.get()) != H5Tget_size(mtype))
       fail(name + " has an unexpected element type");
   }
   if (H5Dread(d.get(), mtype, mspace.get(), fspace.get(), H5P_DEFAULT, data) < 0)
     fail("cannot read " + name);
 }
 
-std::vector<std::string> File::read_strings(const std::string& name, hsize_t offset, hsize_t count) const {
+std::vector<std::string> File::read_strings(const std::string& name, hsize_t offset,
+                                            hsize_t count) const {
   std::vector<char*> ptrs(count, nullptr);
   read_rows(name, Type::kString, offset, count, ptrs.data());
   std::vector<std::string> out(count);
@@ -191,12 +209,15 @@ void File::write_attr_i64s(const std::string& name, const std::vector<long long>
   if (H5Aexists(id(), name.c_str()) > 0) {
     Handle a(H5Aopen(id(), name.c_str(), H5P_DEFAULT), H5Aclose);
     Handle space(H5Aget_space(a.get()), H5Sclose);
-    if (H5Sget_simple_extent_npoints(space.get()) != static_cast<hssize_t>(n)) fail("attribute " + name + " changed size");
-    if (H5Awrite(a.get(), H5T_NATIVE_LLONG, values.data()) < 0) fail("cannot write attribute " + name);
+    if (H5Sget_simple_extent_npoints(space.get()) != static_cast<hssize_t>(n))
+      fail("attribute " + name + " changed size");
+    if (H5Awrite(a.get(), H5T_NATIVE_LLONG, values.data()) < 0)
+      fail("cannot write attribute " + name);
     return;
   }
   Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  Handle a(H5Acreate2(id(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  Handle a(H5Acreate2(id(), name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+           H5Aclose);
   if (!a.valid() || H5Awrite(a.get(), H5T_NATIVE_LLONG, values.data()) < 0)
     fail("cannot write attribute " + name);
 }
@@ -217,7 +238,8 @@ void File::write_attr_string(const std::string& name, const std::string& value) 
   if (H5Aexists(id(), name.c_str()) > 0) H5Adelete(id(), name.c_str());
   Handle t = string_type();
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle a(H5Acreate2(id(), name.c_str(), t.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  Handle a(H5Acreate2(id(), name.c_str(), t.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+           H5Aclose);
   const char* p = value.c_str();
   if (!a.valid() || H5Awrite(a.get(), t.get(), &p) < 0) fail("cannot write attribute " + name);
 }

@@ -48,11 +48,14 @@ class File {
   void create_column(const std::string& name, Type type, hsize_t chunk);
   hsize_t extent(const std::string& name) const;
   // Sets the extent to offset + count and writes rows [offset, offset + count).
-  void write_rows(const std::string& name, Type type, hsize_t offset, hsize_t count, const void* data);
+  void write_rows(const std::string& name, Type type, hsize_t offset, hsize_t count,
+                  const void* data);
   void write_strings(const std::string& name, hsize_t offset, const std::vector<std::string>& rows);
   // Rows [offset, offset + count); throws when the dataset is shorter.
-  void read_rows(const std::string& name, Type type, hsize_t offset, hsize_t count, void* data) const;
-  std::vector<std::string> read_strings(const std::string& name, hsize_t offset, hsize_t count) const;
+  void read_rows(const std::string& name, Type type, hsize_t offset, hsize_t count,
+                 void* data) const;
+  std::vector<std::string> read_strings(const std::string& name, hsize_t offset,
+                                        hsize_t count) const;
 
   void write_attr_i64s(const std::string& name, const std::vector<long long>& values);
   std::vector<long long> read_attr_i64s(const std::string& name) const;

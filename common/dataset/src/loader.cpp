@@ -73,12 +73,14 @@ std::shared_ptr<const DistTable> Loader::dist_table(int episode) {
   const Episode& e = data_->episodes[episode];
   slot = std::make_shared<DistTable>(grids_[e.map_id], e.goal_config());
   dist_fifo_.push_back(episode);
-  dist_bytes_ += static_cast<double>(e.num_agents()) * grids_[e.map_id]->num_vertices() * sizeof(int);
+  dist_bytes_ +=
+      static_cast<double>(e.num_agents()) * grids_[e.map_id]->num_vertices() * sizeof(int);
   while (dist_bytes_ > options_.dist_cache_mb * 1048576.0 && dist_fifo_.size() > 1) {
     const int old = dist_fifo_.front();
     dist_fifo_.pop_front();
     const Episode& o = data_->episodes[old];
-    dist_bytes_ -= static_cast<double>(o.num_agents()) * grids_[o.map_id]->num_vertices() * sizeof(int);
+    dist_bytes_ -=
+        static_cast<double>(o.num_agents()) * grids_[o.map_id]->num_vertices() * sizeof(int);
     dist_[old].reset();  // batches in flight hold their own reference
   }
   return slot;
@@ -92,7 +94,8 @@ void Loader::make_batch(const std::vector<int64_t>& sample_ids, Batch* b) {
   b->node_offsets.assign(nb + 1, 0);
   std::vector<std::shared_ptr<const DistTable>> dists(nb);
   for (int64_t k = 0; k < nb; ++k) {
-    if (sample_ids[k] < 0 || sample_ids[k] >= num_samples()) throw Error("Loader: sample id out of range");
+    if (sample_ids[k] < 0 || sample_ids[k] >= num_samples())
+      throw Error("Loader: sample id out of range");
     const Sample s = samples_[sample_ids[k]];
     b->node_offsets[k + 1] = b->node_offsets[k] + data_->episodes[s.episode].num_agents();
     dists[k] = dist_table(s.episode);

@@ -72,7 +72,8 @@ Result pack_one(const Job& job) {
     const Instance ins = load_instance(job.map, job.scen, job.agents);
     if (ins.grid->num_vertices() > kMaxStoredVertices)
       throw Error("map " + job.map + " has " + std::to_string(ins.grid->num_vertices()) +
-                  " free cells; int16 positions hold at most " + std::to_string(kMaxStoredVertices));
+                  " free cells; int16 positions hold at most " +
+                  std::to_string(kMaxStoredVertices));
     const ResultFile r = read_result(job.solution.string());
     const ResultCheck check = check_result(ins, r);
     if (!check.valid) throw Error(check.problem);
@@ -106,7 +107,8 @@ std::vector<Job> read_jobs(const PackSource& src) {
     j.map = (base / index.at(r, "map")).string();
     j.scen = (base / index.at(r, "scen")).string();
     j.agents = static_cast<int>(index.int_at(r, "agents"));
-    if (j.agents <= 0) throw ParseError(src.index_csv, index.row_lines[r], "agents must be positive");
+    if (j.agents <= 0)
+      throw ParseError(src.index_csv, index.row_lines[r], "agents must be positive");
     j.solution = folder / (j.id + ".txt");
     if (auto it = expert.find(j.id); it != expert.end()) j.expert = it->second;
     jobs.push_back(std::move(j));
@@ -116,11 +118,13 @@ std::vector<Job> read_jobs(const PackSource& src) {
 
 }  // namespace
 
-TrajectoryData collect_episodes(const std::vector<PackSource>& sources, PackReport* report, bool progress) {
+TrajectoryData collect_episodes(const std::vector<PackSource>& sources, PackReport* report,
+                                bool progress) {
   std::vector<Job> jobs;
   for (const PackSource& s : sources) {
     auto more = read_jobs(s);
-    jobs.insert(jobs.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+    jobs.insert(jobs.end(), std::make_move_iterator(more.begin()),
+                std::make_move_iterator(more.end()));
   }
   std::vector<Result> results(jobs.size());
   ProgressBar bar("pack", static_cast<long long>(jobs.size()), progress);
@@ -140,9 +144,15 @@ TrajectoryData collect_episodes(const std::vector<PackSource>& sources, PackRepo
         data.episodes.push_back(std::move(r.episode));
         ++report->packed;
         break;
-      case Outcome::kUnsolved: ++report->unsolved; break;
-      case Outcome::kMissing: ++report->missing; break;
-      case Outcome::kRejected: report->rejected.push_back({jobs[k].id, r.reason}); break;
+      case Outcome::kUnsolved:
+        ++report->unsolved;
+        break;
+      case Outcome::kMissing:
+        ++report->missing;
+        break;
+      case Outcome::kRejected:
+        report->rejected.push_back({jobs[k].id, r.reason});
+        break;
     }
   }
   return data;

@@ -30,8 +30,8 @@ std::string source_commit() { return LAGAT_SOURCE_COMMIT; }
 
 namespace {
 
-constexpr hsize_t kSmallChunk = 4096;      // per-map and per-episode columns
-constexpr hsize_t kLargeChunk = 1 << 16;   // cells, agent slots, positions
+constexpr hsize_t kSmallChunk = 4096;     // per-map and per-episode columns
+constexpr hsize_t kLargeChunk = 1 << 16;  // cells, agent slots, positions
 
 struct Column {
   const char* name;
@@ -70,7 +70,8 @@ void init_layout(h5::File& f) {
   f.write_attr_string("created_by", store_created_by());
   f.write_attr_string("source_commit", source_commit());
   f.write_attr_string("vertex_ids", "rank of the free cell in row-major order (y * width + x)");
-  f.write_attr_string("action_order", "0 stay, 1 up (y-1), 2 down (y+1), 3 left (x-1), 4 right (x+1)");
+  f.write_attr_string("action_order",
+                      "0 stay, 1 up (y-1), 2 down (y+1), 3 left (x-1), 4 right (x+1)");
   f.write_attr_string("committed_counts", "maps, map_cells, episodes, agent_slots, positions");
   f.write_attr_i64s("committed", {0, 0, 0, 0, 0});
 }
@@ -80,7 +81,8 @@ StoreCounts read_committed(const h5::File& f) {
   if (version.size() != 1) throw Error(f.path() + ": bad format_version attribute");
   if (version[0] > kStoreFormatVersion || version[0] < 1)
     throw Error(f.path() + ": format_version " + std::to_string(version[0]) +
-                " is not supported (this build reads 1.." + std::to_string(kStoreFormatVersion) + ")");
+                " is not supported (this build reads 1.." + std::to_string(kStoreFormatVersion) +
+                ")");
   const auto c = f.read_attr_i64s("committed");
   if (c.size() != 5) throw Error(f.path() + ": bad committed attribute");
   StoreCounts out;
@@ -99,25 +101,30 @@ std::vector<T> read_column(const h5::File& f, const char* name, Type type, long 
 }
 
 // Validates one episode against its map: ids in range, and no violation.
-void check_episode(const Episode& e, const StoredMap& map, const Grid& grid, const std::string& what) {
+void check_episode(const Episode& e, const StoredMap& map, const Grid& grid,
+                   const std::string& what) {
   const int n = e.num_agents();
   if (n <= 0) throw Error(what + ": no agents");
   if (e.positions.size() % n != 0 || e.positions.size() < static_cast<size_t>(n))
     throw Error(what + ": positions do not form (T+1) x n rows");
   for (int16_t v : e.positions)
-    if (v < 0 || v >= grid.num_vertices()) throw Error(what + ": vertex id " + std::to_string(v) + " not on map " + map.name);
+    if (v < 0 || v >= grid.num_vertices())
+      throw Error(what + ": vertex id " + std::to_string(v) + " not on map " + map.name);
   for (int16_t v : e.goals)
-    if (v < 0 || v >= grid.num_vertices()) throw Error(what + ": goal vertex " + std::to_string(v) + " not on map " + map.name);
+    if (v < 0 || v >= grid.num_vertices())
+      throw Error(what + ": goal vertex " + std::to_string(v) + " not on map " + map.name);
 }
 
-void validate_solution(const Episode& e, const std::shared_ptr<const Grid>& grid, const std::string& what) {
+void validate_solution(const Episode& e, const std::shared_ptr<const Grid>& grid,
+                       const std::string& what) {
   Instance ins;
   ins.grid = grid;
   ins.starts = e.config(0);
   ins.goals = e.goal_config();
   Solution sol(e.makespan() + 1);
   for (int t = 0; t <= e.makespan(); ++t) sol[t] = e.config(t);
-  if (auto v = find_violation(ins, sol)) throw Error(what + ": invalid trajectory: " + v->describe());
+  if (auto v = find_violation(ins, sol))
+    throw Error(what + ": invalid trajectory: " + v->describe());
 }
 
 }  // namespace
@@ -129,7 +136,8 @@ StoreInfo read_store_info(const std::string& path) {
   info.format_version = static_cast<int>(f.read_attr_i64s("format_version")[0]);
   info.created_by = f.read_attr_string("created_by");
   info.source_commit = f.read_attr_string("source_commit");
-  info.allocated = {static_cast<long long>(f.extent("maps/name")), static_cast<long long>(f.extent("maps/cells")),
+  info.allocated = {static_cast<long long>(f.extent("maps/name")),
+                    static_cast<long long>(f.extent("maps/cells")),
                     static_cast<long long>(f.extent("episodes/instance_id")),
                     static_cast<long long>(f.extent("episodes/goals")),
                     static_cast<long long>(f.extent("trajectories/positions"))};
@@ -155,7 +163,8 @@ TrajectoryData read_store(const std::string& path) {
     sm.width = widths[m];
     sm.height = heights[m];
     const long long size = static_cast<long long>(sm.width) * sm.height;
-    if (sm.width <= 0 || sm.height <= 0 || cell_offsets[m] < 0 || cell_offsets[m] + size > c[kMapCells])
+    if (sm.width <= 0 || sm.height <= 0 || cell_offsets[m] < 0 ||
+        cell_offsets[m] + size > c[kMapCells])
       throw Error(path + ": map " + std::to_string(m) + " has a bad size or cell offset");
     sm.blocked.assign(cells.begin() + cell_offsets[m], cells.begin() + cell_offsets[m] + size);
   }
@@ -174,7 +183,8 @@ TrajectoryData read_store(const std::string& path) {
   const auto position_offsets = read_column<int64_t>(f, "episodes/position_offset", Type::kI64, ne);
   const auto starts = read_column<int16_t>(f, "episodes/starts", Type::kI16, c[kAgentSlots]);
   const auto goals = read_column<int16_t>(f, "episodes/goals", Type::kI16, c[kAgentSlots]);
-  const auto positions = read_column<int16_t>(f, "trajectories/positions", Type::kI16, c[kPositions]);
+  const auto positions =
+      read_column<int16_t>(f, "trajectories/positions", Type::kI16, c[kPositions]);
   std::vector<std::shared_ptr<const Grid>> grids(data.maps.size());
   data.episodes.resize(ne);
   for (long long k = 0; k < ne; ++k) {
@@ -189,13 +199,16 @@ TrajectoryData read_store(const std::string& path) {
     if (sources[k] > 1) throw Error(what + ": unknown source " + std::to_string(sources[k]));
     e.source = static_cast<EpisodeSource>(sources[k]);
     const long long n = agents[k], rows = static_cast<long long>(makespans[k]) + 1;
-    if (e.map_id < 0 || e.map_id >= static_cast<int>(data.maps.size())) throw Error(what + ": bad map_id");
+    if (e.map_id < 0 || e.map_id >= static_cast<int>(data.maps.size()))
+      throw Error(what + ": bad map_id");
     if (n <= 0 || rows <= 0 || agent_offsets[k] < 0 || agent_offsets[k] + n > c[kAgentSlots] ||
         position_offsets[k] < 0 || position_offsets[k] + rows * n > c[kPositions])
       throw Error(what + ": offsets or sizes out of range");
     e.goals.assign(goals.begin() + agent_offsets[k], goals.begin() + agent_offsets[k] + n);
-    e.positions.assign(positions.begin() + position_offsets[k], positions.begin() + position_offsets[k] + rows * n);
-    if (!std::equal(e.positions.begin(), e.positions.begin() + n, starts.begin() + agent_offsets[k]))
+    e.positions.assign(positions.begin() + position_offsets[k],
+                       positions.begin() + position_offsets[k] + rows * n);
+    if (!std::equal(e.positions.begin(), e.positions.begin() + n,
+                    starts.begin() + agent_offsets[k]))
       throw Error(what + ": starts differ from the trajectory's first row");
     if (!grids[e.map_id]) grids[e.map_id] = data.maps[e.map_id].to_grid();
     check_episode(e, data.maps[e.map_id], *grids[e.map_id], what);
@@ -227,7 +240,8 @@ void write_store(const std::string& path, const TrajectoryData& data) {
   }
 }
 
-void append_store(const std::string& path, const TrajectoryData& add, const AppendOptions& options) {
+void append_store(const std::string& path, const TrajectoryData& add,
+                  const AppendOptions& options) {
   h5::File f = h5::File::open(path, true);
   const StoreCounts c = read_committed(f);
   // existing maps, for deduplication
@@ -240,7 +254,8 @@ void append_store(const std::string& path, const TrajectoryData& add, const Appe
     const auto cells = read_column<uint8_t>(f, "maps/cells", Type::kU8, c[kMapCells]);
     for (long long m = 0; m < c[kMaps]; ++m) {
       StoredMap sm{names[m], widths[m], heights[m], {}};
-      sm.blocked.assign(cells.begin() + offsets[m], cells.begin() + offsets[m] + sm.width * sm.height);
+      sm.blocked.assign(cells.begin() + offsets[m],
+                        cells.begin() + offsets[m] + sm.width * sm.height);
       existing.maps.push_back(std::move(sm));
     }
   }
@@ -248,7 +263,8 @@ void append_store(const std::string& path, const TrajectoryData& add, const Appe
   std::vector<int> map_of(add.maps.size());
   for (size_t m = 0; m < add.maps.size(); ++m) {
     const StoredMap& sm = add.maps[m];
-    if (sm.width <= 0 || sm.height <= 0 || sm.blocked.size() != static_cast<size_t>(sm.width) * sm.height)
+    if (sm.width <= 0 || sm.height <= 0 ||
+        sm.blocked.size() != static_cast<size_t>(sm.width) * sm.height)
       throw Error(path + ": map " + sm.name + " has inconsistent size");
     map_of[m] = index.add(sm);
   }
@@ -256,13 +272,16 @@ void append_store(const std::string& path, const TrajectoryData& add, const Appe
   std::vector<std::shared_ptr<const Grid>> grids(add.maps.size());
   for (size_t k = 0; k < add.episodes.size(); ++k) {
     const Episode& e = add.episodes[k];
-    const std::string what = path + ": appending episode " + std::to_string(k) + " (" + e.instance_id + ")";
-    if (e.map_id < 0 || e.map_id >= static_cast<int>(add.maps.size())) throw Error(what + ": bad map_id");
+    const std::string what =
+        path + ": appending episode " + std::to_string(k) + " (" + e.instance_id + ")";
+    if (e.map_id < 0 || e.map_id >= static_cast<int>(add.maps.size()))
+      throw Error(what + ": bad map_id");
     if (!grids[e.map_id]) {
       auto g = add.maps[e.map_id].to_grid();
       if (g->num_vertices() > kMaxStoredVertices)
         throw Error(what + ": map " + g->name() + " has " + std::to_string(g->num_vertices()) +
-                    " free cells; int16 positions hold at most " + std::to_string(kMaxStoredVertices));
+                    " free cells; int16 positions hold at most " +
+                    std::to_string(kMaxStoredVertices));
       grids[e.map_id] = g;
     }
     check_episode(e, add.maps[e.map_id], *grids[e.map_id], what);
@@ -334,7 +353,8 @@ void append_store(const std::string& path, const TrajectoryData& add, const Appe
     f.write_rows("episodes/position_offset", Type::kI64, at, ne, position_offsets.data());
     f.write_rows("episodes/starts", Type::kI16, c[kAgentSlots], starts.size(), starts.data());
     f.write_rows("episodes/goals", Type::kI16, c[kAgentSlots], goals.size(), goals.data());
-    f.write_rows("trajectories/positions", Type::kI16, c[kPositions], positions.size(), positions.data());
+    f.write_rows("trajectories/positions", Type::kI16, c[kPositions], positions.size(),
+                 positions.data());
     next[kEpisodes] += static_cast<long long>(ne);
     next[kAgentSlots] = slot;
     next[kPositions] = pos;

@@ -25,14 +25,17 @@ Episode Episode::from_solution(const Solution& sol, const Config& goals) {
   Episode e;
   e.goals.reserve(goals.size());
   for (VertexId v : goals) {
-    if (v < 0 || v > kMaxStoredVertices) throw Error("vertex id " + std::to_string(v) + " does not fit int16");
+    if (v < 0 || v > kMaxStoredVertices)
+      throw Error("vertex id " + std::to_string(v) + " does not fit int16");
     e.goals.push_back(static_cast<int16_t>(v));
   }
   e.positions.reserve(sol.size() * goals.size());
   for (const Config& q : sol) {
-    if (q.size() != goals.size()) throw Error("configuration size differs from the number of goals");
+    if (q.size() != goals.size())
+      throw Error("configuration size differs from the number of goals");
     for (VertexId v : q) {
-      if (v < 0 || v > kMaxStoredVertices) throw Error("vertex id " + std::to_string(v) + " does not fit int16");
+      if (v < 0 || v > kMaxStoredVertices)
+        throw Error("vertex id " + std::to_string(v) + " does not fit int16");
       e.positions.push_back(static_cast<int16_t>(v));
     }
   }

@@ -8,11 +8,16 @@ namespace lagat {
 
 const char* to_string(Action a) {
   switch (a) {
-    case Action::kStay: return "stay";
-    case Action::kUp: return "up";
-    case Action::kDown: return "down";
-    case Action::kLeft: return "left";
-    case Action::kRight: return "right";
+    case Action::kStay:
+      return "stay";
+    case Action::kUp:
+      return "up";
+    case Action::kDown:
+      return "down";
+    case Action::kLeft:
+      return "left";
+    case Action::kRight:
+      return "right";
   }
   return "?";
 }

@@ -22,9 +22,11 @@ ObservationBuilder::ObservationBuilder(std::shared_ptr<const Grid> grid, ObsSpec
   padded_height_ = grid_->height() + 2 * r;
   padded_vertex_.assign(static_cast<size_t>(padded_width_) * padded_height_, kNoVertex);
   for (int y = 0; y < grid_->height(); ++y)
-    for (int x = 0; x < grid_->width(); ++x) padded_vertex_[padded_index(x, y)] = grid_->vertex(x, y);
+    for (int x = 0; x < grid_->width(); ++x)
+      padded_vertex_[padded_index(x, y)] = grid_->vertex(x, y);
   padded_obstacle_.resize(padded_vertex_.size());
-  for (size_t k = 0; k < padded_vertex_.size(); ++k) padded_obstacle_[k] = padded_vertex_[k] < 0 ? 1.0f : 0.0f;
+  for (size_t k = 0; k < padded_vertex_.size(); ++k)
+    padded_obstacle_[k] = padded_vertex_[k] < 0 ? 1.0f : 0.0f;
 }
 
 Cell ObservationBuilder::goal_marker(Cell at, Cell goal) const {
@@ -38,7 +40,8 @@ Cell ObservationBuilder::goal_marker(Cell at, Cell goal) const {
 void ObservationBuilder::build(const Config& q, const DistTable& dist, float* out,
                                ObsWorkspace* ws) const {
   const int n = static_cast<int>(q.size());
-  if (dist.num_agents() != n) throw Error("ObservationBuilder: DistTable and configuration differ in agents");
+  if (dist.num_agents() != n)
+    throw Error("ObservationBuilder: DistTable and configuration differ in agents");
   const size_t padded = padded_vertex_.size();
   if (ws->occupant.size() < padded) ws->occupant.assign(padded, -1);
   int32_t* occupant = ws->occupant.data();
@@ -48,7 +51,8 @@ void ObservationBuilder::build(const Config& q, const DistTable& dist, float* ou
   for (int i = 0; i < n; ++i) occupant[padded_index(grid_->x(q[i]), grid_->y(q[i]))] = -1;
 }
 
-void ObservationBuilder::build(const Config& q, const DistTable& dist, std::vector<float>* out) const {
+void ObservationBuilder::build(const Config& q, const DistTable& dist,
+                               std::vector<float>* out) const {
   ObsWorkspace ws;
   out->resize(q.size() * static_cast<size_t>(spec_.floats_per_agent()));
   build(q, dist, out->data(), &ws);

@@ -13,11 +13,13 @@
 
 namespace lagat::test {
 
-inline std::shared_ptr<Grid> grid_from_rows(const std::vector<std::string>& rows, const std::string& name) {
+inline std::shared_ptr<Grid> grid_from_rows(const std::vector<std::string>& rows,
+                                            const std::string& name) {
   std::vector<bool> free_cells;
   for (const auto& r : rows)
     for (char c : r) free_cells.push_back(c == '.');
-  return std::make_shared<Grid>(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), free_cells, name);
+  return std::make_shared<Grid>(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()),
+                                free_cells, name);
 }
 
 // Paths as (x, y) per agent per step -> a Solution on g.

@@ -33,7 +33,8 @@ std::shared_ptr<const TrajectoryData> walks(int episodes, int agents, int steps,
       const VertexId v = static_cast<VertexId>(rng() % g->num_vertices());
       if (used.insert(v).second) q.push_back(v);
     }
-    for (int i = 0; i < agents; ++i) ep.goals.push_back(static_cast<int16_t>(rng() % g->num_vertices()));
+    for (int i = 0; i < agents; ++i)
+      ep.goals.push_back(static_cast<int16_t>(rng() % g->num_vertices()));
     for (int t = 0; t <= steps; ++t) {
       for (VertexId v : q) ep.positions.push_back(static_cast<int16_t>(v));
       for (VertexId& v : q) {
@@ -128,8 +129,9 @@ std::vector<Batch> epoch(std::shared_ptr<const TrajectoryData> data, LoaderOptio
 bool same(const std::vector<Batch>& a, const std::vector<Batch>& b) {
   if (a.size() != b.size()) return false;
   for (size_t k = 0; k < a.size(); ++k)
-    if (a[k].samples != b[k].samples || a[k].node_features != b[k].node_features || a[k].labels != b[k].labels ||
-        a[k].edge_src != b[k].edge_src || a[k].edge_dst != b[k].edge_dst || a[k].edge_features != b[k].edge_features)
+    if (a[k].samples != b[k].samples || a[k].node_features != b[k].node_features ||
+        a[k].labels != b[k].labels || a[k].edge_src != b[k].edge_src ||
+        a[k].edge_dst != b[k].edge_dst || a[k].edge_features != b[k].edge_features)
       return false;
   return true;
 }

@@ -16,13 +16,15 @@ namespace {
 // solutions for good-a, good-b (valid), bad (vertex conflict), junk (malformed).
 std::string make_expert_dir(const test::ScratchDir& dir) {
   const test::HandMade a = test::episode_a(), b = test::episode_b();
-  for (const char* id : {"good-a", "bad", "unsolved", "gone", "junk"}) test::write_instance(dir, id, a);
+  for (const char* id : {"good-a", "bad", "unsolved", "gone", "junk"})
+    test::write_instance(dir, id, a);
   test::write_instance(dir, "good-b", b);
   std::string index = "id,map,scen,agents,seed,kind\n";
   for (const char* id : {"good-a", "good-b", "bad", "unsolved", "gone", "junk"}) {
     const std::string map = std::string(id) == "good-b" ? "b.map" : "a.map";
     index += std::string(id) + ",maps/" + map + ",scens/" + id + ".scen," +
-             (std::string(id) == "good-b" ? "3" : "2") + ",7," + (std::string(id) == "good-b" ? "maze" : "random") + "\n";
+             (std::string(id) == "good-b" ? "3" : "2") + ",7," +
+             (std::string(id) == "good-b" ? "maze" : "random") + "\n";
   }
   dir.file("index.csv", index);
   SolveStats stats;
@@ -32,10 +34,12 @@ std::string make_expert_dir(const test::ScratchDir& dir) {
   ResultFile bad = make_result(a.ins, a.sol, stats);
   bad.solution[1][1] = bad.solution[1][0];
   write_result(dir.path() + "/out/solutions/bad.txt", bad);
-  dir.file("out/solutions/junk.txt", "agents=2\nsolved=1\nstarts=(0,0),(4,3),\nsolution=\n0:(0,0)(4,3)\n");
+  dir.file("out/solutions/junk.txt",
+           "agents=2\nsolved=1\nstarts=(0,0),(4,3),\nsolution=\n0:(0,0)(4,3)\n");
   dir.file("out/expert.csv",
            "id,solved,timeout_s,soc,soc_lb,makespan,sum_of_loss,time_ms\n"
-           "good-a,1,5,4,4,2,4,3\ngood-b,1,1,6,6,3,5,2\nbad,1,1,4,4,2,4,1\nunsolved,0,60,0,4,0,0,60000\n");
+           "good-a,1,5,4,4,2,4,3\ngood-b,1,1,6,6,3,5,2\nbad,1,1,4,4,2,4,1\nunsolved,0,60,0,4,0,0,"
+           "60000\n");
   return dir.path() + "/out";
 }
 
@@ -50,7 +54,8 @@ TEST(Pack, ValidatesAndCounts) {
   EXPECT_EQ(report.missing, 1);
   ASSERT_EQ(report.rejected.size(), 2u);
   EXPECT_EQ(report.rejected[0].id, "bad");
-  EXPECT_NE(report.rejected[0].reason.find("at step 1, agent 1"), std::string::npos) << report.rejected[0].reason;
+  EXPECT_NE(report.rejected[0].reason.find("at step 1, agent 1"), std::string::npos)
+      << report.rejected[0].reason;
   EXPECT_EQ(report.rejected[1].id, "junk");
   ASSERT_EQ(d.episodes.size(), 2u);
   ASSERT_EQ(d.maps.size(), 2u);
@@ -93,13 +98,15 @@ TEST(Pack, RealLacam3Fixtures) {
   const std::string shared = test::shared_dir();
   const std::string map = shared + "/maps/movingai/random-32-32-10.map";
   const std::string scen = shared + "/maps/movingai/random-32-32-10-random-1.scen";
-  dir.file("index.csv", "id,map,scen,agents,seed,kind\nn100," + map + "," + scen + ",100,0,eval\nn400," + map +
-                            "," + scen + ",400,0,eval\n");
-  for (const auto& [id, file] : {std::pair<std::string, std::string>{"n100", "lacam3_random-32-32-10_random-1_N100_t1.txt"},
-                                 {"n400", "lacam3_random-32-32-10_random-1_N400_t10.txt"}})
+  dir.file("index.csv", "id,map,scen,agents,seed,kind\nn100," + map + "," + scen +
+                            ",100,0,eval\nn400," + map + "," + scen + ",400,0,eval\n");
+  for (const auto& [id, file] :
+       {std::pair<std::string, std::string>{"n100", "lacam3_random-32-32-10_random-1_N100_t1.txt"},
+        {"n400", "lacam3_random-32-32-10_random-1_N400_t10.txt"}})
     dir.file("out/solutions/" + id + ".txt", read_file(shared + "/fixtures/" + file));
   PackReport report;
-  const TrajectoryData d = collect_episodes({{dir.path() + "/index.csv", dir.path() + "/out"}}, &report);
+  const TrajectoryData d =
+      collect_episodes({{dir.path() + "/index.csv", dir.path() + "/out"}}, &report);
   for (const auto& r : report.rejected) ADD_FAILURE() << r.id << ": " << r.reason;
   ASSERT_EQ(d.episodes.size(), 2u);
   EXPECT_EQ(d.maps.size(), 1u);

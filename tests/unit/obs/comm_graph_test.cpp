@@ -24,7 +24,7 @@ TEST(CommGraph, RadiusBoundaryIsEuclideanInclusive) {
   auto g = empty_grid(30, 30);
   // agent 0 at (10,10); others at squared distances 49, 50, 41, 50, 49, 98
   const Config q = {g->vertex(10, 10), g->vertex(17, 10), g->vertex(17, 11), g->vertex(14, 15),
-                    g->vertex(15, 15), g->vertex(10, 3), g->vertex(3, 3)};
+                    g->vertex(15, 15), g->vertex(10, 3),  g->vertex(3, 3)};
   const CommGraph cg = build_comm_graph(*g, q, 7);
   const auto e = edges_of(cg);
   EXPECT_TRUE(e.count({1, 0}));   // (7,0): exactly on the radius
@@ -33,7 +33,8 @@ TEST(CommGraph, RadiusBoundaryIsEuclideanInclusive) {
   EXPECT_FALSE(e.count({4, 0}));  // (5,5): 7.07
   EXPECT_TRUE(e.count({5, 0}));   // (0,-7)
   EXPECT_FALSE(e.count({6, 0}));  // (-7,-7): inside a Chebyshev square, not the disc
-  for (size_t k = 0; k < q.size(); ++k) EXPECT_FALSE(e.count({int64_t(k), int64_t(k)})) << "self loop";
+  for (size_t k = 0; k < q.size(); ++k)
+    EXPECT_FALSE(e.count({int64_t(k), int64_t(k)})) << "self loop";
   // features: dx = x_j - x_i, dy = y_j - y_i, |dx|+|dy|
   EXPECT_EQ(e.at({3, 0}), (std::vector<float>{4, 5, 9}));
   EXPECT_EQ(e.at({0, 3}), (std::vector<float>{-4, -5, 9}));
@@ -52,8 +53,10 @@ TEST(CommGraph, OrderedByDestinationThenSource) {
   append_comm_graph(*g, q, 7, 0, &two);
   append_comm_graph(*g, q, 1, 3, &two);  // radius 1: neighbours only, nodes 3..5
   EXPECT_EQ(two.num_edges(), 6u + 4u);
-  EXPECT_EQ(std::vector<int64_t>(two.src.begin() + 6, two.src.end()), (std::vector<int64_t>{4, 3, 5, 4}));
-  EXPECT_EQ(std::vector<int64_t>(two.dst.begin() + 6, two.dst.end()), (std::vector<int64_t>{3, 4, 4, 5}));
+  EXPECT_EQ(std::vector<int64_t>(two.src.begin() + 6, two.src.end()),
+            (std::vector<int64_t>{4, 3, 5, 4}));
+  EXPECT_EQ(std::vector<int64_t>(two.dst.begin() + 6, two.dst.end()),
+            (std::vector<int64_t>{3, 4, 4, 5}));
 }
 
 TEST(CommGraph, CellScanEqualsAllPairs) {

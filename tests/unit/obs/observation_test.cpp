@@ -100,9 +100,7 @@ TEST(Observation, GoalOutsideFovEachOctant) {
 }
 
 TEST(Observation, MapEdgesAreObstacles) {
-  auto g = grid_from_rows({"....",
-                           ".@..",
-                           "...."});
+  auto g = grid_from_rows({"....", ".@..", "...."});
   ObsSpec spec;
   spec.fov_radius = 2;
   ObservationBuilder builder(g, spec);
@@ -113,7 +111,8 @@ TEST(Observation, MapEdgesAreObstacles) {
     for (int dx = -2; dx <= 2; ++dx) {
       const int x = dx, y = dy;
       const bool blocked = !g->is_free(x, y);
-      EXPECT_EQ(at(obs, spec, 0, ObsSpec::kObstacles, dx, dy), blocked ? 1.0f : 0.0f) << dx << "," << dy;
+      EXPECT_EQ(at(obs, spec, 0, ObsSpec::kObstacles, dx, dy), blocked ? 1.0f : 0.0f)
+          << dx << "," << dy;
       if (blocked) {
         EXPECT_EQ(at(obs, spec, 0, ObsSpec::kCostToGo, dx, dy), 0.0f);
       }
@@ -156,7 +155,8 @@ TEST(Observation, OtherAgents) {
   DistTable one(g, {g->vertex(0, 0)});
   std::vector<float> single(spec.floats_per_agent());
   builder.build({g->vertex(10, 10)}, one, single.data(), &ws);
-  for (int k = 0; k < spec.cells(); ++k) EXPECT_EQ(single[ObsSpec::kAgents * spec.cells() + k], 0.0f);
+  for (int k = 0; k < spec.cells(); ++k)
+    EXPECT_EQ(single[ObsSpec::kAgents * spec.cells() + k], 0.0f);
 }
 
 TEST(Observation, CostToGoValues) {
@@ -164,9 +164,7 @@ TEST(Observation, CostToGoValues) {
   //   6 5 4 3 2
   //   5 @ @ @ 1
   //   4 3 2 1 0
-  auto g = grid_from_rows({".....",
-                           ".@@@.",
-                           "....."});
+  auto g = grid_from_rows({".....", ".@@@.", "....."});
   ObsSpec spec;
   spec.fov_radius = 2;
   ObservationBuilder builder(g, spec);
@@ -181,7 +179,7 @@ TEST(Observation, CostToGoValues) {
   EXPECT_FLOAT_EQ(ctg(0, 2), -0.5f);
   EXPECT_FLOAT_EQ(ctg(1, 2), -0.75f);
   EXPECT_FLOAT_EQ(ctg(2, 2), -1.0f);
-  EXPECT_FLOAT_EQ(ctg(1, 1), 0.0f);  // obstacle
+  EXPECT_FLOAT_EQ(ctg(1, 1), 0.0f);   // obstacle
   EXPECT_FLOAT_EQ(ctg(-1, 0), 0.0f);  // outside
   // agent at (2,2): d0 = 2
   builder.build({g->vertex(2, 2)}, dist, &obs);
@@ -193,8 +191,7 @@ TEST(Observation, CostToGoValues) {
 }
 
 TEST(Observation, UnreachableCellsHaveZeroCostToGo) {
-  auto g = grid_from_rows({"..@.",
-                           "..@."});
+  auto g = grid_from_rows({"..@.", "..@."});
   ObsSpec spec;
   spec.fov_radius = 3;
   ObservationBuilder builder(g, spec);
@@ -202,18 +199,21 @@ TEST(Observation, UnreachableCellsHaveZeroCostToGo) {
   std::vector<float> obs;
   builder.build({g->vertex(0, 0)}, dist, &obs);
   EXPECT_FLOAT_EQ(at(obs, spec, 0, ObsSpec::kCostToGo, 1, 1), -1.0f / 3.0f);  // (0-2)/6
-  EXPECT_FLOAT_EQ(at(obs, spec, 0, ObsSpec::kCostToGo, 3, 0), 0.0f);  // other component
-  EXPECT_FLOAT_EQ(at(obs, spec, 0, ObsSpec::kObstacles, 3, 0), 0.0f);  // but free
+  EXPECT_FLOAT_EQ(at(obs, spec, 0, ObsSpec::kCostToGo, 3, 0), 0.0f);          // other component
+  EXPECT_FLOAT_EQ(at(obs, spec, 0, ObsSpec::kObstacles, 3, 0), 0.0f);         // but free
 }
 
 // Direct transcription of DESIGN §6, cell by cell, with floating-point projection.
-std::vector<float> reference_observation(const Grid& g, const Config& q, const Config& goals, int r) {
+std::vector<float> reference_observation(const Grid& g, const Config& q, const Config& goals,
+                                         int r) {
   const int s = 2 * r + 1;
   std::vector<float> out(q.size() * 4 * s * s, 0.0f);
   for (size_t i = 0; i < q.size(); ++i) {
     const auto dist = bfs_distances(g, goals[i]);
     const Cell a = g.cell(q[i]), gc = g.cell(goals[i]);
-    auto put = [&](int c, int dx, int dy, float v) { out[((i * 4 + c) * s + dy + r) * s + dx + r] = v; };
+    auto put = [&](int c, int dx, int dy, float v) {
+      out[((i * 4 + c) * s + dy + r) * s + dx + r] = v;
+    };
     for (int dy = -r; dy <= r; ++dy)
       for (int dx = -r; dx <= r; ++dx) {
         const int x = a.x + dx, y = a.y + dy;
@@ -224,7 +224,8 @@ std::vector<float> reference_observation(const Grid& g, const Config& q, const C
         for (size_t j = 0; j < q.size(); ++j)
           if (j != i && g.cell(q[j]) == Cell{x, y}) put(1, dx, dy, 1);
         const int dv = dist[g.vertex(x, y)];
-        if (dv != DistTable::kUnreachable && dist[q[i]] != DistTable::kUnreachable) put(3, dx, dy, (dv - dist[q[i]]) / float(2 * r));
+        if (dv != DistTable::kUnreachable && dist[q[i]] != DistTable::kUnreachable)
+          put(3, dx, dy, (dv - dist[q[i]]) / float(2 * r));
       }
     const double gx = gc.x - a.x, gy = gc.y - a.y;
     const double m = std::max(std::abs(gx), std::abs(gy));
@@ -256,7 +257,8 @@ TEST(Observation, MatchesReferenceOnRandomConfigurations) {
     builder.build(q, dist, &obs);
     const auto ref = reference_observation(*g, q, goals, 5);
     ASSERT_EQ(obs.size(), ref.size());
-    for (size_t k = 0; k < obs.size(); ++k) ASSERT_FLOAT_EQ(obs[k], ref[k]) << "trial " << trial << " float " << k;
+    for (size_t k = 0; k < obs.size(); ++k)
+      ASSERT_FLOAT_EQ(obs[k], ref[k]) << "trial " << trial << " float " << k;
   }
 }
 

@@ -25,8 +25,8 @@
 namespace lagat {
 
 struct LoaderOptions {
-  int batch_size = 64;    // configurations per batch (the paper's 64)
-  uint64_t seed = 0;      // shuffling; epoch e uses a stream derived from (seed, e)
+  int batch_size = 64;  // configurations per batch (the paper's 64)
+  uint64_t seed = 0;    // shuffling; epoch e uses a stream derived from (seed, e)
   bool shuffle = true;
   bool drop_last = false;  // drop a final batch smaller than batch_size
   ObsSpec obs;

@@ -23,10 +23,10 @@ struct PackRejection {
 };
 
 struct PackReport {
-  long long instances = 0;  // index rows read
-  long long packed = 0;     // valid solutions stored
-  long long unsolved = 0;   // expert.csv says solved=0 (and no solution file)
-  long long missing = 0;    // no solution file and no expert.csv verdict
+  long long instances = 0;              // index rows read
+  long long packed = 0;                 // valid solutions stored
+  long long unsolved = 0;               // expert.csv says solved=0 (and no solution file)
+  long long missing = 0;                // no solution file and no expert.csv verdict
   std::vector<PackRejection> rejected;  // solution files that failed validation
 };
 

@@ -53,7 +53,8 @@ struct AppendOptions {
 // Every episode is checked with find_violation against its map (starts = row 0,
 // goals = its goals) and the whole append is refused with lagat::Error naming
 // the episode when one is invalid.
-void append_store(const std::string& path, const TrajectoryData& add, const AppendOptions& options = {});
+void append_store(const std::string& path, const TrajectoryData& add,
+                  const AppendOptions& options = {});
 
 // Concatenates the committed contents of `inputs` into a new file `out` (maps deduplicated).
 void merge_stores(const std::vector<std::string>& inputs, const std::string& out);

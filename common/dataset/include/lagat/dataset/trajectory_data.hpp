@@ -41,7 +41,8 @@ struct Episode {
   std::string kind;         // index.csv kind (maze, random, target, ...)
   int32_t map_id = 0;       // index into TrajectoryData::maps
   int32_t soc = 0, soc_lb = 0;
-  double timeout_s = std::numeric_limits<double>::quiet_NaN();  // staged expert limit used; NaN unknown
+  double timeout_s =
+      std::numeric_limits<double>::quiet_NaN();  // staged expert limit used; NaN unknown
   EpisodeSource source = EpisodeSource::kExpert;
   std::vector<int16_t> goals;      // n vertex ids
   std::vector<int16_t> positions;  // (T+1) x n vertex ids; row t = the configuration at t
@@ -50,7 +51,9 @@ struct Episode {
   int makespan() const {  // T
     return goals.empty() ? 0 : static_cast<int>(positions.size() / goals.size()) - 1;
   }
-  const int16_t* row(int t) const { return positions.data() + static_cast<size_t>(t) * goals.size(); }
+  const int16_t* row(int t) const {
+    return positions.data() + static_cast<size_t>(t) * goals.size();
+  }
   Config config(int t) const { return Config(row(t), row(t) + goals.size()); }
   Config goal_config() const { return Config(goals.begin(), goals.end()); }
   // Builds an episode from a validated solution (throws Error when a vertex id
@@ -62,7 +65,7 @@ struct TrajectoryData {
   std::vector<StoredMap> maps;
   std::vector<Episode> episodes;
 
-  long long num_agent_steps() const;  // sum of n * T: training samples (agent-observations)
+  long long num_agent_steps() const;     // sum of n * T: training samples (agent-observations)
   long long num_configurations() const;  // sum of T: (configuration, next configuration) pairs
 };
 

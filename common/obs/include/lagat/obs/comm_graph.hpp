@@ -24,12 +24,16 @@ namespace lagat {
 
 struct CommGraph {
   static constexpr int kEdgeFeatures = 3;
-  std::vector<int64_t> src;       // E: sending agent j
-  std::vector<int64_t> dst;       // E: receiving agent i
-  std::vector<float> features;    // E x 3: (x_j - x_i, y_j - y_i, |dx| + |dy|)
+  std::vector<int64_t> src;     // E: sending agent j
+  std::vector<int64_t> dst;     // E: receiving agent i
+  std::vector<float> features;  // E x 3: (x_j - x_i, y_j - y_i, |dx| + |dy|)
 
   size_t num_edges() const { return src.size(); }
-  void clear() { src.clear(); dst.clear(); features.clear(); }
+  void clear() {
+    src.clear();
+    dst.clear();
+    features.clear();
+  }
 };
 
 // How pairs are found; all give the same edges in the same order. kAuto picks all

@@ -49,7 +49,9 @@ class ObservationBuilder {
   Cell goal_marker(Cell at, Cell goal) const;
 
  private:
-  int padded_index(int x, int y) const { return (y + spec_.fov_radius) * padded_width_ + x + spec_.fov_radius; }
+  int padded_index(int x, int y) const {
+    return (y + spec_.fov_radius) * padded_width_ + x + spec_.fov_radius;
+  }
   void build_agent(int i, const Config& q, const DistTable& dist, const int32_t* occupant,
                    float* out) const;
 
