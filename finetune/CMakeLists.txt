@@ -1,2 +1,8 @@
-add_executable(finetune main.cpp)
-target_link_libraries(finetune PRIVATE lagat_util)
+# finetune: continues training a pre-trained MAGAT* on one target map's data,
+# through the same training library (lagat_training) as train.
+if(TARGET lagat_training)
+  add_executable(finetune main.cpp)
+  target_link_libraries(finetune PRIVATE lagat_training CLI11::CLI11)
+else()
+  message(STATUS "finetune: skipped (libtorch not found; set Torch_DIR)")
+endif()

@@ -1,11 +1,22 @@
 // solve: LaGAT and baselines on one instance or an index; `solve check` validates
-// a lacam3 result.txt against its instance.
+// a lacam3 result.txt against its instance. See docs/solve.md.
 #include <CLI/CLI.hpp>
-#include <cstdio>
+#include <spdlog/spdlog.h>
 
+#include <cstdio>
+#include <filesystem>
+
+#include "lagat/gen/layouts.hpp"
+#include "lagat/guidance/solve_batch.hpp"
+#include "lagat/guidance/solve_runner.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/result_io.hpp"
 #include "lagat/util/error.hpp"
+#include "lagat/util/log.hpp"
+#include "lagat/util/strings.hpp"
+#ifdef LAGAT_HAVE_MODEL
+#include "lagat/model/policy.hpp"
+#endif
 
 namespace {
 
@@ -25,23 +36,158 @@ int run_check(const std::string& map, const std::string& scen, int n, const std:
   return 0;
 }
 
+struct Flags {
+  std::string map, scen, out = "result.txt", index, out_dir, shard, modes = "lagat", label;
+  std::string model = "models/magat-quick/model.pt", device = "cpu";
+  int agents = 0, seed = 0, verbose = 1, jobs = 1, threads = 0;
+  double time_limit_s = 30;
+  bool no_dd = false, no_lns = false, no_progress = false;
+  lagat::SolveOptions base;
+};
+
+std::vector<lagat::SolveOptions> solvers(const Flags& f) {
+  std::vector<lagat::SolveOptions> out;
+  for (const auto& part : lagat::split(f.modes, ',')) {
+    lagat::SolveOptions o = f.base;
+    o.kind = lagat::parse_solver_kind(lagat::trim(part));
+    o.deadlock_detection = !f.no_dd;
+    o.lns = !f.no_lns;
+    out.push_back(o);
+  }
+  if (!f.label.empty()) {
+    if (out.size() != 1) throw lagat::Error("--label names one solver; give a single --mode with it");
+    out[0].label = f.label;
+  }
+  return out;
+}
+
+bool any_needs_model(const std::vector<lagat::SolveOptions>& s) {
+  for (const auto& o : s)
+    if (o.needs_model()) return true;
+  return false;
+}
+
+std::unique_ptr<lagat::ActionModel> load_model(const Flags& f) {
+#ifdef LAGAT_HAVE_MODEL
+  if (!std::filesystem::exists(f.model))
+    throw lagat::Error("model " + f.model + " not found (give --model DIR/model.pt; see docs/solve.md)");
+  lagat::PolicyOptions po;
+  po.device = f.device;
+  auto policy = std::make_shared<const lagat::Policy>(f.model, lagat::ModelExpectation{}, po);
+  return std::make_unique<lagat::PolicyActionModel<lagat::Policy>>(policy);
+#else
+  throw lagat::Error("this solve was built without libtorch: modes lagat and cspibt are unavailable (" +
+                     f.model + ")");
+#endif
+}
+
+int solve_one(const Flags& f, const lagat::SolveOptions& o) {
+  const lagat::gen::ResolvedMap map = lagat::gen::resolve_map(f.map);
+  lagat::Instance ins = lagat::load_instance(map.grid, f.scen, f.agents);
+  ins.map_path = f.map;
+  std::unique_ptr<lagat::ActionModel> model;
+  if (o.needs_model()) model = load_model(f);
+  spdlog::info("solve: {} with {} agents on {}, limit {} s", o.name(), ins.num_agents(), map.name,
+               f.time_limit_s);
+  const lagat::SolveRun run = lagat::run_solver(ins, o, model.get(), f.seed, f.time_limit_s * 1000.0);
+  if (!run.problem.empty()) throw lagat::Error(run.problem);
+  lagat::write_result(f.out, run.result);
+  const auto& s = run.search;
+  if (o.needs_model())
+    spdlog::info("solve: {} model calls, featurise {:.0f} ms, inference {:.0f} ms", run.guidance.calls,
+                 run.guidance.featurise_ms, run.guidance.inference_ms);
+  if (!s.solved()) {
+    spdlog::warn("solve: no solution ({:.0f} ms){}; wrote {}", s.elapsed_ms,
+                 s.exhausted ? ", search space exhausted" : "", f.out);
+    return 3;
+  }
+  spdlog::info("solve: soc={} (lb {}), first solution at {:.0f} ms (sum_of_loss {}), final sum_of_loss {}; wrote {}",
+               *run.result.find("soc"), *run.result.find("soc_lb"), s.time_initial_ms, s.cost_initial, s.cost,
+               f.out);
+  return 0;
+}
+
+int solve_batch(const Flags& f, const std::vector<lagat::SolveOptions>& s) {
+  lagat::SolveBatchOptions o;
+  o.index_path = f.index;
+  o.out_dir = f.out_dir;
+  o.solvers = s;
+  o.time_limit_s = f.time_limit_s;
+  o.jobs = f.jobs;
+  o.shard = lagat::parse_shard(f.shard);
+  o.progress = !f.no_progress;
+  if (any_needs_model(s)) {
+    load_model(f);  // fail early on a bad model path
+    o.make_model = [&f] { return load_model(f); };
+  }
+  const lagat::SolveBatchSummary r = lagat::run_solve_batch(o);
+  spdlog::info("solve: {} runs: {} solved, {} skipped (done before), {} unsolved, {} errors", r.runs, r.solved,
+               r.skipped, r.unsolved, r.errors);
+  return r.errors > 0 ? 1 : 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"solve: plan collision-free paths (LaGAT and baselines); 'solve check' validates a result"};
+  CLI::App app{
+      "solve: plan collision-free paths with LaGAT (LaCAM* guided by MAGAT*) or a baseline.\n"
+      "One instance: solve -m MAP -i SCEN -N n -t SEC -o result.txt [--mode lagat|lacam|lacam-star|cspibt]\n"
+      "              [--model DIR/model.pt] [-s seed] [--no-dd] [--no-lns] [--dd-depth d]\n"
+      "Batch:        solve --index DIR/index.csv --out DIR --mode lagat,lacam-star,... [--jobs J] [--shard i/N]\n"
+      "Check:        solve check -m MAP -i SCEN -N n RESULT\n"
+      "Exit status: 0 solved / batch complete, 3 single instance unsolved, 1-2 errors."};
   app.require_subcommand(0, 1);
-  std::string map, scen, result;
-  int n = 0;
-  auto* check = app.add_subcommand("check", "exit 0 iff RESULT is a valid solution of the instance; exit 1 with the first violation otherwise");
-  check->add_option("-m,--map", map, "MovingAI .map file")->required()->check(CLI::ExistingFile);
-  check->add_option("-i,--scen", scen, "MovingAI .scen file")->required()->check(CLI::ExistingFile);
-  check->add_option("-N,--agents", n, "number of agents (default: the file's agents=)");
-  check->add_option("RESULT", result, "lacam3 result.txt")->required()->check(CLI::ExistingFile);
+  std::string cmap, cscen, cresult;
+  int cn = 0;
+  auto* check = app.add_subcommand(
+      "check", "exit 0 iff RESULT is a valid solution of the instance; exit 1 with the first violation otherwise");
+  check->add_option("-m,--map", cmap, "MovingAI .map file")->required()->check(CLI::ExistingFile);
+  check->add_option("-i,--scen", cscen, "MovingAI .scen file")->required()->check(CLI::ExistingFile);
+  check->add_option("-N,--agents", cn, "number of agents (default: the file's agents=)");
+  check->add_option("RESULT", cresult, "lacam3 result.txt")->required()->check(CLI::ExistingFile);
+
+  Flags f;
+  app.add_option("-m,--map", f.map, "MovingAI .map file or a built-in layout name (e.g. dense-warehouse)");
+  app.add_option("-i,--scen", f.scen, "MovingAI .scen file");
+  app.add_option("-N,--num", f.agents, "number of agents (first N of the scen)")->check(CLI::PositiveNumber);
+  app.add_option("-t,--time_limit_sec", f.time_limit_s, "time limit in seconds (per run)")->capture_default_str();
+  app.add_option("-o,--output", f.out, "result file (lacam3 format)")->capture_default_str();
+  app.add_option("-s,--seed", f.seed, "random seed (batch: the index's seed column)")->capture_default_str();
+  app.add_option("-v,--verbose", f.verbose, "0 warnings, 1 info, 2 debug")->capture_default_str();
+  app.add_option("--mode", f.modes, "lagat, lacam, lacam-star or cspibt (batch: a comma list)")
+      ->capture_default_str();
+  app.add_option("--model", f.model, "model.pt (model.json beside it) for lagat and cspibt")->capture_default_str();
+  app.add_option("--device", f.device, "model device: cpu or cuda[:K]")->capture_default_str();
+  app.add_option("--threads", f.threads, "torch intra-op threads (0: all cores)")->capture_default_str();
+  app.add_flag("--no-dd", f.no_dd, "lagat: no deadlock detection");
+  app.add_flag("--no-lns", f.no_lns, "lagat: no LNS refinement after the first solution");
+  app.add_option("--dd-depth", f.base.dd_depth, "lagat: deadlock detection depth (ancestors)")
+      ->capture_default_str()->check(CLI::Range(1, 64));
+  app.add_option("--max-steps", f.base.max_steps, "cspibt: step limit")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--label", f.label, "solver name in outputs (e.g. lagat-no-finetune for another model)");
+  app.add_option("--index", f.index, "batch: index.csv of the instances");
+  app.add_option("--out", f.out_dir, "batch: output directory (results/, results.csv)");
+  app.add_option("--jobs", f.jobs, "batch: instances solved at once")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--shard", f.shard, "batch: i/N, this job's share (default: SLURM array variables)");
+  app.add_flag("--no-progress", f.no_progress, "batch: no progress bar");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*check) return run_check(map, scen, n, result);
-    std::fprintf(stderr, "solve: solving is not implemented yet; only 'solve check' is (see --help)\n");
-    return 2;
+    if (*check) return run_check(cmap, cscen, cn, cresult);
+    lagat::init_logging(f.verbose);
+#ifdef LAGAT_HAVE_MODEL
+    lagat::set_torch_threads(f.threads);
+#endif
+    const std::vector<lagat::SolveOptions> s = solvers(f);
+    if (!f.index.empty()) {
+      if (f.out_dir.empty()) throw lagat::Error("--index needs --out DIR");
+      return solve_batch(f, s);
+    }
+    if (f.map.empty() || f.scen.empty() || f.agents <= 0)
+      throw lagat::Error("give -m MAP -i SCEN -N n (one instance), --index FILE --out DIR (batch) or check; see --help");
+    if (s.size() != 1) throw lagat::Error("one instance takes one --mode");
+    return solve_one(f, s[0]);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "solve: error: %s\n", e.what());
     return 2;

@@ -73,10 +73,10 @@ BatchTensors to_tensors(Batch& b, const ObsSpec& obs, const torch::Device& devic
   const auto i64 = torch::TensorOptions().dtype(torch::kLong);
   const int64_t n = b.num_nodes, e = b.num_edges;
   BatchTensors t;
-  t.graph.observations =
-      torch::from_blob(b.node_features.data(), {n, ObsSpec::kChannels, obs.side(), obs.side()}, f32);
-  t.graph.edge_index = torch::stack(
-      {torch::from_blob(b.edge_src.data(), {e}, i64), torch::from_blob(b.edge_dst.data(), {e}, i64)});
+  t.graph.observations = torch::from_blob(b.node_features.data(),
+                                          {n, ObsSpec::kChannels, obs.side(), obs.side()}, f32);
+  t.graph.edge_index = torch::stack({torch::from_blob(b.edge_src.data(), {e}, i64),
+                                     torch::from_blob(b.edge_dst.data(), {e}, i64)});
   t.graph.edge_features = torch::from_blob(b.edge_features.data(), {e, kEdgeFeatures}, f32);
   t.labels = torch::from_blob(b.labels.data(), {n}, i64);
   t.graph = t.graph.to(device);
@@ -107,8 +107,9 @@ EpochTotals evaluate(Magat& model, Loader& loader, const ObsSpec& obs, const tor
     const BatchTensors t = to_tensors(b, obs, dev);
     const torch::Tensor logits = model->forward(t.graph);
     namespace F = torch::nn::functional;
-    totals.add(F::cross_entropy(logits, t.labels, F::CrossEntropyFuncOptions().reduction(torch::kSum)),
-               logits, t.labels);
+    totals.add(
+        F::cross_entropy(logits, t.labels, F::CrossEntropyFuncOptions().reduction(torch::kSum)),
+        logits, t.labels);
   }
   model->train();
   return totals;
@@ -119,18 +120,35 @@ void set_lr(torch::optim::Optimizer& opt, double lr) {
     static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
 }
 
+// finetune: the pre-trained weights of o.init_weights (architecture checked).
+void copy_initial_weights(const TrainOptions& o, Magat& model) {
+  ModelExpectation expected;
+  expected.observation = o.obs;
+  expected.check_architecture = true;
+  expected.architecture = o.architecture;
+  LoadedModel init = load_model(o.init_weights, expected);
+  torch::NoGradGuard no_grad;
+  auto src = init.model->named_parameters();
+  for (auto& p : model->named_parameters()) p.value().copy_(src[p.key()]);
+  auto src_buffers = init.model->named_buffers();
+  for (auto& b : model->named_buffers()) b.value().copy_(src_buffers[b.key()]);
+  spdlog::info("initial weights from {}", o.init_weights);
+}
+
 // Settings a resumed run must share with the run that wrote the checkpoint.
 json resume_settings(const TrainOptions& o, const std::string& data_path) {
-  return {{"data", fs::absolute(data_path).lexically_normal().string()},
-          {"architecture", to_json(o.architecture)},
-          {"observation", to_json(o.obs)},
-          {"batch_size", o.batch_size},
-          {"lr_max", o.lr_max},
-          {"lr_min", o.lr_min},
-          {"weight_decay", o.weight_decay},
-          {"validation_fraction", o.validation_fraction},
-          {"seed", o.seed},
-          {"epochs", o.total_epochs()}};
+  json s = {{"data", fs::absolute(data_path).lexically_normal().string()},
+            {"architecture", to_json(o.architecture)},
+            {"observation", to_json(o.obs)},
+            {"batch_size", o.batch_size},
+            {"lr_max", o.lr_max},
+            {"lr_min", o.lr_min},
+            {"weight_decay", o.weight_decay},
+            {"validation_fraction", o.validation_fraction},
+            {"seed", o.seed},
+            {"epochs", o.total_epochs()}};
+  if (!o.init_weights.empty()) s["init_weights"] = o.init_weights;
+  return s;
 }
 
 void check_resume_settings(const json& saved, const json& now, const std::string& path) {
@@ -138,21 +156,24 @@ void check_resume_settings(const json& saved, const json& now, const std::string
     if (!saved.contains(it.key()) || saved.at(it.key()) != it.value())
       throw Error(path + ": the checkpoint was written with " + it.key() + " = " +
                   (saved.contains(it.key()) ? saved.at(it.key()).dump() : "(none)") +
-                  ", this run has " + it.value().dump() + " (use the same options, or a new --out)");
+                  ", this run has " + it.value().dump() +
+                  " (use the same options, or a new --out)");
 }
 
 // The finished model's model.json fields.
-ModelMetadata final_metadata(const TrainOptions& o, const TrajectoryData& data,
-                             const Split& split, const std::vector<EpochRecord>& history) {
+ModelMetadata final_metadata(const TrainOptions& o, const TrajectoryData& data, const Split& split,
+                             const std::vector<EpochRecord>& history) {
   ModelMetadata info;
   info.created_by = o.created_by;
-  info.training_data = {{"files", {o.data_path}},
-                        {"episodes", data.episodes.size()},
-                        {"maps", data.maps.size()},
-                        {"agent_steps", data.num_agent_steps()},
-                        {"train_episodes", split.train->episodes.size()},
-                        {"validation_episodes", split.validation ? split.validation->episodes.size() : 0},
-                        {"dagger", "not run (needs the expert's search core; not implemented yet)"}};
+  info.training_data = {
+      {"files", {o.data_path}},
+      {"episodes", data.episodes.size()},
+      {"maps", data.maps.size()},
+      {"agent_steps", data.num_agent_steps()},
+      {"train_episodes", split.train->episodes.size()},
+      {"validation_episodes", split.validation ? split.validation->episodes.size() : 0},
+      {"dagger", "not run (needs the expert's search core; not implemented yet)"}};
+  if (!o.init_weights.empty()) info.training_data["init_weights"] = o.init_weights;
   const EpochRecord& last = history.back();
   info.metrics = {{"profile", o.profile},
                   {"epochs", last.epoch},
@@ -195,9 +216,10 @@ TrainSummary train_policy(const TrainOptions& o) {
 
   Magat model(o.architecture, o.obs);
   init_parameters(*model, o.seed);
+  if (!o.init_weights.empty()) copy_initial_weights(o, model);
   model->to(device);
-  torch::optim::AdamW optimizer(
-      model->parameters(), torch::optim::AdamWOptions(o.lr_max).weight_decay(o.weight_decay));
+  torch::optim::AdamW optimizer(model->parameters(),
+                                torch::optim::AdamWOptions(o.lr_max).weight_decay(o.weight_decay));
   TrainingState state;
   state.rng.seed(o.seed);
   state.settings = resume_settings(o, o.data_path);
@@ -231,11 +253,12 @@ TrainSummary train_policy(const TrainOptions& o) {
 
   const int64_t steps_per_epoch = train_loader.batches_per_epoch();
   const int64_t total_steps = steps_per_epoch * total_epochs;
-  spdlog::info("training MAGAT* ({} parameters) on {}: {} train / {} validation episodes, {} "
-               "batches of {} configurations per epoch, epochs {}..{}, device {}",
-               count_parameters(*model), o.data_path, split.train->episodes.size(),
-               split.validation ? split.validation->episodes.size() : 0, steps_per_epoch,
-               o.batch_size, state.epoch + 1, total_epochs, device.str());
+  spdlog::info(
+      "training MAGAT* ({} parameters) on {}: {} train / {} validation episodes, {} "
+      "batches of {} configurations per epoch, epochs {}..{}, device {}",
+      count_parameters(*model), o.data_path, split.train->episodes.size(),
+      split.validation ? split.validation->episodes.size() : 0, steps_per_epoch, o.batch_size,
+      state.epoch + 1, total_epochs, device.str());
   model->train();
   Batch batch;
   while (state.epoch < total_epochs &&
@@ -289,10 +312,11 @@ TrainSummary train_policy(const TrainOptions& o) {
     save_checkpoint(ckpt_path, model, optimizer, state);
     write_train_csv(csv_path, state.history);
     ++summary.epochs_this_run;
-    spdlog::info("epoch {}/{}: loss {:.4f} acc {:.2f}% | val loss {:.4f} acc {:.2f}% | lr {:.3g} | "
-                 "{:.0f} samples/s",
-                 epoch, total_epochs, r.train_loss, 100 * r.train_accuracy, r.val_loss,
-                 100 * r.val_accuracy, r.lr, r.samples / std::max(r.seconds, 1e-9));
+    spdlog::info(
+        "epoch {}/{}: loss {:.4f} acc {:.2f}% | val loss {:.4f} acc {:.2f}% | lr {:.3g} | "
+        "{:.0f} samples/s",
+        epoch, total_epochs, r.train_loss, 100 * r.train_accuracy, r.val_loss, 100 * r.val_accuracy,
+        r.lr, r.samples / std::max(r.seconds, 1e-9));
     if (o.after_checkpoint) o.after_checkpoint(epoch);
   }
   summary.epochs_done = state.epoch;

@@ -22,18 +22,21 @@ struct TrainOptions {
   std::string data_path;  // HDF5 store (dataset pack)
   std::string out_dir;    // model.pt, model.json, checkpoint.pt, train.csv
   std::string profile = "quick";
-  int epochs = 0;         // 0: the profile's
-  int batch_size = 64;    // configurations per batch (the paper's 64)
-  double lr_max = 1e-3;   // cosine schedule per step, lr_max -> lr_min over all epochs
+  int epochs = 0;        // 0: the profile's
+  int batch_size = 64;   // configurations per batch (the paper's 64)
+  double lr_max = 1e-3;  // cosine schedule per step, lr_max -> lr_min over all epochs
   double lr_min = 1e-6;
-  double weight_decay = 1e-2;  // AdamW (PyTorch's default)
+  double weight_decay = 1e-2;         // AdamW (PyTorch's default)
   double validation_fraction = 0.05;  // episodes held out for validation accuracy
-  uint64_t seed = 0;      // initial weights, split, shuffling
+  uint64_t seed = 0;                  // initial weights, split, shuffling
   std::string device = "cpu";
-  bool resume = false;    // continue from out_dir/checkpoint.pt
-  int stop_after = 0;     // run at most this many epochs in this invocation (0: all)
+  bool resume = false;  // continue from out_dir/checkpoint.pt
+  int stop_after = 0;   // run at most this many epochs in this invocation (0: all)
   bool progress = true;
   std::string created_by = "lagat train";
+  // Fine-tuning (finetune stage): start from this model.pt's weights instead of
+  // a random initialisation; its model.json must match architecture and obs.
+  std::string init_weights;
   ModelConfig architecture;
   ObsSpec obs;
   // Called after each epoch's checkpoint is written (tests inject faults here).

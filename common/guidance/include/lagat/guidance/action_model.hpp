@@ -1,0 +1,44 @@
+#pragma once
+// What LaGAT needs from a learned policy: per-agent action probabilities for one
+// configuration, all agents in one batched call. Torch-free, so the search side
+// (and its tests, e.g. an "always stay" model) needs no libtorch; solve and the
+// training code wrap lagat::Policy with PolicyActionModel below.
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "lagat/obs/action.hpp"
+#include "lagat/obs/comm_graph.hpp"
+#include "lagat/obs/obs_spec.hpp"
+
+namespace lagat {
+
+using ActionScores = std::array<float, kNumActions>;  // stay, up, down, left, right
+
+class ActionModel {
+ public:
+  virtual ~ActionModel() = default;
+  virtual const ObsSpec& observation_spec() const = 0;
+  // `observations`: num_agents x spec.floats_per_agent() (ObservationBuilder::build),
+  // `graph`: build_comm_graph of the same configuration. Higher = preferred.
+  virtual std::vector<ActionScores> action_probabilities(int num_agents, const float* observations,
+                                                         const CommGraph& graph) const = 0;
+};
+
+// Adapts any class with Policy's interface (observation_spec(), action_probabilities())
+// without including its header here.
+template <class PolicyT>
+class PolicyActionModel : public ActionModel {
+ public:
+  explicit PolicyActionModel(std::shared_ptr<const PolicyT> policy) : policy_(std::move(policy)) {}
+  const ObsSpec& observation_spec() const override { return policy_->observation_spec(); }
+  std::vector<ActionScores> action_probabilities(int num_agents, const float* observations,
+                                                 const CommGraph& graph) const override {
+    return policy_->action_probabilities(num_agents, observations, graph);
+  }
+
+ private:
+  std::shared_ptr<const PolicyT> policy_;
+};
+
+}  // namespace lagat

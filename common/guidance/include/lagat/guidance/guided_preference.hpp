@@ -1,0 +1,58 @@
+#pragma once
+// LaGAT's PIBT preferences (DESIGN §7): at every new high-level node, the
+// observations and communication graph of ALL agents are built once and scored
+// in one batched model call; PIBT then sorts each guided agent's candidates by
+// the model's probability (ties by cost-to-go: deterministic). Agents in the
+// node's `unguided` set keep the default cost-to-go preference (pibt.hpp).
+// Nothing is cached across nodes: each node's guidance is computed from its own
+// configuration and lives with the node.
+#include <atomic>
+#include <memory>
+#include <vector>
+
+#include "lagat/guidance/action_model.hpp"
+#include "lagat/mapf/dist_table.hpp"
+#include "lagat/mapf/instance.hpp"
+#include "lagat/obs/observation.hpp"
+#include "lagat/search/preference.hpp"
+
+namespace lagat {
+
+struct GuidanceStats {
+  long long calls = 0;        // model calls (= guided high-level nodes)
+  double featurise_ms = 0;    // observations + graph
+  double inference_ms = 0;    // model forward passes
+};
+
+// Scores of every agent at configuration q: one observation build, one graph,
+// one model call. Shared by GuidedPreference and the CS-PIBT rollout.
+class ConfigScorer {
+ public:
+  ConfigScorer(const ActionModel& model, const Instance& ins, const DistTable& dist);
+  // Fills out->scores (num_agents * kNumActions).
+  void score(const Config& q, Guidance* out);
+  const GuidanceStats& stats() const { return stats_; }
+
+ private:
+  const ActionModel& model_;
+  const Instance& ins_;
+  const DistTable& dist_;
+  ObservationBuilder builder_;
+  ObsWorkspace ws_;
+  std::vector<float> obs_;
+  GuidanceStats stats_;
+};
+
+class GuidedPreference : public PreferenceProvider {
+ public:
+  // `model`, `ins` and `dist` must outlive the provider. Not thread-safe (the
+  // planner calls it from its search thread only).
+  GuidedPreference(const ActionModel& model, const Instance& ins, const DistTable& dist);
+  std::shared_ptr<const Guidance> guide(const HNode& node) override;
+  const GuidanceStats& stats() const { return scorer_.stats(); }
+
+ private:
+  ConfigScorer scorer_;
+};
+
+}  // namespace lagat

@@ -1,0 +1,45 @@
+#pragma once
+// solve's batch mode: every instance of an index.csv with every requested
+// solver. Writes out_dir/results/<solver>/<id>.txt (lacam3 format, validated)
+// and out_dir/results.csv (results.shard-I-of-N.csv when sharded), one row per
+// instance and solver:
+//   id,map,agents,solver,solved,soc,soc_lb,makespan,sum_of_loss,first_ms,
+//   first_sum_of_loss,final_ms
+// first_ms / first_sum_of_loss: time and sum_of_loss of the first solution;
+// final_ms: the solver's whole run. Re-runs skip pairs already done (a valid
+// result file, or a row that failed within the same time limit).
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lagat/guidance/action_model.hpp"
+#include "lagat/guidance/solve_mode.hpp"
+#include "lagat/util/shard.hpp"
+
+namespace lagat {
+
+struct SolveBatchOptions {
+  std::string index_path;
+  std::string out_dir;
+  std::vector<SolveOptions> solvers;
+  double time_limit_s = 30;
+  int jobs = 1;  // instances solved at once (each worker has its own model)
+  Shard shard;
+  bool progress = true;
+  // Called once per worker thread when a solver needs a model (nullptr: none given).
+  std::function<std::unique_ptr<ActionModel>()> make_model;
+};
+
+struct SolveBatchSummary {
+  int runs = 0;      // (instance, solver) pairs of this shard
+  int skipped = 0;   // done by an earlier run
+  int solved = 0;
+  int unsolved = 0;
+  int errors = 0;
+};
+
+std::string results_table_name(const Shard& shard);
+SolveBatchSummary run_solve_batch(const SolveBatchOptions& opts);
+
+}  // namespace lagat

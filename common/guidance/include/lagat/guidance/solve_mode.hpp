@@ -1,0 +1,36 @@
+#pragma once
+// The solvers of the solve stage (DESIGN §7) and their ablation switches.
+//   lagat       LaCAM* with the model's PIBT preferences, deadlock detection
+//               (Algorithm 2) and LNS refinement until the deadline
+//   lacam       vanilla LaCAM (lacam3 --no-all: first solution, no enhancements)
+//   lacam-star  the expert's full lacam3-class configuration
+//   cspibt      the policy with a PIBT collision shield, no search
+#include <string>
+
+#include "lagat/search/search_config.hpp"
+
+namespace lagat {
+
+enum class SolverKind { kLagat, kLacam, kLacamStar, kCsPibt };
+
+struct SolveOptions {
+  SolverKind kind = SolverKind::kLagat;
+  bool deadlock_detection = true;  // lagat: --no-dd turns it off
+  int dd_depth = 2;                // lagat: ancestors examined (paper: d < 3)
+  bool lns = true;                 // lagat: --no-lns: no refinement helpers (LaCAM* goes on alone)
+  int max_steps = 1000;            // cspibt: step limit
+  std::string label;               // solver name in outputs; empty: name()
+
+  // lagat, lagat-no-dd, lagat-dd1, lagat-no-lns, lacam, lacam-star, cspibt ...
+  std::string name() const;
+  bool needs_model() const { return kind == SolverKind::kLagat || kind == SolverKind::kCsPibt; }
+};
+
+// Throws lagat::Error naming the valid modes.
+SolverKind parse_solver_kind(const std::string& mode);
+std::string to_string(SolverKind k);
+
+// The search switches of a search-based mode (lagat, lacam, lacam-star).
+SearchConfig search_config_for(const SolveOptions& o);
+
+}  // namespace lagat

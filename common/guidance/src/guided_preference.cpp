@@ -1,0 +1,48 @@
+#include "lagat/guidance/guided_preference.hpp"
+
+#include <chrono>
+
+#include "lagat/search/hnode.hpp"
+#include "lagat/util/error.hpp"
+
+namespace lagat {
+
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+}  // namespace
+
+ConfigScorer::ConfigScorer(const ActionModel& model, const Instance& ins, const DistTable& dist)
+    : model_(model), ins_(ins), dist_(dist), builder_(ins.grid, model.observation_spec()) {}
+
+void ConfigScorer::score(const Config& q, Guidance* out) {
+  const int n = static_cast<int>(q.size());
+  const ObsSpec& spec = builder_.spec();
+  auto t0 = std::chrono::steady_clock::now();
+  obs_.resize(static_cast<size_t>(n) * spec.floats_per_agent());
+  builder_.build(q, dist_, obs_.data(), &ws_);
+  const CommGraph graph = build_comm_graph(*ins_.grid, q, spec.comm_radius);
+  stats_.featurise_ms += ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  const std::vector<ActionScores> p = model_.action_probabilities(n, obs_.data(), graph);
+  stats_.inference_ms += ms_since(t0);
+  ++stats_.calls;
+  if (static_cast<int>(p.size()) != n)
+    throw Error("guidance: the model returned " + std::to_string(p.size()) + " rows for " + std::to_string(n) +
+                " agents");
+  out->scores.resize(static_cast<size_t>(n) * kNumActions);
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < kNumActions; ++a) out->scores[i * kNumActions + a] = p[i][a];
+}
+
+GuidedPreference::GuidedPreference(const ActionModel& model, const Instance& ins, const DistTable& dist)
+    : scorer_(model, ins, dist) {}
+
+std::shared_ptr<const Guidance> GuidedPreference::guide(const HNode& node) {
+  auto g = std::make_shared<Guidance>();
+  scorer_.score(node.config(), g.get());
+  return g;
+}
+
+}  // namespace lagat

@@ -1,0 +1,55 @@
+#include "lagat/guidance/solve_mode.hpp"
+
+#include "lagat/util/error.hpp"
+
+namespace lagat {
+
+SolverKind parse_solver_kind(const std::string& mode) {
+  if (mode == "lagat") return SolverKind::kLagat;
+  if (mode == "lacam") return SolverKind::kLacam;
+  if (mode == "lacam-star" || mode == "lacam3") return SolverKind::kLacamStar;
+  if (mode == "cspibt" || mode == "magat-cspibt") return SolverKind::kCsPibt;
+  throw Error("unknown mode '" + mode + "' (valid: lagat, lacam, lacam-star, cspibt)");
+}
+
+std::string to_string(SolverKind k) {
+  switch (k) {
+    case SolverKind::kLagat: return "lagat";
+    case SolverKind::kLacam: return "lacam";
+    case SolverKind::kLacamStar: return "lacam-star";
+    case SolverKind::kCsPibt: return "cspibt";
+  }
+  return "?";
+}
+
+std::string SolveOptions::name() const {
+  if (!label.empty()) return label;
+  std::string s = to_string(kind);
+  if (kind != SolverKind::kLagat) return s;
+  if (!deadlock_detection) s += "-no-dd";
+  else if (dd_depth != 2) s += "-dd" + std::to_string(dd_depth);
+  if (!lns) s += "-no-lns";
+  return s;
+}
+
+SearchConfig search_config_for(const SolveOptions& o) {
+  switch (o.kind) {
+    case SolverKind::kLacam: return SearchConfig::vanilla();
+    case SolverKind::kLacamStar: return SearchConfig();
+    case SolverKind::kCsPibt: return SearchConfig::vanilla();  // unused
+    case SolverKind::kLagat: break;
+  }
+  // LaGAT: LaCAM* whose successors come from ONE model-guided PIBT run per
+  // constraint (guided candidates are deterministic, so Monte-Carlo samples
+  // would repeat it), the swap operation kept, no space-utilisation hints (the
+  // model replaces them), and the expert's LNS refiner after the first solution.
+  SearchConfig c;
+  c.star = true;
+  c.pibt_num = 1;
+  c.scatter = false;
+  c.refiner = o.lns;
+  c.recursive_rate = 0;  // pure LNS refinement
+  return c;
+}
+
+}  // namespace lagat

@@ -1,0 +1,95 @@
+#include "lagat/guidance/solve_runner.hpp"
+
+#include <cstdio>
+
+#include "lagat/guidance/cspibt.hpp"
+#include "lagat/mapf/solution.hpp"
+#include "lagat/search/planner.hpp"
+#include "lagat/util/deadline.hpp"
+#include "lagat/util/error.hpp"
+
+namespace lagat {
+
+namespace {
+
+std::string fmt(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0f", v);
+  return buf;
+}
+
+SearchResult run_cspibt(const Instance& ins, const SolveOptions& o, const ActionModel& model, int seed,
+                        const Deadline& deadline, GuidanceStats* gs) {
+  const DistTable dist(ins);
+  RolloutOptions ro;
+  ro.max_steps = o.max_steps;
+  ro.seed = static_cast<uint64_t>(seed);
+  const RolloutResult r = rollout_cspibt(ins, dist, model, ro, deadline);
+  *gs = r.guidance;
+  SearchResult s;
+  s.iterations = r.steps;
+  if (r.reached_goals) {
+    s.solution = r.plan;
+    s.cost = sum_of_loss(s.solution);
+    s.time_initial_ms = r.elapsed_ms;
+    s.cost_initial = s.cost;
+  }
+  return s;
+}
+
+SearchResult run_search(const Instance& ins, const SolveOptions& o, const ActionModel* model, int seed,
+                        const Deadline& deadline, SolveRun* run) {
+  const DistTable dist(ins);
+  const SearchConfig cfg = search_config_for(o);
+  PlannerHooks hooks;
+  std::unique_ptr<GuidedPreference> pref;
+  std::unique_ptr<DeadlockDetector> dd;
+  if (o.kind == SolverKind::kLagat) {
+    pref = std::make_unique<GuidedPreference>(*model, ins, dist);
+    hooks.preference = pref.get();
+    if (o.deadlock_detection) {
+      dd = std::make_unique<DeadlockDetector>(*ins.grid, ins.goals, o.dd_depth);
+      hooks.node_hook = dd.get();
+    }
+  }
+  Planner planner(ins, dist, cfg, static_cast<uint64_t>(seed), hooks);
+  SearchResult s = planner.solve(deadline);
+  if (pref) run->guidance = pref->stats();
+  if (dd) run->deadlock = dd->stats();
+  return s;
+}
+
+}  // namespace
+
+SolveRun run_solver(const Instance& ins, const SolveOptions& o, const ActionModel* model, int seed,
+                    double time_limit_ms) {
+  if (o.needs_model() && model == nullptr) throw Error("mode " + to_string(o.kind) + " needs a model (--model)");
+  const Deadline deadline(time_limit_ms);
+  SolveRun run;
+  if (o.kind == SolverKind::kCsPibt) {
+    run.search = run_cspibt(ins, o, *model, seed, deadline, &run.guidance);
+  } else {
+    run.search = run_search(ins, o, model, seed, deadline, &run);
+  }
+  run.search.elapsed_ms = deadline.elapsed_ms();
+  if (run.search.solved()) {
+    if (auto v = find_violation(ins, run.search.solution)) {
+      run.problem = o.name() + " returned an invalid solution: " + v->describe();
+      run.search.solution.clear();
+    }
+  }
+  SolveStats stats = solve_stats(run.search, o.name(), seed);
+  if (o.needs_model()) {
+    stats.extra.emplace_back("model_calls", std::to_string(run.guidance.calls));
+    stats.extra.emplace_back("model_featurise_ms", fmt(run.guidance.featurise_ms));
+    stats.extra.emplace_back("model_inference_ms", fmt(run.guidance.inference_ms));
+  }
+  if (o.kind == SolverKind::kLagat && o.deadlock_detection) {
+    stats.extra.emplace_back("deadlock_agents_marked", std::to_string(run.deadlock.agents_marked));
+    stats.extra.emplace_back("deadlock_nodes_reopened", std::to_string(run.deadlock.reopened));
+  }
+  run.result = make_result(ins, run.search.solution, stats);
+  return run;
+}
+
+}  // namespace lagat

@@ -1,0 +1,132 @@
+// The solve stage as a user runs it: one instance, batch with results.csv and
+// resume, bad input. Model modes are exercised when models/magat-quick exists.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "guidance_cases.hpp"
+#include "test_util.hpp"
+#include "lagat/util/csv.hpp"
+
+namespace lagat {
+namespace {
+
+std::string solve_bin() { return test::bin_dir() + "/solve"; }
+
+const char* kMap =
+    "type octile\nheight 8\nwidth 8\nmap\n"
+    "........\n"
+    "..@@....\n"
+    "........\n"
+    "....@...\n"
+    "........\n"
+    ".@......\n"
+    "........\n"
+    "......@.\n";
+
+std::string scen_text(const std::vector<std::array<int, 4>>& rows) {
+  std::ostringstream s;
+  s << "version 1\n";
+  for (const auto& r : rows)
+    s << "0\tm.map\t8\t8\t" << r[0] << "\t" << r[1] << "\t" << r[2] << "\t" << r[3] << "\t0\n";
+  return s.str();
+}
+
+class SolveCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!std::filesystem::exists(solve_bin())) GTEST_SKIP() << "solve binary not built";
+  }
+  test::ScratchDir dir;
+  std::string map = dir.file("m.map", kMap);
+  std::string scen_a = dir.file("a.scen", scen_text({{0, 0, 7, 6}, {7, 0, 0, 7}, {3, 4, 5, 0}, {0, 7, 7, 0}}));
+  std::string scen_b = dir.file("b.scen", scen_text({{1, 0, 6, 6}, {6, 0, 1, 6}, {0, 3, 7, 3}}));
+  std::string run(const std::string& args, int* rc) {
+    std::string out;
+    *rc = test::run_command(solve_bin() + " " + args, &out);
+    return out;
+  }
+};
+
+TEST_F(SolveCli, OneInstanceEachSearchMode) {
+  for (const char* mode : {"lacam", "lacam-star"}) {
+    const std::string result = dir.path() + "/" + mode + ".txt";
+    int rc = 0;
+    std::string out = run("-m " + map + " -i " + scen_a + " -N 4 -t 0.5 -o " + result + " --mode " + mode, &rc);
+    ASSERT_EQ(rc, 0) << out;
+    out = run("check -m " + map + " -i " + scen_a + " -N 4 " + result, &rc);
+    EXPECT_EQ(rc, 0) << out;
+    std::ifstream f(result);
+    std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find(std::string("solver=") + mode), std::string::npos);
+    EXPECT_NE(text.find("comp_time_initial_solution="), std::string::npos);
+    EXPECT_NE(text.find("cost_initial_solution="), std::string::npos);
+  }
+}
+
+TEST_F(SolveCli, BadInputFailsWithAMessage) {
+  int rc = 0;
+  std::string out = run("-m " + map + " -i " + scen_a + " -N 4 --mode lacam4", &rc);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find("unknown mode 'lacam4'"), std::string::npos) << out;
+  out = run("-m " + map + " -i " + scen_a + " -N 4 --mode lagat --model " + dir.path() + "/none.pt", &rc);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find("none.pt"), std::string::npos) << out;
+  out = run("-m no-such-layout -i " + scen_a + " -N 4 --mode lacam", &rc);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find("no-such-layout"), std::string::npos) << out;
+  out = run("-m " + map + " -i " + scen_a + " -N 9 --mode lacam", &rc);
+  EXPECT_EQ(rc, 2) << out;
+}
+
+TEST_F(SolveCli, BatchWritesResultsAndResumes) {
+  const std::string index = dir.file("index.csv",
+                                     "id,map,scen,agents,seed,kind\n"
+                                     "i0,m.map,a.scen,4,1,eval\n"
+                                     "i1,m.map,b.scen,3,2,eval\n");
+  const std::string out_dir = dir.path() + "/out";
+  int rc = 0;
+  std::string out = run("--index " + index + " --out " + out_dir + " --mode lacam,lacam-star -t 0.3 --no-progress", &rc);
+  ASSERT_EQ(rc, 0) << out;
+  const CsvTable t = read_csv(out_dir + "/results.csv");
+  ASSERT_EQ(t.rows.size(), 4u);
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    EXPECT_EQ(t.at(r, "solved"), "1");
+    EXPECT_GE(std::stoi(t.at(r, "soc")), std::stoi(t.at(r, "soc_lb")));
+    EXPECT_GE(std::stod(t.at(r, "first_ms")), 0);
+    const std::string file = out_dir + "/results/" + t.at(r, "solver") + "/" + t.at(r, "id") + ".txt";
+    EXPECT_TRUE(std::filesystem::exists(file)) << file;
+  }
+  EXPECT_EQ(t.at(0, "solver"), "lacam");
+  EXPECT_EQ(t.at(1, "solver"), "lacam-star");
+  out = run("--index " + index + " --out " + out_dir + " --mode lacam,lacam-star -t 0.3 --no-progress", &rc);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("4 skipped"), std::string::npos) << out;
+  // A corrupted result is solved again.
+  std::ofstream(out_dir + "/results/lacam/i1.txt") << "garbage\n";
+  out = run("--index " + index + " --out " + out_dir + " --mode lacam -t 0.3 --no-progress", &rc);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("1 solved, 1 skipped"), std::string::npos) << out;
+}
+
+TEST_F(SolveCli, ShippedModelModes) {
+  const std::string model =
+      (std::filesystem::path(__FILE__).parent_path() / "../../../models/magat-quick/model.pt").string();
+  if (!std::filesystem::exists(model)) GTEST_SKIP() << "no shipped model";
+  for (const char* mode : {"lagat", "cspibt"}) {
+    const std::string result = dir.path() + "/" + mode + ".txt";
+    int rc = 0;
+    std::string out = run("-m " + map + " -i " + scen_a + " -N 4 -t 1 -o " + result + " --mode " + mode +
+                              " --model " + model,
+                          &rc);
+    if (std::string(mode) == "cspibt" && rc == 3) continue;  // the policy alone may fail
+    ASSERT_EQ(rc, 0) << out;
+    out = run("check -m " + map + " -i " + scen_a + " -N 4 " + result, &rc);
+    EXPECT_EQ(rc, 0) << out;
+  }
+}
+
+}  // namespace
+}  // namespace lagat
