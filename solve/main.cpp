@@ -39,9 +39,9 @@ int run_check(const std::string& map, const std::string& scen, int n, const std:
 struct Flags {
   std::string map, scen, out = "result.txt", index, out_dir, shard, modes = "lagat", label;
   std::string model = "models/magat-quick/model.pt", device = "cpu";
-  int agents = 0, seed = 0, verbose = 1, jobs = 1, threads = 0;
+  int agents = 0, seed = 0, verbose = 1, jobs = 1, threads = 1;
   double time_limit_s = 30;
-  bool no_dd = false, no_lns = false, no_progress = false;
+  bool no_dd = false, no_lns = false, no_progress = false, channels_last = true;
   lagat::SolveOptions base;
 };
 
@@ -73,6 +73,7 @@ std::unique_ptr<lagat::ActionModel> load_model(const Flags& f) {
     throw lagat::Error("model " + f.model + " not found (give --model DIR/model.pt; see docs/solve.md)");
   lagat::PolicyOptions po;
   po.device = f.device;
+  po.channels_last = f.channels_last;
   auto policy = std::make_shared<const lagat::Policy>(f.model, lagat::ModelExpectation{}, po);
   return std::make_unique<lagat::PolicyActionModel<lagat::Policy>>(policy);
 #else
@@ -158,7 +159,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--model", f.model, "model.pt (model.json beside it) for lagat and cspibt")->capture_default_str();
   app.add_option("--device", f.device, "model device: cpu or cuda[:K]")->capture_default_str();
-  app.add_option("--threads", f.threads, "torch intra-op threads (0: all cores)")->capture_default_str();
+  app.add_option("--threads", f.threads,
+                 "torch intra-op threads (0: all cores; 1 leaves the other core to the LNS refiner)")
+      ->capture_default_str();
+  app.add_option("--channels-last", f.channels_last, "NHWC convolutions (faster on CPU, docs/model.md)")
+      ->capture_default_str();
   app.add_flag("--no-dd", f.no_dd, "lagat: no deadlock detection");
   app.add_flag("--no-lns", f.no_lns, "lagat: no LNS refinement after the first solution");
   app.add_option("--dd-depth", f.base.dd_depth, "lagat: deadlock detection depth (ancestors)")
