@@ -9,6 +9,7 @@
 
 #include "lagat/mapf/solution.hpp"
 #include "lagat/search/improver.hpp"
+#include "lagat/search/shortcut.hpp"
 
 namespace lagat {
 
@@ -137,8 +138,16 @@ void Planner::merge_improvements() {
   publish_if_better();
 }
 
+void Planner::shortcut_best() {
+  if (!cfg_.shortcut || goal_ == nullptr) return;
+  const Solution plan = backtrack(goal_);
+  const Solution shorter = shortcut(*ins_.grid, plan, cfg_.shortcut_window);
+  if (shorter.size() < plan.size()) merge_solution(shorter);
+}
+
 void Planner::publish_if_better() {
   if (improver_ == nullptr || goal_ == nullptr || goal_->g() >= published_cost_) return;
+  shortcut_best();
   if (cfg_.depth == 0) spdlog::debug("search: cost {} -> {}", published_cost_, goal_->g());
   published_cost_ = goal_->g();
   improver_->publish(backtrack(goal_), published_cost_);
@@ -233,6 +242,7 @@ SearchResult Planner::solve(const Deadline& deadline) {
       result_.cost_initial = h->g();
       if (cfg_.depth == 0)
         spdlog::debug("search: first solution, cost {} at {:.0f} ms", h->g(), result_.time_initial_ms);
+      shortcut_best();
       if (!cfg_.star) {
         stopped_early = true;
         break;

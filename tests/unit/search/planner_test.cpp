@@ -213,3 +213,23 @@ TEST(Planner, ResultFieldsFollowLacam3) {
 
 }  // namespace
 }  // namespace lagat
+
+namespace lagat {
+namespace {
+
+TEST(Planner, ShortcutsNeverHurtAndKeepValidity) {
+  for (uint64_t seed = 0; seed < 4; ++seed) {
+    const Instance ins = test::random_instance(12, 12, 0.3, 60, seed);
+    SearchConfig off = quick(false);
+    off.shortcut = false;
+    SearchConfig on = quick(false);
+    const auto a = solve_lacam(ins, off, seed, Deadline(10000));
+    const auto b = solve_lacam(ins, on, seed, Deadline(10000));
+    ASSERT_TRUE(a.solved() && b.solved());
+    EXPECT_FALSE(find_violation(ins, b.solution));
+    EXPECT_LE(b.cost, a.cost);  // same search, then shortcuts merged in
+  }
+}
+
+}  // namespace
+}  // namespace lagat

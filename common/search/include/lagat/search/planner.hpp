@@ -75,6 +75,7 @@ class Planner {
   void merge_solution(const Solution& plan);
   void merge_improvements();
   void publish_if_better();
+  void shortcut_best();
   void start_improver(const Deadline& deadline);
   void update_checkpoints(double now_ms);
   Solution backtrack(const HNode* h) const;

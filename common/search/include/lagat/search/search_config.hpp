@@ -18,13 +18,15 @@ struct SearchConfig {
   double random_insert_prob1 = 0.001;   // on re-discovery, push the start node instead
   double random_insert_prob2 = 0.01;    // after a solution, expand a random OPEN node
   bool random_insert_init_node = false;  // ... the start node instead of a random one
+  bool shortcut = true;      // merge shortcuts of the best solution into the graph (lagat's addition)
+  int shortcut_window = 32;  // ... looking this many steps ahead
   double checkpoints_duration_ms = 5000;  // cost snapshot interval (result.txt checkpoints)
   int depth = 0;                          // recursion depth (recursive calls use depth + 1)
 
   // Vanilla LaCAM (lacam3 --no-all): no anytime part, no enhancements.
   static SearchConfig vanilla() {
     SearchConfig c;
-    c.star = c.swap = c.multi_thread = c.scatter = c.refiner = false;
+    c.star = c.swap = c.multi_thread = c.scatter = c.refiner = c.shortcut = false;
     c.pibt_num = 1;
     c.recursive_rate = 0;
     c.random_insert_prob1 = c.random_insert_prob2 = 0;
