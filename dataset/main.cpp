@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
       "dataset: pack expert solutions into one HDF5 file, merge files, inspect them "
       "(docs/dataset.md)"};
   app.require_subcommand(1);
+  app.fallthrough();  // -v also after the subcommand
   int verbosity = 1;
   app.add_option("-v,--verbose", verbosity, "log level: 0 warnings, 1 info, 2 debug")
       ->capture_default_str();
