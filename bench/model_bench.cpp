@@ -6,11 +6,11 @@
 // NCHW and channels-last convolutions. Also: featurisation time, and the share
 // of the forward pass spent in the CNN encoder. The paper's figure: <= 5 ms per
 // step for 128 agents on a GPU.
-#include <CLI/CLI.hpp>
 #include <torch/nn.h>
 #include <torch/optim/adamw.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -134,7 +134,8 @@ double train_samples_per_second(int configs, int agents, int warmup, int reps, u
   const int64_t n = static_cast<int64_t>(configs) * agents, e = graph.num_edges();
   const int side = ObsSpec{}.side();
   GraphBatch b{torch::from_blob(obs.data(), {n, ObsSpec::kChannels, side, side}),
-               torch::stack({torch::tensor(graph.src, torch::kLong), torch::tensor(graph.dst, torch::kLong)}),
+               torch::stack({torch::tensor(graph.src, torch::kLong),
+                             torch::tensor(graph.dst, torch::kLong)}),
                torch::from_blob(graph.features.data(), {e, 3})};
   const torch::Tensor labels = torch::randint(0, kNumActions, {n}, torch::kLong);
   Magat model(ModelConfig{}, ObsSpec{});
@@ -168,7 +169,8 @@ int main(int argc, char** argv) {
   app.add_option("--obstacles", obstacles, "obstacle ratio")->check(CLI::Range(0.0, 0.6));
   app.add_option("--warmup", warmup, "untimed passes per row")->check(CLI::NonNegativeNumber);
   app.add_option("--reps", reps, "timed passes per row")->check(CLI::PositiveNumber);
-  app.add_option("--model", model_path, "model.pt to time (default: a fresh 763K-parameter MAGAT*)");
+  app.add_option("--model", model_path,
+                 "model.pt to time (default: a fresh 763K-parameter MAGAT*)");
   app.add_option("--device", device, "cpu or cuda[:k]");
   app.add_option("--seed", seed, "scenario seed");
   app.add_flag("--train", train, "also time training steps (64 configurations x 24 agents)");
@@ -190,13 +192,15 @@ int main(int argc, char** argv) {
     PolicyOptions nchw, nhwc;
     nchw.device = nhwc.device = device;
     nhwc.channels_last = true;
-    Policy policy(model_path, ModelExpectation{}, nchw), policy_nhwc(model_path, ModelExpectation{}, nhwc);
+    Policy policy(model_path, ModelExpectation{}, nchw),
+        policy_nhwc(model_path, ModelExpectation{}, nhwc);
     std::filesystem::remove_all(tmp);
 
-    std::printf("MAGAT* %lld parameters (%s), map %dx%d %.0f%% obstacles, R_obs=5 R_comm=7, device %s\n",
-                static_cast<long long>(raw.metadata.parameter_count),
-                raw.metadata.architecture.describe().c_str(), width, height, 100 * obstacles,
-                policy.device().c_str());
+    std::printf(
+        "MAGAT* %lld parameters (%s), map %dx%d %.0f%% obstacles, R_obs=5 R_comm=7, device %s\n",
+        static_cast<long long>(raw.metadata.parameter_count),
+        raw.metadata.architecture.describe().c_str(), width, height, 100 * obstacles,
+        policy.device().c_str());
     std::printf("ms per step: median (p90) of %d passes after %d warm-up\n\n", reps, warmup);
     std::printf("%6s %6s %7s %10s %16s %16s %10s\n", "agents", "edges", "threads", "featurise",
                 "model NCHW", "model NHWC", "encoder");
@@ -214,7 +218,8 @@ int main(int argc, char** argv) {
     }
     std::printf("\npaper (GPU): <= 5 ms per step for 128 agents\n");
     if (train) {
-      std::printf("\ntraining (forward + backward + AdamW), batch 64 configurations x 24 agents:\n");
+      std::printf(
+          "\ntraining (forward + backward + AdamW), batch 64 configurations x 24 agents:\n");
       for (int th : threads) {
         set_torch_threads(th);
         std::printf("  %d thread(s): %8.0f agent-samples/s\n", th,

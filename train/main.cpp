@@ -18,7 +18,9 @@ int main(int argc, char** argv) {
   std::string index;
   int threads = 0, verbosity = 1;
   bool no_progress = false;
-  app.add_option("--data", o.data_path, "HDF5 dataset (dataset pack)")->required()->check(CLI::ExistingFile);
+  app.add_option("--data", o.data_path, "HDF5 dataset (dataset pack)")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--index", index,
                  "index.csv of the training instances (for DAgger; DAgger is not implemented yet, "
                  "so this is only checked)")
@@ -27,18 +29,21 @@ int main(int argc, char** argv) {
   app.add_option("--profile", o.profile, "quick (3 epochs, CPU minutes) or paper (200 epochs)")
       ->check(CLI::IsMember({"quick", "paper"}))
       ->capture_default_str();
-  app.add_option("--epochs", o.epochs, "epochs (default: the profile's)")->check(CLI::PositiveNumber);
+  app.add_option("--epochs", o.epochs, "epochs (default: the profile's)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--batch-size", o.batch_size, "configurations per batch")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--lr", o.lr_max, "initial learning rate (cosine to --lr-min)")->capture_default_str();
+  app.add_option("--lr", o.lr_max, "initial learning rate (cosine to --lr-min)")
+      ->capture_default_str();
   app.add_option("--lr-min", o.lr_min, "final learning rate")->capture_default_str();
   app.add_option("--weight-decay", o.weight_decay, "AdamW weight decay")->capture_default_str();
   app.add_option("--val-fraction", o.validation_fraction, "episodes held out for validation")
       ->check(CLI::Range(0.0, 0.9))
       ->capture_default_str();
   app.add_option("--device", o.device, "cpu, cuda or cuda:K")->capture_default_str();
-  app.add_option("--threads", threads, "torch intra-op threads (0: all cores)")->capture_default_str();
+  app.add_option("--threads", threads, "torch intra-op threads (0: all cores)")
+      ->capture_default_str();
   app.add_flag("--resume", o.resume, "continue from DIR/checkpoint.pt");
   app.add_option("--stop-after", o.stop_after,
                  "run at most this many epochs now, then stop (resume later; for job time limits)")
@@ -54,9 +59,7 @@ int main(int argc, char** argv) {
     o.progress = !no_progress;
     lagat::set_torch_threads(threads);
     spdlog::info("torch intra-op threads: {}", lagat::torch_threads());
-    if (!index.empty())
-      spdlog::warn("DAgger is not implemented yet (it needs the expert's search core): {} is unused",
-                   index);
+    if (!index.empty()) spdlog::warn("DAgger is not implemented yet: {} is unused", index);
     const lagat::TrainSummary s = lagat::train_policy(o);
     if (!s.model_path.empty() && !s.skipped)
       spdlog::info("done: {} epochs, model {}", s.epochs_done, s.model_path);

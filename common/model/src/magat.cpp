@@ -23,8 +23,9 @@ void GraphBatch::check(const ObsSpec& obs) const {
     for (int64_t k = 0; k < t.dim(); ++k) s += (k ? "," : "") + std::to_string(t.size(k));
     return s + "]";
   };
-  if (!observations.defined() || observations.dim() != 4 || observations.size(1) != ObsSpec::kChannels ||
-      observations.size(2) != obs.side() || observations.size(3) != obs.side())
+  if (!observations.defined() || observations.dim() != 4 ||
+      observations.size(1) != ObsSpec::kChannels || observations.size(2) != obs.side() ||
+      observations.size(3) != obs.side())
     throw Error("model input: observations must be float [N," + std::to_string(ObsSpec::kChannels) +
                 "," + std::to_string(obs.side()) + "," + std::to_string(obs.side()) + "], got " +
                 (observations.defined() ? shape(observations) : "undefined"));
@@ -33,8 +34,8 @@ void GraphBatch::check(const ObsSpec& obs) const {
     throw Error("model input: edge_index must be int64 [2,E]");
   if (!edge_features.defined() || edge_features.dim() != 2 ||
       edge_features.size(0) != edge_index.size(1) || edge_features.size(1) != kEdgeFeatures)
-    throw Error("model input: edge_features must be float [E," +
-                std::to_string(kEdgeFeatures) + "] with E = edge_index.size(1)");
+    throw Error("model input: edge_features must be float [E," + std::to_string(kEdgeFeatures) +
+                "] with E = edge_index.size(1)");
   if (observations.scalar_type() != torch::kFloat || edge_features.scalar_type() != torch::kFloat)
     throw Error("model input: observations and edge features must be float32");
   if (edge_index.numel() > 0) {
@@ -54,8 +55,8 @@ CnnEncoderImpl::CnnEncoderImpl(const ModelConfig& config, const ObsSpec& obs)
   int in = ObsSpec::kChannels;
   for (size_t k = 0; k < config.conv_channels.size(); ++k) {
     const bool padded = pool_after_ == 0 || static_cast<int>(k) < pool_after_;
-    convs_->push_back(nn::Conv2d(
-        nn::Conv2dOptions(in, config.conv_channels[k], 3).padding(padded ? 1 : 0)));
+    convs_->push_back(
+        nn::Conv2d(nn::Conv2dOptions(in, config.conv_channels[k], 3).padding(padded ? 1 : 0)));
     in = config.conv_channels[k];
   }
   const int side = config.encoder_output_side(obs.side());
@@ -102,9 +103,9 @@ torch::Tensor edge_softmax(const torch::Tensor& scores, const torch::Tensor& dst
     torch::NoGradGuard no_grad;
     SilentWarnings silent;
     c10::Warning::WarningHandlerGuard guard(&silent);
-    max_per_node = torch::full({num_nodes}, -std::numeric_limits<float>::infinity(),
-                               scores.options())
-                       .scatter_reduce(0, dst, scores.detach(), "amax", /*include_self=*/true);
+    max_per_node =
+        torch::full({num_nodes}, -std::numeric_limits<float>::infinity(), scores.options())
+            .scatter_reduce(0, dst, scores.detach(), "amax", /*include_self=*/true);
   }
   const torch::Tensor e = (scores - max_per_node.index_select(0, dst)).exp();
   const torch::Tensor sum = torch::zeros({num_nodes}, scores.options()).index_add(0, dst, e);
@@ -123,13 +124,13 @@ torch::Tensor GraphAttentionImpl::attention(torch::Tensor x, torch::Tensor edge_
                                             torch::Tensor w) {
   const torch::Tensor src = edge_index[0], dst = edge_index[1];
   const torch::Tensor key = theta_n(x).index_select(0, src) + theta_e(w);  // [E,F]
-  const torch::Tensor a = (x.index_select(0, dst) * key).sum(1);         // a_ij, [E]
+  const torch::Tensor a = (x.index_select(0, dst) * key).sum(1);           // a_ij, [E]
   return edge_softmax(torch::leaky_relu(a, slope_), dst, x.size(0));
 }
 
 torch::Tensor GraphAttentionImpl::forward(torch::Tensor x, torch::Tensor edge_index,
                                           torch::Tensor w) {
-  const torch::Tensor alpha = attention(x, edge_index, w);                    // [E]
+  const torch::Tensor alpha = attention(x, edge_index, w);                     // [E]
   const torch::Tensor value = W_n(x).index_select(0, edge_index[0]) + W_e(w);  // [E,F]
   const torch::Tensor m =
       torch::zeros_like(x).index_add(0, edge_index[1], alpha.unsqueeze(1) * value);
@@ -158,15 +159,14 @@ torch::Tensor ActionDecoderImpl::forward(torch::Tensor x) {
 
 // ---- MAGAT* ----
 
-MagatImpl::MagatImpl(const ModelConfig& config, const ObsSpec& obs)
-    : config_(config), obs_(obs) {
+MagatImpl::MagatImpl(const ModelConfig& config, const ObsSpec& obs) : config_(config), obs_(obs) {
   config.validate(obs);
   encoder_ = register_module("encoder", CnnEncoder(config, obs));
   edge_encoder_ = register_module("edge_mlp", EdgeEncoder(config));
   gat_ = register_module("gat", nn::ModuleList());
   for (int k = 0; k < config.gat_layers; ++k)
-    gat_->push_back(GraphAttention(config.node_features, config.edge_features,
-                                   config.leaky_relu_slope));
+    gat_->push_back(
+        GraphAttention(config.node_features, config.edge_features, config.leaky_relu_slope));
   decoder_ = register_module("decoder", ActionDecoder(config));
 }
 

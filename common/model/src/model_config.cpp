@@ -32,9 +32,8 @@ std::string join(const std::vector<int>& v) {
 std::string ModelConfig::describe() const {
   std::ostringstream s;
   s << "conv=[" << join(conv_channels) << "] pool_after=" << pool_after
-    << " node_features=" << node_features << " edge_mlp=[" << edge_hidden << ","
-    << edge_features << "] gat_layers=" << gat_layers << " decoder=[" << join(decoder_hidden)
-    << "]";
+    << " node_features=" << node_features << " edge_mlp=[" << edge_hidden << "," << edge_features
+    << "] gat_layers=" << gat_layers << " decoder=[" << join(decoder_hidden) << "]";
   return s.str();
 }
 
@@ -60,8 +59,7 @@ void ModelConfig::validate(const ObsSpec& obs) const {
   if (node_features <= 0 || edge_hidden <= 0 || edge_features <= 0 || gat_layers < 0)
     throw Error("model config: widths must be positive and gat_layers >= 0");
   if (pool_after < 0 || pool_after > static_cast<int>(conv_channels.size()))
-    throw Error("model config: pool_after must lie in 0.." +
-                std::to_string(conv_channels.size()));
+    throw Error("model config: pool_after must lie in 0.." + std::to_string(conv_channels.size()));
   if (obs.fov_radius < 1 || obs.comm_radius < 0)
     throw Error("observation spec: " + lagat::describe(obs) + " is not usable");
   if (encoder_output_side(obs.side()) < 1)

@@ -134,8 +134,8 @@ void check_model_metadata(const ModelMetadata& m, const ModelExpectation& expect
                           const std::string& source) {
   if (m.format_version > kModelFormatVersion || m.format_version < 1)
     throw Error(source + ": model format version " + std::to_string(m.format_version) +
-                " is not supported (this build reads up to " +
-                std::to_string(kModelFormatVersion) + ")");
+                " is not supported (this build reads up to " + std::to_string(kModelFormatVersion) +
+                ")");
   if (!same_obs_spec(m.observation, expected.observation))
     throw Error(source + ": the model was trained on observations " + describe(m.observation) +
                 " but the caller builds " + describe(expected.observation));

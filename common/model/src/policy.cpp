@@ -49,7 +49,8 @@ struct Policy::Impl {
                                       {n, ObsSpec::kChannels, spec.side(), spec.side()}, f32);
     b.edge_index = torch::stack({torch::from_blob(const_cast<int64_t*>(g.src.data()), {e}, i64),
                                  torch::from_blob(const_cast<int64_t*>(g.dst.data()), {e}, i64)});
-    b.edge_features = torch::from_blob(const_cast<float*>(g.features.data()), {e, kEdgeFeatures}, f32);
+    b.edge_features =
+        torch::from_blob(const_cast<float*>(g.features.data()), {e, kEdgeFeatures}, f32);
     b = b.to(device);
     if (channels_last) b.observations = b.observations.contiguous(at::MemoryFormat::ChannelsLast);
     return b;
@@ -66,7 +67,8 @@ namespace {
 std::vector<ActionProbabilities> rows(const torch::Tensor& t) {
   std::vector<ActionProbabilities> out(static_cast<size_t>(t.size(0)));
   const float* p = t.data_ptr<float>();
-  for (size_t i = 0; i < out.size(); ++i) std::copy(p + i * kNumActions, p + (i + 1) * kNumActions, out[i].begin());
+  for (size_t i = 0; i < out.size(); ++i)
+    std::copy(p + i * kNumActions, p + (i + 1) * kNumActions, out[i].begin());
   return out;
 }
 }  // namespace
@@ -100,9 +102,7 @@ std::vector<ActionProbabilities> Policy::logits(int n, const float* observations
 }
 
 const ModelMetadata& Policy::metadata() const { return impl_->loaded.metadata; }
-const ObsSpec& Policy::observation_spec() const {
-  return impl_->loaded.metadata.observation;
-}
+const ObsSpec& Policy::observation_spec() const { return impl_->loaded.metadata.observation; }
 std::string Policy::device() const { return impl_->device.str(); }
 
 void set_torch_threads(int n) {

@@ -172,7 +172,7 @@ ModelMetadata final_metadata(const TrainOptions& o, const TrajectoryData& data, 
       {"agent_steps", data.num_agent_steps()},
       {"train_episodes", split.train->episodes.size()},
       {"validation_episodes", split.validation ? split.validation->episodes.size() : 0},
-      {"dagger", "not run (needs the expert's search core; not implemented yet)"}};
+      {"dagger", "not run (DAgger is not implemented yet)"}};
   if (!o.init_weights.empty()) info.training_data["init_weights"] = o.init_weights;
   const EpochRecord& last = history.back();
   info.metrics = {{"profile", o.profile},

@@ -1,8 +1,8 @@
 // MAGAT* model tests: the attention layer against DESIGN §6's equations written
 // out as loops, gradients, overfitting, save/load, spec checks, equivariance.
 #include <gtest/gtest.h>
-#include <torch/nn.h>
 #include <torch/cuda.h>
+#include <torch/nn.h>
 #include <torch/optim.h>
 
 #include <cmath>
@@ -11,10 +11,10 @@
 #include <numeric>
 #include <random>
 
+#include "lagat/mapf/dist_table.hpp"
 #include "lagat/model/magat.hpp"
 #include "lagat/model/model_io.hpp"
 #include "lagat/model/policy.hpp"
-#include "lagat/mapf/dist_table.hpp"
 #include "lagat/obs/observation.hpp"
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
@@ -217,8 +217,7 @@ TEST(Magat, RelabellingAgentsPermutesTheOutputs) {
   std::shuffle(perm.begin(), perm.end(), std::mt19937_64(3));
   const torch::Tensor p = torch::tensor(perm, torch::kLong);
   const torch::Tensor inverse = torch::argsort(p);  // old agent at new position k
-  GraphBatch q{b.observations.index_select(0, inverse), p.index({b.edge_index}),
-               b.edge_features};
+  GraphBatch q{b.observations.index_select(0, inverse), p.index({b.edge_index}), b.edge_features};
   torch::NoGradGuard no_grad;
   const torch::Tensor out = model->forward(b), out_q = model->forward(q);
   EXPECT_TRUE(torch::allclose(out_q, out.index_select(0, inverse), 1e-4, 1e-5));
@@ -312,7 +311,11 @@ TEST(ModelIo, MismatchedModelFilesAreRejected) {
   // model.json whose architecture does not describe model.pt.
   nlohmann::json j = nlohmann::json::parse(read_file(json_path));
   j["architecture"]["edge_features"] = 32;
-  Magat smaller = make_model([] { ModelConfig c; c.edge_features = 32; return c; }());
+  Magat smaller = make_model([] {
+    ModelConfig c;
+    c.edge_features = 32;
+    return c;
+  }());
   j["parameter_count"] = count_parameters(*smaller);
   write_file_atomically(json_path, j.dump());
   expect_error(ModelExpectation{}, "shape");
@@ -368,10 +371,11 @@ TEST(Policy, TakesTheObservationBuildersOutput) {
   save_model(model, path, {});
   Policy policy(path, ModelExpectation{});
 
-  auto grid = std::make_shared<const Grid>(
-      parse_movingai_map("type octile\nheight 4\nwidth 6\nmap\n......\n.@@...\n......\n...@..\n", "t.map"));
+  auto grid = std::make_shared<const Grid>(parse_movingai_map(
+      "type octile\nheight 4\nwidth 6\nmap\n......\n.@@...\n......\n...@..\n", "t.map"));
   const Config q = {grid->vertex(0, 0), grid->vertex(5, 0), grid->vertex(2, 2), grid->vertex(5, 3)};
-  const Config goals = {grid->vertex(5, 3), grid->vertex(0, 0), grid->vertex(0, 3), grid->vertex(4, 0)};
+  const Config goals = {grid->vertex(5, 3), grid->vertex(0, 0), grid->vertex(0, 3),
+                        grid->vertex(4, 0)};
   DistTable dist(grid, goals);
   ObservationBuilder builder(grid);
   std::vector<float> obs;
@@ -381,13 +385,15 @@ TEST(Policy, TakesTheObservationBuildersOutput) {
   const auto probs = policy.action_probabilities(4, obs.data(), g);
 
   const int64_t e = static_cast<int64_t>(g.num_edges());
-  GraphBatch b{torch::tensor(obs).reshape({4, 4, 11, 11}),
-               torch::stack({torch::tensor(g.src, torch::kLong), torch::tensor(g.dst, torch::kLong)}),
-               torch::tensor(g.features).reshape({e, 3})};
+  GraphBatch b{
+      torch::tensor(obs).reshape({4, 4, 11, 11}),
+      torch::stack({torch::tensor(g.src, torch::kLong), torch::tensor(g.dst, torch::kLong)}),
+      torch::tensor(g.features).reshape({e, 3})};
   torch::NoGradGuard no_grad;
   const torch::Tensor expected = torch::softmax(model->forward(b), 1);
   for (int i = 0; i < 4; ++i)
-    for (int a = 0; a < kNumActions; ++a) EXPECT_NEAR(probs[i][a], expected[i][a].item<float>(), 1e-6);
+    for (int a = 0; a < kNumActions; ++a)
+      EXPECT_NEAR(probs[i][a], expected[i][a].item<float>(), 1e-6);
 }
 
 }  // namespace

@@ -42,7 +42,8 @@ TrajectoryData row_walkers(int episodes, uint64_t seed, int w = 12, int h = 12) 
       goal.push_back({gx, y});
     }
     int steps = 0;
-    for (size_t i = 0; i < start.size(); ++i) steps = std::max(steps, std::abs(goal[i].x - start[i].x));
+    for (size_t i = 0; i < start.size(); ++i)
+      steps = std::max(steps, std::abs(goal[i].x - start[i].x));
     Solution sol;
     for (int t = 0; t <= steps; ++t) {
       Config q;

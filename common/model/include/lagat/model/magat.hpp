@@ -62,8 +62,7 @@ class GraphAttentionImpl : public torch::nn::Module {
   torch::Tensor attention(torch::Tensor x, torch::Tensor edge_index, torch::Tensor w);
 
  private:
-  torch::nn::Linear W_R{nullptr}, W_n{nullptr}, W_e{nullptr}, theta_n{nullptr},
-      theta_e{nullptr};
+  torch::nn::Linear W_R{nullptr}, W_n{nullptr}, W_e{nullptr}, theta_n{nullptr}, theta_e{nullptr};
   float slope_;
 };
 TORCH_MODULE(GraphAttention);

@@ -3,11 +3,10 @@
 // architecture, observation spec, action order, parameter count and layer
 // shapes, the data it was trained on and its metrics. Torch-free.
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "lagat/model/model_config.hpp"
 
@@ -29,7 +28,7 @@ struct ModelMetadata {
   ObsSpec observation;
   std::vector<std::string> action_order = default_action_order();
   int64_t parameter_count = 0;
-  std::vector<ParameterShape> parameters;  // every tensor in model.pt, in order
+  std::vector<ParameterShape> parameters;                   // every tensor in model.pt, in order
   nlohmann::json training_data = nlohmann::json::object();  // data files, instance counts
   nlohmann::json metrics = nlohmann::json::object();        // loss, accuracy, epochs, ...
 };

@@ -7,11 +7,10 @@
 #include <torch/optim/optimizer.h>
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "lagat/model/magat.hpp"
 #include "lagat/training/train_log.hpp"
@@ -21,9 +20,9 @@ namespace lagat {
 constexpr int kCheckpointFormatVersion = 1;
 
 struct TrainingState {
-  int epoch = 0;          // completed epochs
-  int64_t step = 0;       // optimiser steps taken (the cosine schedule's position)
-  std::mt19937_64 rng;    // the trainer's stream (DAgger instance sampling)
+  int epoch = 0;        // completed epochs
+  int64_t step = 0;     // optimiser steps taken (the cosine schedule's position)
+  std::mt19937_64 rng;  // the trainer's stream (DAgger instance sampling)
   std::vector<EpochRecord> history;
   nlohmann::json settings;  // what must match on resume (data, architecture, batch, seed, ...)
 };

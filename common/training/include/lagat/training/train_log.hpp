@@ -12,7 +12,7 @@ struct EpochRecord {
   // DAgger round of this epoch: instances whose rollout failed, episodes added;
   // -1 when no round ran (written as empty fields).
   long long dagger_failed = -1, dagger_added = -1;
-  double lr = 0;  // learning rate at the epoch's last step
+  double lr = 0;          // learning rate at the epoch's last step
   long long samples = 0;  // agent-observations trained on
   double seconds = 0;
 };

@@ -13,11 +13,11 @@
 namespace lagat {
 
 struct TrainSummary {
-  bool skipped = false;     // out_dir already held a finished model
-  int epochs_done = 0;      // completed epochs in out_dir (all runs)
+  bool skipped = false;  // out_dir already held a finished model
+  int epochs_done = 0;   // completed epochs in out_dir (all runs)
   int epochs_this_run = 0;
   std::vector<EpochRecord> history;
-  std::string model_path;   // out_dir/model.pt once all epochs are done, else empty
+  std::string model_path;  // out_dir/model.pt once all epochs are done, else empty
 };
 
 // Throws lagat::Error on bad data, a device that is not available, a checkpoint
