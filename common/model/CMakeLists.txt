@@ -2,6 +2,10 @@
 # Uses the libtorch that find_package(Torch) finds: Debian's CPU build by default,
 # a CUDA one with -DTorch_DIR=<prefix>/share/cmake/Torch. Without torch the
 # library (and everything that needs it) is skipped so the rest still builds.
+if(NOT LAGAT_WITH_TORCH)
+  message(STATUS "lagat_model: LAGAT_WITH_TORCH=OFF; skipping the model library (and train, finetune, LaGAT modes)")
+  return()
+endif()
 find_package(Torch QUIET)
 find_package(nlohmann_json 3 QUIET)
 if(NOT Torch_FOUND)

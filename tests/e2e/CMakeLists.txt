@@ -1,0 +1,7 @@
+# The whole pipeline on a tiny profile (needs the torch stages).
+if(TARGET train AND TARGET finetune)
+  add_test(NAME e2e_pipeline
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   ${CMAKE_CURRENT_BINARY_DIR}/pipeline_work)
+  set_tests_properties(e2e_pipeline PROPERTIES LABELS e2e TIMEOUT 1200)
+endif()
