@@ -54,7 +54,7 @@ done
 
 step "solve check on every solution written"
 n=0
-for f in "$W"/pre/expert/solutions/*.txt "$W"/solve-*/results/*.txt; do
+for f in "$W"/pre/expert/solutions/*.txt "$W"/solve-*/results/*/*.txt; do
   [ -e "$f" ] || continue
   id=$(basename "$f" .txt)
   id=${id%%.*}
