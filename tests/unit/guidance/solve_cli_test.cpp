@@ -118,7 +118,9 @@ TEST_F(SolveCli, ShippedModelModes) {
   for (const char* mode : {"lagat", "cspibt"}) {
     const std::string result = dir.path() + "/" + mode + ".txt";
     int rc = 0;
-    std::string out = run("-m " + map + " -i " + scen_a + " -N 4 -t 1 -o " + result + " --mode " + mode +
+    // LaGAT is complete, so it must solve; the limit only has to be generous enough not to
+    // make this a timing test on a loaded machine (the weak shipped model needs ~0.8 s idle).
+    std::string out = run("-m " + map + " -i " + scen_a + " -N 4 -t 20 -o " + result + " --mode " + mode +
                               " --model " + model,
                           &rc);
     if (std::string(mode) == "cspibt" && rc == 3) continue;  // the policy alone may fail
