@@ -123,6 +123,7 @@ TEST_F(SolveCli, ShippedModelModes) {
     std::string out = run("-m " + map + " -i " + scen_a + " -N 4 -t 20 -o " + result + " --mode " + mode +
                               " --model " + model,
                           &rc);
+    if (out.find("built without libtorch") != std::string::npos) GTEST_SKIP() << "solve built without libtorch";
     if (std::string(mode) == "cspibt" && rc == 3) continue;  // the policy alone may fail
     ASSERT_EQ(rc, 0) << out;
     out = run("check -m " + map + " -i " + scen_a + " -N 4 " + result, &rc);
