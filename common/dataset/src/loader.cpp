@@ -4,18 +4,12 @@
 
 #include "lagat/obs/action.hpp"
 #include "lagat/util/error.hpp"
+#include "lagat/util/seed.hpp"
 
 namespace lagat {
 
 namespace {
 
-// splitmix64: decorrelates (seed, epoch) into one 64-bit stream seed.
-uint64_t mix(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 // Fisher-Yates with raw mt19937_64 draws (std::shuffle's algorithm is unspecified).
 void shuffle(std::vector<int64_t>* v, std::mt19937_64& rng) {
@@ -51,7 +45,7 @@ void Loader::start_epoch(int epoch) {
   order_.resize(samples_.size());
   for (size_t k = 0; k < order_.size(); ++k) order_[k] = static_cast<int64_t>(k);
   if (options_.shuffle) {
-    std::mt19937_64 rng(mix(options_.seed ^ mix(static_cast<uint64_t>(epoch))));
+    std::mt19937_64 rng(splitmix64(options_.seed ^ splitmix64(static_cast<uint64_t>(epoch))));
     shuffle(&order_, rng);
   }
   cursor_ = 0;

@@ -10,17 +10,12 @@
 #include "lagat/mapf/solution.hpp"
 #include "lagat/refine/lns.hpp"
 #include "lagat/util/error.hpp"
+#include "lagat/util/seed.hpp"
 
 namespace lagat {
 
 namespace {
 
-uint64_t splitmix64(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 [[maybe_unused]] bool is_valid(const Instance& ins, const Solution& sol) {
   return !find_violation(ins, sol);
