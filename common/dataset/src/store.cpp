@@ -369,16 +369,7 @@ void append_store(const std::string& path, const TrajectoryData& add,
 void merge_stores(const std::vector<std::string>& inputs, const std::string& out) {
   if (inputs.empty()) throw Error("merge: no input files");
   TrajectoryData all;
-  MapIndex index(&all.maps);
-  for (const std::string& in : inputs) {
-    TrajectoryData d = read_store(in);
-    std::vector<int> map_of(d.maps.size());
-    for (size_t m = 0; m < d.maps.size(); ++m) map_of[m] = index.add(std::move(d.maps[m]));
-    for (Episode& e : d.episodes) {
-      e.map_id = map_of[e.map_id];
-      all.episodes.push_back(std::move(e));
-    }
-  }
+  for (const std::string& in : inputs) append_data(&all, read_store(in));
   write_store(out, all);
 }
 

@@ -70,4 +70,14 @@ int MapIndex::add(StoredMap m) {
   return it->second;
 }
 
+void append_data(TrajectoryData* into, TrajectoryData from) {
+  MapIndex index(&into->maps);
+  std::vector<int> map_of(from.maps.size());
+  for (size_t m = 0; m < from.maps.size(); ++m) map_of[m] = index.add(std::move(from.maps[m]));
+  for (Episode& e : from.episodes) {
+    e.map_id = map_of.at(e.map_id);
+    into->episodes.push_back(std::move(e));
+  }
+}
+
 }  // namespace lagat

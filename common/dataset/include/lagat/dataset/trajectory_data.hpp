@@ -82,4 +82,8 @@ class MapIndex {
   std::unordered_map<std::string, int> ids_;
 };
 
+// Appends `from`'s maps and episodes to *into, remapping episodes' map ids (maps
+// with the same name and cells are shared). Used by merge and DAgger.
+void append_data(TrajectoryData* into, TrajectoryData from);
+
 }  // namespace lagat
