@@ -30,36 +30,12 @@ struct Policy::Impl {
   bool channels_last = false;
   LoadedModel loaded;
 
-  // Wraps the caller's arrays without copying (valid only within this call).
-  GraphBatch to_batch(int n, const float* obs, const CommGraph& g) {
-    const ObsSpec& spec = loaded.metadata.observation;
-    const int64_t e = static_cast<int64_t>(g.src.size());
-    if (n < 0 || (n > 0 && obs == nullptr))
-      throw Error("policy input: no observations for " + std::to_string(n) + " agents");
-    if (g.dst.size() != g.src.size() || g.features.size() != static_cast<size_t>(e * kEdgeFeatures))
-      throw Error("policy input: the communication graph's src, dst and features disagree");
-    for (size_t k = 0; k < g.src.size(); ++k)
-      if (g.src[k] < 0 || g.src[k] >= n || g.dst[k] < 0 || g.dst[k] >= n)
-        throw Error("policy input: edge " + std::to_string(k) + " names an agent outside 0.." +
-                    std::to_string(n - 1));
-    const auto f32 = torch::TensorOptions().dtype(torch::kFloat);
-    const auto i64 = torch::TensorOptions().dtype(torch::kLong);
-    GraphBatch b;
-    b.observations = torch::from_blob(const_cast<float*>(obs),
-                                      {n, ObsSpec::kChannels, spec.side(), spec.side()}, f32);
-    b.edge_index = torch::stack({torch::from_blob(const_cast<int64_t*>(g.src.data()), {e}, i64),
-                                 torch::from_blob(const_cast<int64_t*>(g.dst.data()), {e}, i64)});
-    b.edge_features =
-        torch::from_blob(const_cast<float*>(g.features.data()), {e, kEdgeFeatures}, f32);
-    b = b.to(device);
-    if (channels_last) b.observations = b.observations.contiguous(at::MemoryFormat::ChannelsLast);
-    return b;
-  }
-
   torch::Tensor forward(int n, const float* obs, const CommGraph& g) {
     torch::InferenceMode guard;
     if (n == 0) return torch::empty({0, kNumActions});
-    return loaded.model->forward(to_batch(n, obs, g)).to(torch::kCPU).contiguous();
+    const GraphBatch b =
+        graph_batch_of(n, obs, g, loaded.metadata.observation, device, channels_last);
+    return loaded.model->forward(b).to(torch::kCPU).contiguous();
   }
 };
 

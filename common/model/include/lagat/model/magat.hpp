@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "lagat/model/model_config.hpp"
+#include "lagat/obs/comm_graph.hpp"
 
 namespace lagat {
 
@@ -23,6 +24,15 @@ struct GraphBatch {
   // Throws lagat::Error when shapes, dtypes or indices are inconsistent with `obs`.
   void check(const ObsSpec& obs) const;
 };
+
+// One configuration as the observation builder and build_comm_graph produce it
+// (num_agents x obs.floats_per_agent() floats), as a batch on `device`. On the
+// CPU the tensors wrap the caller's arrays (valid while those live). Throws
+// lagat::Error when the arrays disagree (edge endpoints, sizes). Shared by
+// Policy (solve) and the trainer's in-memory DAgger rollouts.
+GraphBatch graph_batch_of(int num_agents, const float* observations, const CommGraph& graph,
+                          const ObsSpec& obs, const torch::Device& device,
+                          bool channels_last = false);
 
 // Conv layers (3x3; padded before the pool, unpadded after it), optional 2x2
 // max-pool, flatten, linear -> node_features; ReLU after each.
