@@ -1,10 +1,10 @@
 # lagat_training: the train stage's loop over the dataset loader (torch; built
 # only when lagat_model is, i.e. when libtorch was found).
-if(NOT TARGET lagat_model OR NOT TARGET lagat_dataset)
+if(NOT TARGET lagat_model OR NOT TARGET lagat_dataset OR NOT TARGET lagat_guidance)
   message(STATUS "lagat_training: skipped (needs lagat_model and lagat_dataset)")
   return()
 endif()
 add_library(lagat_training
-  src/checkpoint.cpp src/train_log.cpp src/train_options.cpp src/trainer.cpp)
+  src/checkpoint.cpp src/dagger.cpp src/train_log.cpp src/train_options.cpp src/trainer.cpp)
 target_include_directories(lagat_training PUBLIC include)
-target_link_libraries(lagat_training PUBLIC lagat_model lagat_dataset)
+target_link_libraries(lagat_training PUBLIC lagat_model lagat_dataset lagat_guidance lagat_gen lagat_search)

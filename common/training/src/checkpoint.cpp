@@ -60,6 +60,7 @@ void save_checkpoint(const std::string& path, Magat& model, torch::optim::Optimi
                      {"epoch", state.epoch},
                      {"step", state.step},
                      {"rng", rng.str()},
+                     {"dagger_episodes", state.dagger_episodes},
                      {"history", history},
                      {"settings", state.settings}};
   archive.write("model", model_archive);
@@ -93,6 +94,7 @@ TrainingState load_checkpoint(const std::string& path, Magat& model,
     std::istringstream rng(meta.at("rng").get<std::string>());
     rng >> s.rng;
     if (!rng) throw Error(path + ": bad RNG state");
+    s.dagger_episodes = meta.value("dagger_episodes", 0LL);
     for (const auto& r : meta.at("history")) s.history.push_back(epoch_record_from_json(r));
     s.settings = meta.at("settings");
   } catch (const json::exception& e) {

@@ -16,6 +16,8 @@
 #include "lagat/dataset/store.hpp"
 #include "lagat/model/model_io.hpp"
 #include "lagat/training/checkpoint.hpp"
+#include "lagat/training/dagger.hpp"
+#include "lagat/training/magat_action_model.hpp"
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/progress.hpp"
@@ -148,10 +150,21 @@ json resume_settings(const TrainOptions& o, const std::string& data_path) {
             {"seed", o.seed},
             {"epochs", o.total_epochs()}};
   if (!o.init_weights.empty()) s["init_weights"] = o.init_weights;
+  const DaggerOptions d = o.dagger_options();
+  if (d.enabled())
+    s["dagger"] = {{"index", fs::absolute(d.index_path).lexically_normal().string()},
+                   {"every", d.every},
+                   {"instances", d.instances},
+                   {"step_factor", d.step_factor},
+                   {"expert_timeouts_s", d.expert_timeouts_s}};
   return s;
 }
 
 void check_resume_settings(const json& saved, const json& now, const std::string& path) {
+  for (auto it = saved.begin(); it != saved.end(); ++it)
+    if (!now.contains(it.key()))
+      throw Error(path + ": the checkpoint was written with " + it.key() + " = " +
+                  it.value().dump() + ", this run has none (use the same options, or a new --out)");
   for (auto it = now.begin(); it != now.end(); ++it)
     if (!saved.contains(it.key()) || saved.at(it.key()) != it.value())
       throw Error(path + ": the checkpoint was written with " + it.key() + " = " +
@@ -162,7 +175,24 @@ void check_resume_settings(const json& saved, const json& now, const std::string
 
 // The finished model's model.json fields.
 ModelMetadata final_metadata(const TrainOptions& o, const TrajectoryData& data, const Split& split,
-                             const std::vector<EpochRecord>& history) {
+                             const TrainingState& state) {
+  const std::vector<EpochRecord>& history = state.history;
+  const DaggerOptions d = o.dagger_options();
+  json dagger = "not used (no --index)";
+  if (d.enabled()) {
+    long long rounds = 0, failed = 0;
+    for (const EpochRecord& r : history)
+      if (r.dagger_added >= 0) ++rounds, failed += r.dagger_failed;
+    dagger = {{"index", d.index_path},
+              {"every", d.every},
+              {"instances", d.instances},
+              {"step_factor", d.step_factor},
+              {"expert_timeouts_s", d.expert_timeouts_s},
+              {"rounds", rounds},
+              {"failed_rollouts", failed},
+              {"episodes_added", state.dagger_episodes},
+              {"file", "dagger.h5"}};
+  }
   ModelMetadata info;
   info.created_by = o.created_by;
   info.training_data = {
@@ -172,7 +202,7 @@ ModelMetadata final_metadata(const TrainOptions& o, const TrajectoryData& data, 
       {"agent_steps", data.num_agent_steps()},
       {"train_episodes", split.train->episodes.size()},
       {"validation_episodes", split.validation ? split.validation->episodes.size() : 0},
-      {"dagger", "not run (DAgger is not implemented yet)"}};
+      {"dagger", dagger}};
   if (!o.init_weights.empty()) info.training_data["init_weights"] = o.init_weights;
   const EpochRecord& last = history.back();
   info.metrics = {{"profile", o.profile},
@@ -186,6 +216,31 @@ ModelMetadata final_metadata(const TrainOptions& o, const TrajectoryData& data, 
                   {"val_loss", to_json(last)["val_loss"]},
                   {"val_accuracy", to_json(last)["val_accuracy"]}};
   return info;
+}
+
+// DAgger's episodes live in out_dir/dagger.h5, appended after a round and before
+// that epoch's checkpoint, which records how many belong to the run. Rows past
+// that count (a run killed between the two) are dropped, so a resumed run
+// redoes the epoch and its round from exactly the checkpointed data.
+TrajectoryData read_dagger_episodes(const std::string& path, long long belong) {
+  if (!fs::exists(path)) {
+    if (belong > 0)
+      throw Error(path + " is missing: the checkpoint counts " + std::to_string(belong) +
+                  " DAgger episodes in it");
+    return {};
+  }
+  TrajectoryData d = read_store(path);
+  const long long have = static_cast<long long>(d.episodes.size());
+  if (have < belong)
+    throw Error(path + " holds " + std::to_string(have) + " episodes, the checkpoint counts " +
+                std::to_string(belong));
+  if (have > belong) {
+    spdlog::warn("{}: dropping {} DAgger episodes written after the last checkpoint", path,
+                 have - belong);
+    d.episodes.resize(static_cast<size_t>(belong));
+    write_store(path, d);
+  }
+  return d;
 }
 
 }  // namespace
@@ -209,10 +264,21 @@ TrainSummary train_policy(const TrainOptions& o) {
   lo.batch_size = o.batch_size;
   lo.seed = o.seed;
   lo.obs = o.obs;
-  Loader train_loader(split.train, lo);
-  lo.shuffle = false;
+  LoaderOptions val_lo = lo;
+  val_lo.shuffle = false;
   std::unique_ptr<Loader> val_loader =
-      split.validation ? std::make_unique<Loader>(split.validation, lo) : nullptr;
+      split.validation ? std::make_unique<Loader>(split.validation, val_lo) : nullptr;
+  const DaggerOptions dagger = o.dagger_options();
+  const std::string dagger_path = (fs::path(o.out_dir) / "dagger.h5").string();
+  std::vector<DaggerInstance> dagger_instances;
+  if (dagger.enabled()) {
+    dagger_instances = dagger_pool(dagger.index_path, *split.train);
+    if (dagger_instances.empty())
+      throw Error(dagger.index_path + ": none of its instances has an expert episode in the " +
+                  "training split of " + o.data_path + " (DAgger needs the same instances)");
+    spdlog::info("DAgger: {} instances after every {} epochs, drawn from {} training instances",
+                 dagger.instances, dagger.every, dagger_instances.size());
+  }
 
   Magat model(o.architecture, o.obs);
   init_parameters(*model, o.seed);
@@ -251,12 +317,20 @@ TrainSummary train_policy(const TrainOptions& o) {
     return summary;
   }
 
-  const int64_t steps_per_epoch = train_loader.batches_per_epoch();
-  const int64_t total_steps = steps_per_epoch * total_epochs;
+  std::shared_ptr<const TrajectoryData> train_data = split.train;
+  if (dagger.enabled() && state.dagger_episodes > 0) {
+    auto with = std::make_shared<TrajectoryData>(*split.train);
+    append_data(with.get(), read_dagger_episodes(dagger_path, state.dagger_episodes));
+    train_data = with;
+  } else if (dagger.enabled() && fs::exists(dagger_path)) {
+    read_dagger_episodes(dagger_path, 0);  // rows of a run killed before its first checkpoint
+  }
+  auto train_loader = std::make_unique<Loader>(train_data, lo);
+  int64_t steps_per_epoch = train_loader->batches_per_epoch();
   spdlog::info(
       "training MAGAT* ({} parameters) on {}: {} train / {} validation episodes, {} "
       "batches of {} configurations per epoch, epochs {}..{}, device {}",
-      count_parameters(*model), o.data_path, split.train->episodes.size(),
+      count_parameters(*model), o.data_path, train_data->episodes.size(),
       split.validation ? split.validation->episodes.size() : 0, steps_per_epoch, o.batch_size,
       state.epoch + 1, total_epochs, device.str());
   model->train();
@@ -266,14 +340,18 @@ TrainSummary train_policy(const TrainOptions& o) {
     const int epoch = state.epoch + 1;
     const auto t0 = Clock::now();
     EpochTotals totals;
+    steps_per_epoch = train_loader->batches_per_epoch();  // grows with DAgger's episodes
     ProgressBar bar("epoch " + std::to_string(epoch) + "/" + std::to_string(total_epochs),
                     steps_per_epoch, o.progress);
-    train_loader.start_epoch(epoch);
+    train_loader->start_epoch(epoch);
     double lr = o.lr_max;
-    while (train_loader.next(&batch)) {
+    // The schedule runs over epochs: batch b of epoch e sits at (e - 1 + b / steps) / epochs.
+    int64_t b = 0;
+    while (train_loader->next(&batch)) {
+      const int64_t position = (epoch - 1) * steps_per_epoch + b++;
       if (batch.num_nodes == 0) continue;
       const BatchTensors t = to_tensors(batch, o.obs, device);
-      lr = cosine_lr(state.step, total_steps, o.lr_max, o.lr_min);
+      lr = cosine_lr(position, steps_per_epoch * total_epochs, o.lr_max, o.lr_min);
       set_lr(optimizer, lr);
       optimizer.zero_grad();
       const torch::Tensor logits = model->forward(t.graph);
@@ -306,6 +384,30 @@ TrainSummary train_policy(const TrainOptions& o) {
     } else {
       r.val_loss = r.val_accuracy = NAN;
     }
+    if (dagger.enabled() && epoch % dagger.every == 0 && epoch < total_epochs) {
+      model->eval();
+      const MagatActionModel current(model, device);
+      TrajectoryData add;
+      const DaggerReport d = run_dagger_round(current, dagger_instances, dagger, state.rng, &add);
+      model->train();
+      if (!add.episodes.empty()) {
+        ensure_directory(o.out_dir);
+        create_store_if_absent(dagger_path);
+        append_store(dagger_path, add);
+        state.dagger_episodes += static_cast<long long>(add.episodes.size());
+        auto with = std::make_shared<TrajectoryData>(*train_data);
+        append_data(with.get(), std::move(add));
+        train_data = with;
+        train_loader = std::make_unique<Loader>(train_data, lo);
+      }
+      r.dagger_failed = d.failed;
+      r.dagger_added = d.added;
+      spdlog::info(
+          "DAgger after epoch {}: {} of {} rollouts failed, {} expert episodes added ({} "
+          "agent-steps; expert unsolved {}, errors {}) in {:.1f} s; {} DAgger episodes in {}",
+          epoch, d.failed, d.sampled, d.added, d.added_agent_steps, d.expert_unsolved, d.errors,
+          d.seconds, state.dagger_episodes, dagger_path);
+    }
     state.epoch = epoch;
     state.history.push_back(r);
     ensure_directory(o.out_dir);
@@ -322,7 +424,7 @@ TrainSummary train_policy(const TrainOptions& o) {
   summary.epochs_done = state.epoch;
   summary.history = state.history;
   if (state.epoch >= total_epochs) {
-    save_model(model, model_path, final_metadata(o, data, split, state.history));
+    save_model(model, model_path, final_metadata(o, data, split, state));
     summary.model_path = model_path;
     spdlog::info("wrote {} and {}", model_path, metadata_path_for(model_path));
   } else {

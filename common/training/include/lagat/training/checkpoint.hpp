@@ -20,9 +20,10 @@ namespace lagat {
 constexpr int kCheckpointFormatVersion = 1;
 
 struct TrainingState {
-  int epoch = 0;        // completed epochs
-  int64_t step = 0;     // optimiser steps taken (the cosine schedule's position)
-  std::mt19937_64 rng;  // the trainer's stream (DAgger instance sampling)
+  int epoch = 0;                  // completed epochs
+  int64_t step = 0;               // optimiser steps taken (the cosine schedule's position)
+  std::mt19937_64 rng;            // the trainer's stream (DAgger instance sampling)
+  long long dagger_episodes = 0;  // episodes of out_dir/dagger.h5 that belong to this state
   std::vector<EpochRecord> history;
   nlohmann::json settings;  // what must match on resume (data, architecture, batch, seed, ...)
 };

@@ -4,16 +4,23 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "lagat/model/model_config.hpp"
+#include "lagat/training/dagger.hpp"
 
 namespace lagat {
 
-// quick: a few epochs that fit CPU minutes on ~1000 instances; paper: 200 epochs
-// (the paper's pre-training, 100 h on one L40S).
+// quick: a few epochs that fit CPU minutes on ~1000 instances (DAgger: 100
+// instances after every 2nd epoch, expert limits 1 and 5 s); paper: 200 epochs
+// (the paper's pre-training, 100 h on one L40S; DAgger: 500 instances every 4
+// epochs, limits 1, 5, 15, 60 s).
 struct TrainProfile {
   std::string name;
   int epochs = 0;
+  int dagger_every = 0;
+  int dagger_instances = 0;
+  std::vector<double> dagger_timeouts_s;
 };
 // Throws lagat::Error for an unknown name (valid: quick, paper).
 TrainProfile train_profile(const std::string& name);
@@ -39,10 +46,15 @@ struct TrainOptions {
   std::string init_weights;
   ModelConfig architecture;
   ObsSpec obs;
+  // DAgger: on when dagger.index_path is set. every / instances <= 0 and empty
+  // expert_timeouts_s mean "the profile's" (see dagger_options()).
+  DaggerOptions dagger{"", 0, 0, 2, {}, true};
   // Called after each epoch's checkpoint is written (tests inject faults here).
   std::function<void(int epoch)> after_checkpoint;
 
   int total_epochs() const { return epochs > 0 ? epochs : train_profile(profile).epochs; }
+  // `dagger` with the profile's values filled in.
+  DaggerOptions dagger_options() const;
 };
 
 // The learning rate at optimiser step `step` of `total_steps`:

@@ -1,0 +1,65 @@
+#pragma once
+// The command-line options train and finetune share (CLI11, header-only), so
+// both stages spell and document them identically. Torch-free.
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "lagat/training/train_options.hpp"
+
+namespace lagat {
+
+struct TrainCliExtras {
+  int threads = 0;  // torch intra-op threads (0: all cores)
+  int verbosity = 1;
+  bool no_progress = false;
+};
+
+// --data, --index, --out, --batch-size, --lr, --lr-min, --weight-decay, --val-fraction,
+// --device, --threads, --resume, --stop-after, --seed, the DAgger switches,
+// --no-progress and --verbose. The caller adds --init / --profile / --epochs.
+inline void add_training_options(CLI::App& app, TrainOptions& o, TrainCliExtras& x,
+                                 const std::string& index_help) {
+  app.add_option("--data", o.data_path, "HDF5 dataset (dataset pack)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("--index", o.dagger.index_path, index_help)->check(CLI::ExistingFile);
+  app.add_option("--out", o.out_dir, "output directory")->required();
+  app.add_option("--batch-size", o.batch_size, "configurations per batch")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--lr", o.lr_max, "initial learning rate (cosine to --lr-min)")
+      ->capture_default_str();
+  app.add_option("--lr-min", o.lr_min, "final learning rate")->capture_default_str();
+  app.add_option("--weight-decay", o.weight_decay, "AdamW weight decay")->capture_default_str();
+  app.add_option("--val-fraction", o.validation_fraction, "episodes held out for validation")
+      ->check(CLI::Range(0.0, 0.9))
+      ->capture_default_str();
+  app.add_option("--device", o.device, "cpu, cuda or cuda:K")->capture_default_str();
+  app.add_option("--threads", x.threads, "torch intra-op threads (0: all cores)")
+      ->capture_default_str();
+  app.add_flag("--resume", o.resume, "continue from DIR/checkpoint.pt");
+  app.add_option("--stop-after", o.stop_after,
+                 "run at most this many epochs now, then stop (resume later; for job time limits)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("-s,--seed", o.seed, "seed (initial weights, validation split, shuffling, DAgger)")
+      ->capture_default_str();
+  app.add_option("--dagger-every", o.dagger.every,
+                 "DAgger round after every E epochs (default: the profile's; quick 2, paper 4)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--dagger-instances", o.dagger.instances,
+                 "training instances rolled out per DAgger round (default: quick 100, paper 500)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--dagger-step-factor", o.dagger.step_factor,
+                 "CS-PIBT rollout step limit = this x the expert's makespan")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--dagger-timeouts", o.dagger.expert_timeouts_s,
+                 "staged expert limits (s) from a failed rollout's end (default: quick 1,5; paper "
+                 "1,5,15,60)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--no-progress", x.no_progress, "no progress bar");
+  app.add_option("-v,--verbose", x.verbosity, "0 warnings, 1 info, 2 debug")->capture_default_str();
+}
+
+}  // namespace lagat
