@@ -72,6 +72,7 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
     req.goal = ins_.goals[agent];
     req.cost_to_go = &dist_.table(agent);
     req.max_loss = old_loss - new_loss - lower_bound_rest;  // keeps the group non-worse
+    req.max_nodes = cfg_.sipp_max_nodes;
     new_paths_[replanned] = sipp_.plan(req, ct_, stop);
     if (new_paths_[replanned].empty()) break;
     new_loss += path_loss(new_paths_[replanned]);

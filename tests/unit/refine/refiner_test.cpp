@@ -111,6 +111,20 @@ TEST(LnsSession, StepsKeepTheLossConsistentWithTheSolution) {
   EXPECT_EQ(session.solution(), to_solution(to_paths(p.initial)));
 }
 
+TEST(LnsSession, SippNodeBudgetBoundsEachReplan) {
+  std::mt19937_64 rng(21);
+  Problem p = random_problem(rng, 10, 0.1, 16, 3);
+  ASSERT_FALSE(p.initial.empty());
+  RefinerConfig starved;
+  starved.sipp_max_nodes = 1;  // no search gets past its start label
+  LnsSession a(p.ins, *p.dist, p.initial, starved);
+  for (int k = 0; k < 50; ++k) EXPECT_FALSE(a.step(rng, {}).accepted);
+  EXPECT_EQ(a.loss(), sum_of_loss(p.initial));
+  LnsSession b(p.ins, *p.dist, p.initial, RefinerConfig{});  // default budget
+  for (int k = 0; k < 50; ++k) b.step(rng, {});
+  EXPECT_LT(b.loss(), sum_of_loss(p.initial));
+}
+
 TEST(IterativeRefiner, ImprovesABadSolutionAndStopsAtTheDeadline) {
   std::mt19937_64 rng(21);
   Problem p = random_problem(rng, 16, 0.15, 60, 5);

@@ -26,6 +26,9 @@ struct RefinerConfig {
   int min_group_size = 1;
   // How groups are picked; kRandom is lacam3's choice (see neighborhood.hpp).
   Neighborhood neighborhood = Neighborhood::kAdaptive;
+  // SIPP label budget per replanned agent (SippRequest::max_nodes); a replan
+  // that runs out of it counts as failed.
+  long long sipp_max_nodes = 1'000'000;
 };
 
 // One LNS step on `sol` (a valid solution of `ins`). Returns a valid solution
