@@ -20,8 +20,9 @@ struct Flags {
   std::string map, scen, out = "result.txt", index, out_dir, timeouts = "1,5,15,60", shard;
   int agents = 0, seed = 0, verbose = 1, jobs = 1;
   double time_limit_s = 3;
-  bool no_all = false, no_star = false, no_swap = false, no_multi_thread = false, no_scatter = false,
-       no_refiner = false, random_insert_init_node = false, no_progress = false;
+  bool no_all = false, no_star = false, no_swap = false, no_multi_thread = false,
+       no_scatter = false, no_refiner = false, no_recursive_adaptive = false,
+       random_insert_init_node = false, no_progress = false;
   lagat::SearchConfig cfg;
 };
 
@@ -38,8 +39,26 @@ void add_search_flags(CLI::App& app, Flags& f) {
   app.add_flag("--no-refiner", f.no_refiner, "no LNS refinement / recursive LaCAM* helpers");
   app.add_option("--refiner-num", c.refiner_num, "helper threads (0: spare hardware threads)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--refiner-group-size", c.refiner_group_size,
+                 "LNS: most agents replanned in one step")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--refiner-sipp-max-nodes", c.refiner_sipp_max_nodes,
+                 "LNS: SIPP label budget per agent")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   app.add_option("--recursive-rate", c.recursive_rate, "share of helper jobs that are recursive LaCAM*")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--recursive-pibt-num", c.recursive_pibt_num,
+                 "PIBT samples in recursive calls (0: --pibt-num)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  app.add_flag(
+      "--no-recursive-adaptive", f.no_recursive_adaptive,
+      "keep the recursive share at --recursive-rate (no adaptation to what each job removes)");
+  app.add_option("--recursive-rate-max", c.recursive_rate_max, "adaptive recursive share: highest")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--recursive-time-limit", c.recursive_time_limit_ms, "ms per recursive call")
       ->capture_default_str();
   app.add_option("--random-insert-prob1", c.random_insert_prob1, "push the start node on re-discovery")
@@ -64,6 +83,7 @@ lagat::SearchConfig search_config(const Flags& f) {
   if (f.no_multi_thread) c.multi_thread = false;
   if (f.no_scatter) c.scatter = false;
   if (f.no_refiner) c.refiner = false;
+  if (f.no_recursive_adaptive) c.recursive_adaptive = false;
   if (f.random_insert_init_node) c.random_insert_init_node = true;
   return c;
 }

@@ -1,5 +1,8 @@
 #include "lagat/search/improver.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
 #include <memory>
 #include <random>
 
@@ -59,6 +62,15 @@ void Improver::stop() {
   threads_.clear();
 }
 
+double recursive_share(const SearchConfig& cfg, const HelperYield& y) {
+  if (!cfg.recursive_adaptive || y.recursive_ms <= 0 || y.refine_ms <= 0) return cfg.recursive_rate;
+  // Loss removed per ms; the +1 keeps a kind that has removed nothing yet in play.
+  const double rec = (y.recursive_gain + 1) / y.recursive_ms;
+  const double ref = (y.refine_gain + 1) / y.refine_ms;
+  const double hi = std::max(cfg.recursive_rate, cfg.recursive_rate_max);
+  return std::clamp(rec / (rec + ref), cfg.recursive_rate, hi);
+}
+
 void Improver::run(int worker, Deadline deadline) {
   std::mt19937_64 rng(seed_ * 0x9e3779b97f4a7c15ULL + 7919ULL * (worker + 1));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -72,9 +84,11 @@ void Improver::run(int worker, Deadline deadline) {
   double last_post_ms = deadline.elapsed_ms();
   const double started_ms = last_post_ms;
   double recursive_ms = 0;  // time spent in recursive calls
+  HelperYield yield;        // what each kind of job has removed so far
 #ifdef LAGAT_HAVE_REFINE
   RefinerConfig rc;
   rc.max_group_size = cfg_.refiner_group_size;
+  rc.sipp_max_nodes = cfg_.refiner_sipp_max_nodes;
   std::unique_ptr<LnsSession> session;  // paths + collision table, kept across steps
   const StopCondition stop{&deadline, &stop_};
 #endif
@@ -100,9 +114,9 @@ void Improver::run(int worker, Deadline deadline) {
     // runs up to its full limit while an LNS step takes milliseconds: here
     // recursive_rate is the share of this helper's time, drawn at random.
     const double busy_ms = deadline.elapsed_ms() - started_ms;
+    const double share = recursive_share(cfg_, yield);
     const bool recurse = can_recurse && local.size() > 3 &&
-                         (!can_refine || (recursive_ms <= cfg_.recursive_rate * busy_ms &&
-                                          unit(rng) < cfg_.recursive_rate));
+                         (!can_refine || (recursive_ms <= share * busy_ms && unit(rng) < share));
     if (recurse) {
       const double t0 = deadline.elapsed_ms();
       if (unposted) {  // the search must know the start configuration
@@ -112,18 +126,37 @@ void Improver::run(int worker, Deadline deadline) {
         post_local();
       }
       std::uniform_int_distribution<size_t> pick(1, local.size() - 2);
-      const Config start = local[pick(rng)];
-      Solution sol = recursive_(start, deadline.sub(cfg_.recursive_time_limit_ms), rng(), &stop_);
+      const size_t at = pick(rng);
+      Solution sol =
+          recursive_(local[at], deadline.sub(cfg_.recursive_time_limit_ms), rng(), &stop_);
       ++recursive_calls_;
-      if (!sol.empty()) post(std::move(sol));
-      recursive_ms += deadline.elapsed_ms() - t0;
+      const double ms = deadline.elapsed_ms() - t0;
+      recursive_ms += ms;
+      yield.recursive_ms += ms;
+      if (sol.empty()) continue;
+      // The plan the search can now build at least: our prefix, then the call's plan.
+      Solution joined(local.begin(), local.begin() + at);
+      joined.insert(joined.end(), sol.begin(), sol.end());
+      const int joined_loss = sum_of_loss(joined);
+      post(std::move(sol));
+      if (joined_loss < local_loss) {  // go on from it at once (the search will merge it too)
+        yield.recursive_gain += local_loss - joined_loss;
+        local = std::move(joined);
+        local_loss = joined_loss;
+#ifdef LAGAT_HAVE_REFINE
+        if (session) session->reset(local);
+#endif
+      }
       continue;
     }
 #ifdef LAGAT_HAVE_REFINE
     if (!session) session = std::make_unique<LnsSession>(ins_, dist_, local, rc);
+    const double t0 = deadline.elapsed_ms();
     const LnsStepResult res = session->step(rng, stop);
     ++refine_steps_;
+    yield.refine_ms += deadline.elapsed_ms() - t0;
     if (res.accepted && res.loss_after < local_loss) {
+      yield.refine_gain += local_loss - res.loss_after;
       local_loss = res.loss_after;
       unposted = true;
     }
@@ -138,6 +171,12 @@ void Improver::run(int worker, Deadline deadline) {
   if (unposted && session) local = session->solution();
 #endif
   if (unposted) post(local);
+  if (cfg_.depth == 0)
+    spdlog::debug(
+        "helper {}: recursive {:.0f} loss in {:.0f} ms, refine {:.0f} loss in {:.0f} ms, share "
+        "{:.2f}",
+        worker, yield.recursive_gain, yield.recursive_ms, yield.refine_gain, yield.refine_ms,
+        recursive_share(cfg_, yield));
 }
 
 }  // namespace lagat

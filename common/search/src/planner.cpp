@@ -164,6 +164,7 @@ void Planner::start_improver(const Deadline& deadline) {
     c.depth = cfg_.depth + 1;
     c.refiner = false;
     c.multi_thread = false;
+    if (cfg_.recursive_pibt_num > 0) c.pibt_num = cfg_.recursive_pibt_num;
     PlannerHooks hk;
     hk.cancel = cancel;
     Planner p(sub, dist_, c, seed, hk);

@@ -90,6 +90,25 @@ TEST(Planner, AllEnhancementsGiveValidSolutions) {
   EXPECT_FALSE(r.checkpoints.empty());
 }
 
+TEST(Planner, RecursiveHelpersWithEitherGenerationGiveValidSolutions) {
+  const Instance ins = test::random_instance(12, 12, 0.1, 70, 4);  // crowded
+  for (int recursive_pibt_num : {1, 0}) {
+    SearchConfig cfg;
+    cfg.refiner_num = 1;
+    cfg.recursive_rate = 1;  // helper time goes to recursive calls only
+    cfg.recursive_time_limit_ms = 200;
+    cfg.recursive_pibt_num = recursive_pibt_num;
+    const auto r = solve_lacam(ins, cfg, 3, Deadline(1200));
+    ASSERT_TRUE(r.solved()) << recursive_pibt_num;
+    EXPECT_FALSE(find_violation(ins, r.solution));
+    EXPECT_LE(r.cost, r.cost_initial);
+    EXPECT_EQ(r.cost, sum_of_loss(r.solution));
+    if (!r.exhausted) {
+      EXPECT_GT(r.recursive_calls, 0) << recursive_pibt_num;
+    }
+  }
+}
+
 TEST(Planner, VanillaLacamIsValid) {
   const Instance ins = test::random_instance(16, 16, 0.25, 60, 2);
   const auto r = solve_lacam(ins, SearchConfig::vanilla(), 1, Deadline(5000));

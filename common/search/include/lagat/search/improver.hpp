@@ -22,6 +22,17 @@ namespace lagat {
 // True when this build links the LNS refiner (common/refine).
 bool refiner_available();
 
+// What one helper's jobs have achieved: loss removed and time spent per kind.
+struct HelperYield {
+  double recursive_gain = 0, recursive_ms = 0;
+  double refine_gain = 0, refine_ms = 0;
+};
+
+// Share of helper time given to recursive calls: cfg.recursive_rate until both
+// kinds have run (or when cfg.recursive_adaptive is off), then each kind's share
+// of the loss removed per ms, clamped to [recursive_rate, recursive_rate_max].
+double recursive_share(const SearchConfig& cfg, const HelperYield& yield);
+
 class Improver {
  public:
   // Solves from `start` to the goals within `deadline`; empty when it fails.

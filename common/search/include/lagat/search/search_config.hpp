@@ -13,8 +13,19 @@ struct SearchConfig {
   bool refiner = true;       // anytime improvement helpers (LNS refinement + recursive LaCAM*)
   int refiner_num = 0;       // helper threads; 0 = one per spare hardware thread (at least 1)
   int refiner_group_size = 30;          // LNS: agents replanned together (at most)
+  long long refiner_sipp_max_nodes = 1'000'000;  // LNS: SIPP label budget per replanned agent
   double recursive_rate = 0.2;          // share of helper time spent in recursive LaCAM* calls
   double recursive_time_limit_ms = 1000;  // budget of one recursive call
+  // PIBT samples per expansion in recursive calls (0: pibt_num). Plain PIBT (1)
+  // gives far shorter plans than the lowest-f of ten on crowded maps
+  // (dense-warehouse), the reverse elsewhere; recursive calls with it add that
+  // alternative to the graph (lagat's addition).
+  int recursive_pibt_num = 1;
+  // Adaptive share (lagat's addition): once both kinds of helper job have run, the
+  // recursive share follows the loss each removed per ms, within
+  // [recursive_rate, recursive_rate_max].
+  bool recursive_adaptive = true;
+  double recursive_rate_max = 0.9;
   double random_insert_prob1 = 0.001;   // on re-discovery, push the start node instead
   double random_insert_prob2 = 0.01;    // after a solution, expand a random OPEN node
   bool random_insert_init_node = false;  // ... the start node instead of a random one
@@ -29,6 +40,7 @@ struct SearchConfig {
     c.star = c.swap = c.multi_thread = c.scatter = c.refiner = c.shortcut = false;
     c.pibt_num = 1;
     c.recursive_rate = 0;
+    c.recursive_adaptive = false;
     c.random_insert_prob1 = c.random_insert_prob2 = 0;
     return c;
   }

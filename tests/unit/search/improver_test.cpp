@@ -1,0 +1,53 @@
+#include "lagat/search/improver.hpp"
+
+#include <gtest/gtest.h>
+
+namespace lagat {
+namespace {
+
+TEST(RecursiveShare, IsTheConfiguredRateUntilBothKindsHaveRun) {
+  SearchConfig cfg;
+  cfg.recursive_rate = 0.2;
+  HelperYield y;
+  EXPECT_DOUBLE_EQ(recursive_share(cfg, y), 0.2);
+  y.refine_ms = 500;
+  y.refine_gain = 40;
+  EXPECT_DOUBLE_EQ(recursive_share(cfg, y), 0.2);  // no recursive call yet
+}
+
+TEST(RecursiveShare, FollowsTheLossRemovedPerMillisecond) {
+  SearchConfig cfg;
+  cfg.recursive_rate = 0.2;
+  cfg.recursive_rate_max = 0.9;
+  HelperYield y;
+  y.recursive_ms = 1000;
+  y.refine_ms = 1000;
+  y.recursive_gain = 299;  // (299 + 1) / 1000 against (99 + 1) / 1000: 3/4
+  y.refine_gain = 99;
+  EXPECT_DOUBLE_EQ(recursive_share(cfg, y), 0.75);
+  y.recursive_gain = 1e6;  // recursion removes nearly everything: capped
+  EXPECT_DOUBLE_EQ(recursive_share(cfg, y), 0.9);
+  y.recursive_gain = 0;  // recursion useless: never below lacam3's rate
+  y.refine_gain = 1e6;
+  EXPECT_DOUBLE_EQ(recursive_share(cfg, y), 0.2);
+}
+
+TEST(RecursiveShare, FixedWhenAdaptationIsOff) {
+  SearchConfig cfg;
+  cfg.recursive_rate = 0.3;
+  cfg.recursive_adaptive = false;
+  HelperYield y{1e6, 100, 0, 100};
+  EXPECT_DOUBLE_EQ(recursive_share(cfg, y), 0.3);
+  EXPECT_FALSE(SearchConfig::vanilla().recursive_adaptive);
+}
+
+TEST(RecursiveShare, AMaximumBelowTheRateKeepsTheRate) {
+  SearchConfig cfg;
+  cfg.recursive_rate = 0.5;
+  cfg.recursive_rate_max = 0.1;
+  HelperYield y{1e6, 100, 0, 100};
+  EXPECT_DOUBLE_EQ(recursive_share(cfg, y), 0.5);
+}
+
+}  // namespace
+}  // namespace lagat
