@@ -16,6 +16,7 @@
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/csv.hpp"
 #include "lagat/util/error.hpp"
+#include "lagat/util/job_pool.hpp"
 #include "lagat/util/progress.hpp"
 #include "lagat/util/strings.hpp"
 
@@ -25,14 +26,24 @@ namespace fs = std::filesystem;
 
 std::string results_table_name(const Shard& shard) {
   if (shard.count <= 1) return "results.csv";
-  return "results.shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".csv";
+  return "results.shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) +
+         ".csv";
 }
 
 namespace {
 
-const std::vector<std::string> kHeader = {"id",          "map",      "agents",   "solver",
-                                          "solved",      "soc",      "soc_lb",   "makespan",
-                                          "sum_of_loss", "first_ms", "first_sum_of_loss", "final_ms",
+const std::vector<std::string> kHeader = {"id",
+                                          "map",
+                                          "agents",
+                                          "solver",
+                                          "solved",
+                                          "soc",
+                                          "soc_lb",
+                                          "makespan",
+                                          "sum_of_loss",
+                                          "first_ms",
+                                          "first_sum_of_loss",
+                                          "final_ms",
                                           "time_limit_s"};
 
 std::string num(double v) {
@@ -61,11 +72,11 @@ class SolveBatch {
  private:
   void load_jobs();
   void load_previous();
-  void work(std::atomic<size_t>* next, ProgressBar* bar);
+  void work(size_t k, std::unique_ptr<ActionModel>* model, ProgressBar* bar);
   void solve_job(const Job& j, std::unique_ptr<ActionModel>* model);
   bool try_resume(const Job& j, const Instance& ins);
-  std::vector<std::string> row(const Job& j, bool solved, const Metrics& m, double first_ms, double first_loss,
-                               double final_ms) const;
+  std::vector<std::string> row(const Job& j, bool solved, const Metrics& m, double first_ms,
+                               double first_loss, double final_ms) const;
   void record(const Job& j, std::vector<std::string> r);
   void flush(bool force);
   std::string result_path(const Job& j) const {
@@ -124,8 +135,9 @@ void SolveBatch::load_previous() {
   }
 }
 
-std::vector<std::string> SolveBatch::row(const Job& j, bool solved, const Metrics& m, double first_ms,
-                                         double first_loss, double final_ms) const {
+std::vector<std::string> SolveBatch::row(const Job& j, bool solved, const Metrics& m,
+                                         double first_ms, double first_loss,
+                                         double final_ms) const {
   return {j.id,
           j.map_name,
           std::to_string(j.agents),
@@ -182,7 +194,8 @@ void SolveBatch::solve_job(const Job& j, std::unique_ptr<ActionModel>* model) {
   const bool solved = run.search.solved();
   if (solved) write_result(result_path(j), run.result);
   const Metrics m = compute_metrics(ins, solved ? run.search.solution : Solution{ins.starts});
-  record(j, row(j, solved, m, run.search.time_initial_ms, run.search.cost_initial, run.search.elapsed_ms));
+  record(j, row(j, solved, m, run.search.time_initial_ms, run.search.cost_initial,
+                run.search.elapsed_ms));
   count(solved ? &SolveBatchSummary::solved : &SolveBatchSummary::unsolved);
 }
 
@@ -208,17 +221,14 @@ void SolveBatch::flush(bool force) {
   });
 }
 
-void SolveBatch::work(std::atomic<size_t>* next, ProgressBar* bar) {
-  std::unique_ptr<ActionModel> model;  // this worker's own
-  for (size_t k = (*next)++; k < jobs_.size(); k = (*next)++) {
-    try {
-      solve_job(jobs_[k], &model);
-    } catch (const std::exception& e) {
-      spdlog::error("solve: {} ({}): {}", jobs_[k].id, o_.solvers[jobs_[k].solver].name(), e.what());
-      count(&SolveBatchSummary::errors);
-    }
-    bar->tick();
+void SolveBatch::work(size_t k, std::unique_ptr<ActionModel>* model, ProgressBar* bar) {
+  try {
+    solve_job(jobs_[k], model);
+  } catch (const std::exception& e) {
+    spdlog::error("solve: {} ({}): {}", jobs_[k].id, o_.solvers[jobs_[k].solver].name(), e.what());
+    count(&SolveBatchSummary::errors);
   }
+  bar->tick();
 }
 
 SolveBatchSummary SolveBatch::run() {
@@ -228,15 +238,15 @@ SolveBatchSummary SolveBatch::run() {
   table_ = o_.out_dir + "/" + results_table_name(o_.shard);
   load_previous();
   summary_.runs = static_cast<int>(jobs_.size());
-  spdlog::info("solve: {} runs ({} solvers) in shard {} of {}, {} s each", jobs_.size(), o_.solvers.size(),
-               o_.shard.str(), o_.index_path, o_.time_limit_s);
+  spdlog::info("solve: {} runs ({} solvers) in shard {} of {}, {} s each", jobs_.size(),
+               o_.solvers.size(), o_.shard.str(), o_.index_path, o_.time_limit_s);
   ProgressBar bar("solve", static_cast<long long>(jobs_.size()), o_.progress);
-  std::atomic<size_t> next{0};
-  const int jobs = std::max(1, std::min<int>(o_.jobs, static_cast<int>(jobs_.size())));
-  std::vector<std::thread> workers;
-  for (int w = 1; w < jobs; ++w) workers.emplace_back(&SolveBatch::work, this, &next, &bar);
-  work(&next, &bar);
-  for (auto& t : workers) t.join();
+  run_job_pool(jobs_.size(), o_.jobs, [&] {
+    // each worker loads its own model on first use
+    return [this, &bar, model = std::unique_ptr<ActionModel>()](size_t k) mutable {
+      work(k, &model, &bar);
+    };
+  });
   bar.finish();
   flush(true);
   return summary_;

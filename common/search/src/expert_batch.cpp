@@ -18,6 +18,7 @@
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/csv.hpp"
 #include "lagat/util/error.hpp"
+#include "lagat/util/job_pool.hpp"
 #include "lagat/util/progress.hpp"
 #include "lagat/util/strings.hpp"
 
@@ -49,7 +50,8 @@ StagedRun run_expert_staged(const Instance& ins, const SearchConfig& cfg, int se
     staged.run = run_expert(ins, cfg, seed, limit * 1000.0);
     staged.timeout_s = limit;
     staged.total_ms += staged.run.search.elapsed_ms;
-    if (staged.run.search.solved() || staged.run.search.exhausted || !staged.run.problem.empty()) break;
+    if (staged.run.search.solved() || staged.run.search.exhausted || !staged.run.problem.empty())
+      break;
     spdlog::debug("expert: no solution within {} s, retrying with the next limit", limit);
   }
   return staged;
@@ -57,13 +59,14 @@ StagedRun run_expert_staged(const Instance& ins, const SearchConfig& cfg, int se
 
 std::string expert_table_name(const Shard& shard) {
   if (shard.count <= 1) return "expert.csv";
-  return "expert.shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".csv";
+  return "expert.shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) +
+         ".csv";
 }
 
 namespace {
 
-const std::vector<std::string> kHeader = {"id",       "solved",      "timeout_s", "soc",
-                                          "soc_lb",   "makespan",    "sum_of_loss", "time_ms"};
+const std::vector<std::string> kHeader = {"id",     "solved",   "timeout_s",   "soc",
+                                          "soc_lb", "makespan", "sum_of_loss", "time_ms"};
 
 std::string fmt_number(double v) {
   std::ostringstream o;
@@ -71,8 +74,8 @@ std::string fmt_number(double v) {
   return o.str();
 }
 
-std::vector<std::string> make_row(const std::string& id, bool solved, double timeout_s, const Metrics& m,
-                                  double time_ms) {
+std::vector<std::string> make_row(const std::string& id, bool solved, double timeout_s,
+                                  const Metrics& m, double time_ms) {
   return {id,
           solved ? "1" : "0",
           fmt_number(timeout_s),
@@ -119,7 +122,7 @@ class Batch {
 
  private:
   void load_jobs();
-  void work(std::atomic<size_t>* next, ProgressBar* bar);
+  void work(size_t k, ProgressBar* bar);
   void solve_job(const Job& job);
   bool try_resume(const Job& job, const Instance& ins);
   void record(const Job& job, std::vector<std::string> row);
@@ -179,9 +182,11 @@ bool Batch::try_resume(const Job& job, const Instance& ins) {
       const ResultFile r = read_result(path);
       const ResultCheck check = check_result(ins, r);
       if (check.valid) {
-        const double timeout = prev != previous_.end() ? parse_double(prev->second[2]).value_or(0) : 0;
+        const double timeout =
+            prev != previous_.end() ? parse_double(prev->second[2]).value_or(0) : 0;
         const std::string* t = r.find("comp_time");
-        record(job, make_row(job.id, true, timeout, check.metrics, t ? parse_double(*t).value_or(0) : 0));
+        record(job, make_row(job.id, true, timeout, check.metrics,
+                             t ? parse_double(*t).value_or(0) : 0));
         return true;
       }
       spdlog::warn("expert: {} is not a valid solution ({}), solving again", path, check.problem);
@@ -223,7 +228,8 @@ void Batch::solve_job(const Job& job) {
     ++summary_.errors;
     return;
   }
-  Metrics m = compute_metrics(ins, run.search.solution.empty() ? Solution{ins.starts} : run.search.solution);
+  Metrics m = compute_metrics(
+      ins, run.search.solution.empty() ? Solution{ins.starts} : run.search.solution);
   if (run.search.solved()) {
     write_result(opts_.out_dir + "/solutions/" + job.id + ".txt", run.result);
   } else {
@@ -257,17 +263,15 @@ void Batch::flush(bool force) {
   });
 }
 
-void Batch::work(std::atomic<size_t>* next, ProgressBar* bar) {
-  for (size_t k = (*next)++; k < jobs_.size(); k = (*next)++) {
-    try {
-      solve_job(jobs_[k]);
-    } catch (const std::exception& e) {
-      spdlog::error("expert: {}: {}", jobs_[k].id, e.what());
-      std::lock_guard<std::mutex> lock(mu_);
-      ++summary_.errors;
-    }
-    bar->tick();
+void Batch::work(size_t k, ProgressBar* bar) {
+  try {
+    solve_job(jobs_[k]);
+  } catch (const std::exception& e) {
+    spdlog::error("expert: {}: {}", jobs_[k].id, e.what());
+    std::lock_guard<std::mutex> lock(mu_);
+    ++summary_.errors;
   }
+  bar->tick();
 }
 
 BatchSummary Batch::run() {
@@ -277,14 +281,10 @@ BatchSummary Batch::run() {
   table_path_ = opts_.out_dir + "/" + expert_table_name(opts_.shard);
   previous_ = previous_rows(opts_.out_dir);
   summary_.owned = static_cast<int>(jobs_.size());
-  spdlog::info("expert: {} instances in shard {} of {}", jobs_.size(), opts_.shard.str(), opts_.index_path);
+  spdlog::info("expert: {} instances in shard {} of {}", jobs_.size(), opts_.shard.str(),
+               opts_.index_path);
   ProgressBar bar("expert", static_cast<long long>(jobs_.size()), opts_.progress);
-  std::atomic<size_t> next{0};
-  const int jobs = std::max(1, std::min<int>(opts_.jobs, static_cast<int>(jobs_.size())));
-  std::vector<std::thread> workers;
-  for (int w = 1; w < jobs; ++w) workers.emplace_back(&Batch::work, this, &next, &bar);
-  work(&next, &bar);
-  for (auto& t : workers) t.join();
+  run_job_pool(jobs_.size(), opts_.jobs, [&] { return [this, &bar](size_t k) { work(k, &bar); }; });
   bar.finish();
   flush(true);
   return summary_;
