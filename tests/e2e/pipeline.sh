@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # End-to-end: the whole lifecycle on a tiny profile, as a user runs it.
-#   gen_instances pretrain -> expert -> dataset pack -> train (quick, 1 epoch)
+#   gen_instances pretrain -> expert -> dataset pack -> train (quick, 2 epochs, DAgger)
 #   gen_instances target (dense-warehouse) -> expert -> dataset pack -> finetune
 #   gen_instances eval -> solve (lagat, lacam, lacam-star, cspibt) -> solve check
 # Every solution written is checked again with `solve check`.
@@ -31,9 +31,16 @@ step "dataset pack + inspect"
 "$B/dataset" inspect "$W/pre.h5" | tee "$W/inspect.txt"
 grep -q "12" "$W/inspect.txt" || fail "inspect does not show 12 episodes"
 
-step "train (quick profile, 1 epoch)"
-"$B/train" --data "$W/pre.h5" --index "$W/pre/index.csv" --out "$W/model" --profile quick --epochs 1 --no-progress -v 0
+step "train (quick profile, 2 epochs, a DAgger round after the first)"
+"$B/train" --data "$W/pre.h5" --index "$W/pre/index.csv" --out "$W/model" --profile quick --epochs 2 \
+  --dagger-every 1 --dagger-instances 3 --dagger-timeouts 1 --no-progress -v 0
 [ -s "$W/model/model.pt" ] && [ -s "$W/model/model.json" ] && [ -s "$W/model/train.csv" ] || fail "train outputs missing"
+# epoch 1's row has the round's counts (failed,added); a one-epoch model fails some rollouts
+awk -F, 'NR == 2 && $6 != "" && $7 != "" && $6 >= $7 { ok = 1 } END { exit !ok }' "$W/model/train.csv" \
+  || fail "train.csv has no DAgger counts for epoch 1"
+if [ "$(awk -F, 'NR == 2 { print $7 }' "$W/model/train.csv")" -gt 0 ]; then
+  [ -s "$W/model/dagger.h5" ] || fail "DAgger added episodes but wrote no dagger.h5"
+fi
 
 step "target instances on the built-in dense-warehouse + expert + pack"
 "$B/gen_instances" target --map dense-warehouse --count 4 --agents 16,24 --out "$W/tgt" --seed 4 --no-progress
