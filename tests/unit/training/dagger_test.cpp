@@ -71,6 +71,11 @@ class DaggerTest : public ::testing::Test {
     options_.expert_timeouts_s = {1};
     options_.progress = false;
   }
+  // One round over all instances, rng seeded with 1.
+  DaggerReport round(const ActionModel& model, TrajectoryData* added) {
+    std::mt19937_64 rng(1);
+    return run_dagger_round(model, dagger_pool(index_, data_), options_, rng, added);
+  }
   test::ScratchDir dir_;
   TrajectoryData data_;
   std::string index_;
@@ -94,10 +99,8 @@ TEST_F(DaggerTest, PoolHoldsTheInstancesWithExpertEpisodes) {
 }
 
 TEST_F(DaggerTest, AddsExpertEpisodesWhereABadModelFails) {
-  std::mt19937_64 rng(1);
   TrajectoryData added;
-  const DaggerReport r =
-      run_dagger_round(StayModel(), dagger_pool(index_, data_), options_, rng, &added);
+  const DaggerReport r = round(StayModel(), &added);
   EXPECT_EQ(r.sampled, 5);
   EXPECT_EQ(r.failed, 5);
   EXPECT_EQ(r.added, 5);
@@ -129,10 +132,8 @@ TEST_F(DaggerTest, AddsExpertEpisodesWhereABadModelFails) {
 }
 
 TEST_F(DaggerTest, AGoodModelNeedsNoHelp) {
-  std::mt19937_64 rng(1);
   TrajectoryData added;
-  const DaggerReport r =
-      run_dagger_round(CostToGoModel(), dagger_pool(index_, data_), options_, rng, &added);
+  const DaggerReport r = round(CostToGoModel(), &added);
   EXPECT_EQ(r.sampled, 5);
   EXPECT_EQ(r.failed, 0);
   EXPECT_EQ(r.added, 0);
@@ -154,16 +155,6 @@ TEST_F(DaggerTest, SamplingFollowsTheRng) {
   EXPECT_EQ(ids(4).size(), pool.size());
 }
 
-ModelConfig tiny_model() {
-  ModelConfig c;
-  c.conv_channels = {8, 16, 16};
-  c.node_features = 32;
-  c.edge_hidden = 8;
-  c.edge_features = 8;
-  c.decoder_hidden = {32};
-  return c;
-}
-
 class DaggerTrainingTest : public DaggerTest {
  protected:
   void SetUp() override {
@@ -182,7 +173,7 @@ class DaggerTrainingTest : public DaggerTest {
     o.validation_fraction = 0.2;
     o.seed = 5;
     o.progress = false;
-    o.architecture = tiny_model();
+    o.architecture = small_model();
     o.dagger = options_;
     o.dagger.every = 1;
     o.dagger.instances = 4;

@@ -10,6 +10,7 @@
 #include "lagat/gen/index.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/solution.hpp"
+#include "lagat/model/model_config.hpp"
 #include "lagat/util/atomic_file.hpp"
 
 namespace lagat {
@@ -74,6 +75,17 @@ inline std::string write_instances(const TrajectoryData& d, const std::string& d
   }
   gen::write_index(dir + "/index.csv", rows);
   return dir + "/index.csv";
+}
+
+// A small MAGAT* (about 20K parameters) that trains in seconds.
+inline ModelConfig small_model() {
+  ModelConfig c;
+  c.conv_channels = {8, 16, 16};
+  c.node_features = 32;
+  c.edge_hidden = 8;
+  c.edge_features = 8;
+  c.decoder_hidden = {32};
+  return c;
 }
 
 }  // namespace lagat

@@ -21,16 +21,6 @@
 namespace lagat {
 namespace {
 
-ModelConfig small_model() {
-  ModelConfig c;
-  c.conv_channels = {8, 16, 16};
-  c.node_features = 32;
-  c.edge_hidden = 8;
-  c.edge_features = 8;
-  c.decoder_hidden = {32};
-  return c;
-}
-
 TrainOptions options(const std::string& data, const std::string& out, int epochs) {
   TrainOptions o;
   o.data_path = data;
