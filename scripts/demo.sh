@@ -25,6 +25,9 @@ cmake --build build -j"$JOBS" --target gen_instances solve
 
 echo "== instances: $MAP, agents $AGENTS, $PER each"
 "$B/gen_instances" eval --map "$MAP" --agents "$AGENTS" --per "$PER" --out "$OUT/eval" --no-progress
+# A fresh solve every time: solve batch resumes into an existing folder, which would
+# print the runs of an earlier model.
+rm -rf "$OUT/solve"
 echo "== solving (lagat with models/magat-quick, lacam-star = the expert, lacam = vanilla), ${TIME}s each"
 "$B/solve" --index "$OUT/eval/index.csv" --out "$OUT/solve" --mode lagat,lacam-star,lacam \
   --model models/magat-quick/model.pt -t "$TIME" --jobs 1
