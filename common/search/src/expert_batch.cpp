@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "lagat/mapf/grid_cache.hpp"
 #include "lagat/mapf/solution.hpp"
 #include "lagat/search/planner.hpp"
 #include "lagat/util/atomic_file.hpp"
@@ -127,7 +128,6 @@ class Batch {
   bool try_resume(const Job& job, const Instance& ins);
   void record(const Job& job, std::vector<std::string> row);
   void flush(bool force);
-  std::shared_ptr<const Grid> grid(const std::string& path);
 
   const BatchOptions& opts_;
   std::string base_dir_, table_path_;
@@ -136,21 +136,10 @@ class Batch {
   std::map<std::string, std::vector<std::string>> previous_;
   std::mutex mu_;
   std::map<std::string, std::vector<std::string>> rows_;
-  std::map<std::string, std::shared_ptr<const Grid>> grids_;
+  GridCache grids_;
   std::chrono::steady_clock::time_point last_flush_ = std::chrono::steady_clock::now();
   BatchSummary summary_;
 };
-
-std::shared_ptr<const Grid> Batch::grid(const std::string& path) {
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    auto it = grids_.find(path);
-    if (it != grids_.end()) return it->second;
-  }
-  auto g = std::make_shared<const Grid>(load_grid(path));
-  std::lock_guard<std::mutex> lock(mu_);
-  return grids_.emplace(path, g).first->second;
-}
 
 void Batch::load_jobs() {
   const CsvTable index = read_csv(opts_.index_path);
@@ -207,7 +196,7 @@ bool Batch::try_resume(const Job& job, const Instance& ins) {
 void Batch::solve_job(const Job& job) {
   Instance ins;
   try {
-    ins = load_instance(grid(job.map), job.scen, job.agents);
+    ins = load_instance(grids_.get(job.map), job.scen, job.agents);
     ins.map_path = job.map;
   } catch (const Error& e) {
     spdlog::error("expert: {}: {}", job.id, e.what());

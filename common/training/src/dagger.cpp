@@ -6,13 +6,13 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <unordered_map>
 
 #include "lagat/gen/index.hpp"
 #include "lagat/guidance/cspibt.hpp"
 #include "lagat/mapf/dist_table.hpp"
+#include "lagat/mapf/grid_cache.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/solution.hpp"
 #include "lagat/search/expert_batch.hpp"
@@ -48,22 +48,6 @@ std::vector<DaggerInstance> dagger_pool(const std::string& index_path,
 
 namespace {
 
-// Grids by map path: pre-training maps are one file per instance, target maps one for all.
-class GridCache {
- public:
-  std::shared_ptr<const Grid> get(const std::string& path) {
-    auto it = grids_.find(path);
-    if (it != grids_.end()) return it->second;
-    auto g = std::make_shared<const Grid>(load_grid(path));
-    if (grids_.size() > 256) grids_.clear();
-    grids_.emplace(path, g);
-    return g;
-  }
-
- private:
-  std::map<std::string, std::shared_ptr<const Grid>> grids_;
-};
-
 // The expert's trajectory from `from` (the rollout's last configuration) as a
 // DAgger episode; false when no limit sufficed.
 bool expert_episode(const Instance& ins, const Config& from, const DaggerInstance& d,
@@ -93,7 +77,7 @@ DaggerReport run_dagger_round(const ActionModel& model, const std::vector<Dagger
   std::sample(pool.begin(), pool.end(), std::back_inserter(chosen),
               std::min<size_t>(static_cast<size_t>(std::max(0, o.instances)), pool.size()), rng);
   r.sampled = static_cast<int>(chosen.size());
-  GridCache grids;
+  GridCache grids(256);  // pre-training maps: one file per instance
   MapIndex maps(&added->maps);
   ProgressBar bar("DAgger", r.sampled, o.progress);
   for (const DaggerInstance& d : chosen) {
