@@ -145,21 +145,31 @@ GraphAttentionImpl::GraphAttentionImpl(int f, int de, float slope) : slope_(slop
   theta_e = register_module("theta_e", nn::Linear(nn::LinearOptions(de, f).bias(false)));
 }
 
+// The edge terms are regrouped so that no [E,De]x[De,F] product is formed (in a
+// dense configuration E is ~100x N; the layer was dominated by those two
+// matmuls). Θ_e and W_e have no bias, so, exactly:
+//   x_iᵀ Θ_e w_ji = (Θ_eᵀ x_i)ᵀ w_ji                (a [N,De] projection of x)
+//   Σ_j α_ij W_e w_ji = W_e (Σ_j α_ij w_ji)          (aggregate, then one [N,De] matmul)
+// The loop test in tests/unit/model checks the result against the equations.
 torch::Tensor GraphAttentionImpl::attention(torch::Tensor x, torch::Tensor edge_index,
                                             torch::Tensor w) {
   const torch::Tensor src = edge_index[0], dst = edge_index[1];
-  const torch::Tensor key = theta_n(x).index_select(0, src) + theta_e(w);  // [E,F]
-  const torch::Tensor a = (x.index_select(0, dst) * key).sum(1);           // a_ij, [E]
+  const torch::Tensor node_key = theta_n(x);                   // Θ_n x_j, [N,F]
+  const torch::Tensor edge_query = x.matmul(theta_e->weight);  // Θ_eᵀ x_i, [N,De]
+  const torch::Tensor a = (x.index_select(0, dst) * node_key.index_select(0, src)).sum(1) +
+                          (edge_query.index_select(0, dst) * w).sum(1);  // a_ij, [E]
   return edge_softmax(torch::leaky_relu(a, slope_), dst, x.size(0));
 }
 
 torch::Tensor GraphAttentionImpl::forward(torch::Tensor x, torch::Tensor edge_index,
                                           torch::Tensor w) {
-  const torch::Tensor alpha = attention(x, edge_index, w);                     // [E]
-  const torch::Tensor value = W_n(x).index_select(0, edge_index[0]) + W_e(w);  // [E,F]
-  const torch::Tensor m =
-      torch::zeros_like(x).index_add(0, edge_index[1], alpha.unsqueeze(1) * value);
-  return torch::relu(W_R(x) + m);
+  const torch::Tensor alpha = attention(x, edge_index, w).unsqueeze(1);  // [E,1]
+  const torch::Tensor src = edge_index[0], dst = edge_index[1];
+  const torch::Tensor node_part =
+      torch::zeros_like(x).index_add(0, dst, alpha * W_n(x).index_select(0, src));  // [N,F]
+  const torch::Tensor edge_part =
+      torch::zeros({x.size(0), w.size(1)}, w.options()).index_add(0, dst, alpha * w);  // [N,De]
+  return torch::relu(W_R(x) + node_part + W_e(edge_part));
 }
 
 // ---- decoder ----
@@ -196,7 +206,14 @@ MagatImpl::MagatImpl(const ModelConfig& config, const ObsSpec& obs) : config_(co
 }
 
 torch::Tensor MagatImpl::forward(const GraphBatch& batch) {
-  torch::Tensor x = encoder_(batch.observations);
+  return forward_encoded(encode(batch.observations), batch);
+}
+
+torch::Tensor MagatImpl::encode(const torch::Tensor& observations) {
+  return encoder_(observations);
+}
+
+torch::Tensor MagatImpl::forward_encoded(torch::Tensor x, const GraphBatch& batch) {
   const torch::Tensor w = edge_encoder_(batch.edge_features);
   for (size_t k = 0; k < gat_->size(); ++k)
     x = gat_[k]->as<GraphAttention>()->forward(x, batch.edge_index, w);

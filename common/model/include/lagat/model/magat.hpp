@@ -96,6 +96,12 @@ class MagatImpl : public torch::nn::Module {
  public:
   MagatImpl(const ModelConfig& config, const ObsSpec& obs);
   torch::Tensor forward(const GraphBatch& batch);  // -> logits [N, 5]
+  // forward() in two halves, so that a caller may reuse the encoding of agents
+  // whose observation it has already encoded (Policy's EncoderCache):
+  // encode: observations [N,C,fov,fov] -> node features x [N,F] (the CNN);
+  // forward_encoded: x and the batch's graph (its observations unused) -> logits.
+  torch::Tensor encode(const torch::Tensor& observations);
+  torch::Tensor forward_encoded(torch::Tensor x, const GraphBatch& batch);
   const ModelConfig& config() const { return config_; }
   const ObsSpec& observation_spec() const { return obs_; }
 
