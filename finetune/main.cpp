@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
     o.architecture = init.architecture;
     o.obs = init.observation;
     lagat::set_torch_threads(x.threads);
+    lagat::tune_allocator_for_torch();
     const lagat::TrainSummary s = lagat::train_policy(o);
     if (!s.model_path.empty() && !s.skipped)
       spdlog::info("done: {} epochs from {}, model {}", s.epochs_done, o.init_weights,

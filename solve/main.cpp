@@ -95,8 +95,11 @@ int solve_one(const Flags& f, const lagat::SolveOptions& o) {
   lagat::write_result(f.out, run.result);
   const auto& s = run.search;
   if (o.needs_model())
-    spdlog::info("solve: {} model calls, featurise {:.0f} ms, inference {:.0f} ms", run.guidance.calls,
-                 run.guidance.featurise_ms, run.guidance.inference_ms);
+    spdlog::info(
+        "solve: {} model calls, featurise {:.0f} ms, inference {:.0f} ms, {} of {} agent encodings "
+        "from the encoder cache",
+        run.guidance.calls, run.guidance.featurise_ms, run.guidance.inference_ms,
+        run.guidance.encoder_hits, run.guidance.encoder_hits + run.guidance.encoder_misses);
   if (!s.solved()) {
     spdlog::warn("solve: no solution ({:.0f} ms){}; wrote {}", s.elapsed_ms,
                  s.exhausted ? ", search space exhausted" : "", f.out);
@@ -164,6 +167,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--channels-last", f.channels_last, "NHWC convolutions (faster on CPU, docs/model.md)")
       ->capture_default_str();
+  app.add_option("--encoder-cache", f.base.encoder_cache,
+                 "lagat, cspibt: agents' CNN encodings kept per search, reused when an agent's "
+                 "observation recurs (exact; 0: off)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--no-dd", f.no_dd, "lagat: no deadlock detection");
   app.add_flag("--no-lns", f.no_lns, "lagat: no LNS refinement after the first solution");
   app.add_option("--dd-depth", f.base.dd_depth, "lagat: deadlock detection depth (ancestors)")
@@ -183,6 +191,7 @@ int main(int argc, char** argv) {
     lagat::init_logging(f.verbose);
 #ifdef LAGAT_HAVE_MODEL
     lagat::set_torch_threads(f.threads);
+    lagat::tune_allocator_for_torch();
 #endif
     const std::vector<lagat::SolveOptions> s = solvers(f);
     if (!f.index.empty()) {

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   try {
     o.progress = !x.no_progress;
     lagat::set_torch_threads(x.threads);
+    lagat::tune_allocator_for_torch();
     spdlog::info("torch intra-op threads: {}", lagat::torch_threads());
     if (o.dagger.index_path.empty())
       spdlog::warn("no --index: training without DAgger (expert data only)");

@@ -42,7 +42,7 @@ RolloutResult rollout_cspibt(const Instance& ins, const DistTable& dist, const A
   std::mt19937_64 rng(options.seed);
   Priorities prio(ins, dist, rng);
   Pibt pibt(ins, dist, rng(), options.swap, nullptr);
-  ConfigScorer scorer(model, ins, dist);
+  ConfigScorer scorer(model, ins, dist, options.encoder_cache);
   Guidance guidance;
   const StepPreference pref{&guidance, nullptr};
   r.plan.push_back(ins.starts);

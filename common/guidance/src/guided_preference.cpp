@@ -13,8 +13,14 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 }
 }  // namespace
 
-ConfigScorer::ConfigScorer(const ActionModel& model, const Instance& ins, const DistTable& dist)
-    : model_(model), ins_(ins), dist_(dist), builder_(ins.grid, model.observation_spec()) {}
+ConfigScorer::ConfigScorer(const ActionModel& model, const Instance& ins, const DistTable& dist,
+                           size_t encoder_cache)
+    : model_(model),
+      ins_(ins),
+      dist_(dist),
+      builder_(ins.grid, model.observation_spec()),
+      use_cache_(encoder_cache > 0),
+      cache_(encoder_cache) {}
 
 void ConfigScorer::score(const Config& q, Guidance* out) {
   const int n = static_cast<int>(q.size());
@@ -25,8 +31,15 @@ void ConfigScorer::score(const Config& q, Guidance* out) {
   const CommGraph graph = build_comm_graph(*ins_.grid, q, spec.comm_radius);
   stats_.featurise_ms += ms_since(t0);
   t0 = std::chrono::steady_clock::now();
-  const std::vector<ActionScores> p = model_.action_probabilities(n, obs_.data(), graph);
+  const long long hits = cache_.hits(), misses = cache_.misses();
+  const std::vector<ActionScores> p =
+      use_cache_ ? model_.action_probabilities_cached(n, obs_.data(), graph, cache_)
+                 : model_.action_probabilities(n, obs_.data(), graph);
   stats_.inference_ms += ms_since(t0);
+  // A model without an encoder leaves the cache untouched: count its agents as encoded.
+  const long long h = cache_.hits() - hits, m = cache_.misses() - misses;
+  stats_.encoder_hits += h;
+  stats_.encoder_misses += (h + m == n) ? m : n;
   ++stats_.calls;
   if (static_cast<int>(p.size()) != n)
     throw Error("guidance: the model returned " + std::to_string(p.size()) + " rows for " + std::to_string(n) +
@@ -36,8 +49,9 @@ void ConfigScorer::score(const Config& q, Guidance* out) {
     for (int a = 0; a < kNumActions; ++a) out->scores[i * kNumActions + a] = p[i][a];
 }
 
-GuidedPreference::GuidedPreference(const ActionModel& model, const Instance& ins, const DistTable& dist)
-    : scorer_(model, ins, dist) {}
+GuidedPreference::GuidedPreference(const ActionModel& model, const Instance& ins,
+                                   const DistTable& dist, size_t encoder_cache)
+    : scorer_(model, ins, dist, encoder_cache) {}
 
 std::shared_ptr<const Guidance> GuidedPreference::guide(const HNode& node) {
   auto g = std::make_shared<Guidance>();

@@ -24,6 +24,7 @@ SearchResult run_cspibt(const Instance& ins, const SolveOptions& o, const Action
   RolloutOptions ro;
   ro.max_steps = o.max_steps;
   ro.seed = static_cast<uint64_t>(seed);
+  ro.encoder_cache = static_cast<size_t>(o.encoder_cache);
   const RolloutResult r = rollout_cspibt(ins, dist, model, ro, deadline);
   *gs = r.guidance;
   SearchResult s;
@@ -45,7 +46,8 @@ SearchResult run_search(const Instance& ins, const SolveOptions& o, const Action
   std::unique_ptr<GuidedPreference> pref;
   std::unique_ptr<DeadlockDetector> dd;
   if (o.kind == SolverKind::kLagat) {
-    pref = std::make_unique<GuidedPreference>(*model, ins, dist);
+    pref =
+        std::make_unique<GuidedPreference>(*model, ins, dist, static_cast<size_t>(o.encoder_cache));
     hooks.preference = pref.get();
     if (o.deadlock_detection) {
       dd = std::make_unique<DeadlockDetector>(*ins.grid, ins.goals, o.dd_depth);
@@ -83,6 +85,8 @@ SolveRun run_solver(const Instance& ins, const SolveOptions& o, const ActionMode
     stats.extra.emplace_back("model_calls", std::to_string(run.guidance.calls));
     stats.extra.emplace_back("model_featurise_ms", fmt(run.guidance.featurise_ms));
     stats.extra.emplace_back("model_inference_ms", fmt(run.guidance.inference_ms));
+    stats.extra.emplace_back("encoder_cache_hits", std::to_string(run.guidance.encoder_hits));
+    stats.extra.emplace_back("encoder_cache_misses", std::to_string(run.guidance.encoder_misses));
   }
   if (o.kind == SolverKind::kLagat && o.deadlock_detection) {
     stats.extra.emplace_back("deadlock_agents_marked", std::to_string(run.deadlock.agents_marked));

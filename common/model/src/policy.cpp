@@ -4,6 +4,9 @@
 #include <torch/cuda.h>
 
 #include <algorithm>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <thread>
 
 #include "lagat/model/model_io.hpp"
@@ -36,6 +39,41 @@ struct Policy::Impl {
     const GraphBatch b =
         graph_batch_of(n, obs, g, loaded.metadata.observation, device, channels_last);
     return loaded.model->forward(b).to(torch::kCPU).contiguous();
+  }
+
+  // forward() with the CNN skipped for the agents `cache` holds.
+  torch::Tensor forward(int n, const float* obs, const CommGraph& g, EncoderCache& cache) {
+    torch::InferenceMode guard;
+    if (n == 0) return torch::empty({0, kNumActions});
+    const ObsSpec& spec = loaded.metadata.observation;
+    const size_t per_agent = static_cast<size_t>(spec.floats_per_agent());
+    const int features = loaded.metadata.architecture.node_features;
+    cache.set_shape(per_agent, static_cast<size_t>(features));
+    // Graph checks and tensors as in forward(); the observations stay on the host.
+    const GraphBatch b = graph_batch_of(n, obs, g, spec, torch::kCPU);
+    torch::Tensor x = torch::empty({n, features});
+    float* xp = x.data_ptr<float>();
+    std::vector<int64_t> missing;
+    for (int i = 0; i < n; ++i) {
+      // Copied now: a later insert() may reuse the slot a hit points into.
+      if (const float* hit = cache.find(obs + i * per_agent))
+        std::copy(hit, hit + features, xp + static_cast<size_t>(i) * features);
+      else
+        missing.push_back(i);
+    }
+    if (!missing.empty()) {
+      const torch::Tensor rows = torch::tensor(missing, torch::kLong);
+      torch::Tensor batch = b.observations.index_select(0, rows).to(device);
+      if (channels_last) batch = batch.contiguous(at::MemoryFormat::ChannelsLast);
+      const torch::Tensor encoded = loaded.model->encode(batch).to(torch::kCPU).contiguous();
+      const float* ep = encoded.data_ptr<float>();
+      for (size_t k = 0; k < missing.size(); ++k) {
+        const float* row = ep + k * features;
+        std::copy(row, row + features, xp + static_cast<size_t>(missing[k]) * features);
+        cache.insert(obs + missing[k] * per_agent, row);
+      }
+    }
+    return loaded.model->forward_encoded(x.to(device), b.to(device)).to(torch::kCPU).contiguous();
   }
 };
 
@@ -72,6 +110,14 @@ std::vector<ActionProbabilities> Policy::action_probabilities(int n, const float
   return rows(torch::softmax(impl_->forward(n, observations, graph), 1));
 }
 
+std::vector<ActionProbabilities> Policy::action_probabilities(int n, const float* observations,
+                                                              const CommGraph& graph,
+                                                              EncoderCache* cache) const {
+  if (cache == nullptr) return action_probabilities(n, observations, graph);
+  torch::InferenceMode guard;
+  return rows(torch::softmax(impl_->forward(n, observations, graph, *cache), 1));
+}
+
 std::vector<ActionProbabilities> Policy::logits(int n, const float* observations,
                                                 const CommGraph& graph) const {
   return rows(impl_->forward(n, observations, graph));
@@ -87,6 +133,13 @@ void set_torch_threads(int n) {
 }
 
 int torch_threads() { return at::get_num_threads(); }
+
+void tune_allocator_for_torch() {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum; fixed (no longer adaptive)
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);   // never give the heap top back mid-run
+#endif
+}
 
 std::string torch_parallel_info() { return at::get_parallel_info(); }
 

@@ -30,6 +30,9 @@ TEST(GuidedPreference, ScoresAllAgentsInOneCallPerNode) {
   EXPECT_FLOAT_EQ(g->score(3, Action::kStay), 0.96f);
   EXPECT_FLOAT_EQ(g->score(3, Action::kLeft), 0.01f);
   EXPECT_EQ(pref.stats().calls, 1);
+  // A model without an encoder ignores the cache: every agent counts as encoded.
+  EXPECT_EQ(pref.stats().encoder_hits, 0);
+  EXPECT_EQ(pref.stats().encoder_misses, 20);
 }
 
 TEST(GuidedPreference, GuidedPibtFollowsTheModel) {

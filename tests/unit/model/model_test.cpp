@@ -396,5 +396,54 @@ TEST(Policy, TakesTheObservationBuildersOutput) {
       EXPECT_NEAR(probs[i][a], expected[i][a].item<float>(), 1e-6);
 }
 
+// The encoder cache is exact: a search's sequence of configurations scored with
+// and without it gives the same probabilities, and agents that did not move
+// while nobody near them did come from the cache.
+TEST(Policy, EncoderCacheGivesTheSameProbabilities) {
+  test::ScratchDir dir;
+  Magat model = make_model();
+  const std::string path = dir.path() + "/model.pt";
+  save_model(model, path, {});
+  for (bool channels_last : {false, true}) {
+    PolicyOptions options;
+    options.channels_last = channels_last;
+    Policy policy(path, ModelExpectation{}, options);
+    auto grid = std::make_shared<const Grid>(parse_movingai_map(
+        "type octile\nheight 4\nwidth 30\nmap\n" + std::string(30, '.') + "\n" +
+            std::string(30, '.') + "\n" + std::string(30, '.') + "\n" + std::string(30, '.') + "\n",
+        "t.map"));
+    // Agent 0 walks right; agent 1 is far away (outside its FOV) and waits, agent 2
+    // waits next to agent 0's path, so its view changes.
+    const Config goals = {grid->vertex(9, 0), grid->vertex(29, 3), grid->vertex(3, 1)};
+    DistTable dist(grid, goals);
+    ObservationBuilder builder(grid);
+    EncoderCache cache(64);
+    std::vector<float> obs;
+    for (int step = 0; step < 4; ++step) {
+      const Config q = {grid->vertex(step, 0), grid->vertex(28, 3), grid->vertex(3, 1)};
+      builder.build(q, dist, &obs);
+      const CommGraph g = build_comm_graph(*grid, q, builder.spec().comm_radius);
+      const auto plain = policy.action_probabilities(3, obs.data(), g);
+      const auto cached = policy.action_probabilities(3, obs.data(), g, &cache);
+      ASSERT_EQ(cached.size(), plain.size());
+      for (size_t i = 0; i < plain.size(); ++i)
+        for (int a = 0; a < kNumActions; ++a)
+          EXPECT_NEAR(cached[i][a], plain[i][a], 1e-6) << "step " << step << " agent " << i;
+    }
+    // Step 0 encodes all 3; later steps re-encode agents 0 and 2 (agent 0 moves,
+    // agent 2 sees it move) but take agent 1 from the cache.
+    EXPECT_EQ(cache.misses(), 3 + 3 * 2);
+    EXPECT_EQ(cache.hits(), 3);
+    // Scoring a configuration again hits every agent.
+    const auto again = policy.action_probabilities(
+        3, obs.data(),
+        build_comm_graph(*grid, Config{grid->vertex(3, 0), grid->vertex(28, 3), grid->vertex(3, 1)},
+                         7),
+        &cache);
+    EXPECT_EQ(cache.hits(), 6);
+    EXPECT_EQ(again.size(), 3u);
+  }
+}
+
 }  // namespace
 }  // namespace lagat

@@ -9,6 +9,7 @@
 
 #include "lagat/obs/action.hpp"
 #include "lagat/obs/comm_graph.hpp"
+#include "lagat/obs/encoder_cache.hpp"
 #include "lagat/obs/obs_spec.hpp"
 
 namespace lagat {
@@ -23,6 +24,16 @@ class ActionModel {
   // `graph`: build_comm_graph of the same configuration. Higher = preferred.
   virtual std::vector<ActionScores> action_probabilities(int num_agents, const float* observations,
                                                          const CommGraph& graph) const = 0;
+  // The same scores, reusing `cache` (owned by the caller, one per search) for
+  // agents whose observation the model has already encoded. A model without a
+  // per-agent encoder ignores it (the default).
+  virtual std::vector<ActionScores> action_probabilities_cached(int num_agents,
+                                                                const float* observations,
+                                                                const CommGraph& graph,
+                                                                EncoderCache& cache) const {
+    (void)cache;
+    return action_probabilities(num_agents, observations, graph);
+  }
 };
 
 // Adapts any class with Policy's interface (observation_spec(), action_probabilities())
@@ -35,6 +46,11 @@ class PolicyActionModel : public ActionModel {
   std::vector<ActionScores> action_probabilities(int num_agents, const float* observations,
                                                  const CommGraph& graph) const override {
     return policy_->action_probabilities(num_agents, observations, graph);
+  }
+  std::vector<ActionScores> action_probabilities_cached(int num_agents, const float* observations,
+                                                        const CommGraph& graph,
+                                                        EncoderCache& cache) const override {
+    return policy_->action_probabilities(num_agents, observations, graph, &cache);
   }
 
  private:

@@ -22,6 +22,7 @@ struct RolloutOptions {
   int max_steps = 1000;   // steps before giving up
   bool swap = false;      // lacam3's swap operation inside the shield (CS-PIBT: off)
   uint64_t seed = 0;      // PIBT priority tie-breakers (and unguided ties)
+  size_t encoder_cache = EncoderCache::kDefaultCapacity;  // ConfigScorer's; 0: none
 };
 
 struct RolloutResult {

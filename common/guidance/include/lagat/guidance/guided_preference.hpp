@@ -13,6 +13,7 @@
 #include "lagat/guidance/action_model.hpp"
 #include "lagat/mapf/dist_table.hpp"
 #include "lagat/mapf/instance.hpp"
+#include "lagat/obs/encoder_cache.hpp"
 #include "lagat/obs/observation.hpp"
 #include "lagat/search/preference.hpp"
 
@@ -22,13 +23,18 @@ struct GuidanceStats {
   long long calls = 0;        // model calls (= guided high-level nodes)
   double featurise_ms = 0;    // observations + graph
   double inference_ms = 0;    // model forward passes
+  long long encoder_hits = 0;    // agents whose encoding came from the EncoderCache
+  long long encoder_misses = 0;  // agents the CNN encoded (all of them without a cache)
 };
 
 // Scores of every agent at configuration q: one observation build, one graph,
 // one model call. Shared by GuidedPreference and the CS-PIBT rollout.
+// `encoder_cache`: capacity of the search's EncoderCache (0: none; exact, so
+// only a speed switch).
 class ConfigScorer {
  public:
-  ConfigScorer(const ActionModel& model, const Instance& ins, const DistTable& dist);
+  ConfigScorer(const ActionModel& model, const Instance& ins, const DistTable& dist,
+               size_t encoder_cache = EncoderCache::kDefaultCapacity);
   // Fills out->scores (num_agents * kNumActions).
   void score(const Config& q, Guidance* out);
   const GuidanceStats& stats() const { return stats_; }
@@ -40,6 +46,8 @@ class ConfigScorer {
   ObservationBuilder builder_;
   ObsWorkspace ws_;
   std::vector<float> obs_;
+  bool use_cache_;
+  EncoderCache cache_;
   GuidanceStats stats_;
 };
 
@@ -47,7 +55,8 @@ class GuidedPreference : public PreferenceProvider {
  public:
   // `model`, `ins` and `dist` must outlive the provider. Not thread-safe (the
   // planner calls it from its search thread only).
-  GuidedPreference(const ActionModel& model, const Instance& ins, const DistTable& dist);
+  GuidedPreference(const ActionModel& model, const Instance& ins, const DistTable& dist,
+                   size_t encoder_cache = EncoderCache::kDefaultCapacity);
   std::shared_ptr<const Guidance> guide(const HNode& node) override;
   const GuidanceStats& stats() const { return scorer_.stats(); }
 

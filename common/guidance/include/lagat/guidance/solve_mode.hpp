@@ -19,6 +19,7 @@ struct SolveOptions {
   int dd_depth = 2;                // lagat: ancestors examined (paper: d < 3)
   bool lns = true;                 // lagat: --no-lns: no refinement helpers (LaCAM* goes on alone)
   int max_steps = 1000;            // cspibt: step limit
+  int encoder_cache = 16384;       // lagat, cspibt: EncoderCache capacity (0: off; exact)
   std::string label;               // solver name in outputs; empty: name()
 
   // lagat, lagat-no-dd, lagat-dd1, lagat-no-lns, lacam, lacam-star, cspibt ...

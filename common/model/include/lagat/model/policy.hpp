@@ -11,6 +11,7 @@
 #include "lagat/model/model_config.hpp"
 #include "lagat/model/model_metadata.hpp"
 #include "lagat/obs/comm_graph.hpp"
+#include "lagat/obs/encoder_cache.hpp"
 
 namespace lagat {
 
@@ -37,6 +38,13 @@ class Policy {
   // the logits, one row per agent; lagat::Error on a malformed input.
   std::vector<ActionProbabilities> action_probabilities(int num_agents, const float* observations,
                                                         const CommGraph& graph) const;
+  // The same probabilities, encoding through `cache` (one per search, see
+  // encoder_cache.hpp): agents whose observation it holds skip the CNN, the
+  // others are encoded in one batch and added. The graph layers and decoder run
+  // over all agents as always.
+  std::vector<ActionProbabilities> action_probabilities(int num_agents, const float* observations,
+                                                        const CommGraph& graph,
+                                                        EncoderCache* cache) const;
   std::vector<ActionProbabilities> logits(int num_agents, const float* observations,
                                           const CommGraph& graph) const;
 
@@ -53,6 +61,13 @@ class Policy {
 // n <= 0 means std::thread::hardware_concurrency(). Process-wide: call from main().
 void set_torch_threads(int n);
 int torch_threads();
+// glibc's malloc returns large freed blocks to the kernel (mmap above a moving
+// threshold, heap trimming), and torch frees and re-allocates its multi-MB
+// activations on every forward pass: the page faults made one forward pass 3-10x
+// slower at random batch sizes (docs/model.md). This keeps blocks up to 32 MB in
+// the heap and never trims it. Process-wide (mallopt); call from main() of every
+// stage that runs the model. No-op outside glibc.
+void tune_allocator_for_torch();
 // at::get_parallel_info(): threads, OpenMP, MKL/oneDNN, for logs and docs.
 std::string torch_parallel_info();
 

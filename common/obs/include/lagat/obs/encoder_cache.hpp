@@ -1,0 +1,52 @@
+#pragma once
+// An exact memo of a policy's per-agent encoder for one search: an agent's
+// observation (all ObsSpec::floats_per_agent() floats, compared in full, not
+// just hashed) -> the encoder's output for it. MAGAT*'s CNN sees one agent's
+// field of view and nothing else, so an agent whose observation is unchanged
+// since an earlier node (it waited and nobody near it moved: most agents in a
+// dense LaCAM search) gets the same features back without a CNN pass (DESIGN §9).
+// Nothing can go stale while the weights are fixed: a solve's Policy never
+// changes; the trainer's model does, so training never uses one.
+// Bounded: a ring of `capacity` slots, the oldest entry is evicted first.
+// Not thread-safe; one cache per search (ConfigScorer owns one).
+#include <cstddef>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace lagat {
+
+class EncoderCache {
+ public:
+  static constexpr size_t kDefaultCapacity = 16384;  // ~44 MB for MAGAT*'s 484 -> 192 floats
+  explicit EncoderCache(size_t capacity = kDefaultCapacity);
+
+  // Sizes of a key (observation) and a value (encoding), fixed by the first
+  // call; lagat::Error when a later call disagrees (a different model or spec).
+  void set_shape(size_t key_floats, size_t value_floats);
+  // The cached encoding of `observation`, or nullptr. The pointer is valid until
+  // the next insert().
+  const float* find(const float* observation);
+  void insert(const float* observation, const float* encoding);
+
+  size_t capacity() const { return capacity_; }
+  size_t size() const { return index_.size(); }
+  long long hits() const { return hits_; }
+  long long misses() const { return misses_; }
+
+ private:
+  uint64_t hash(const float* observation) const;
+  float* key(size_t slot) { return &keys_[slot * key_floats_]; }
+  float* value(size_t slot) { return &values_[slot * value_floats_]; }
+
+  size_t capacity_;
+  size_t key_floats_ = 0, value_floats_ = 0;
+  std::vector<float> keys_, values_;
+  std::vector<uint64_t> slot_hash_;
+  std::vector<bool> used_;
+  size_t next_ = 0;
+  std::unordered_multimap<uint64_t, size_t> index_;  // hash -> slot
+  long long hits_ = 0, misses_ = 0;
+};
+
+}  // namespace lagat

@@ -1,0 +1,72 @@
+#include "lagat/obs/encoder_cache.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "lagat/util/error.hpp"
+
+namespace lagat {
+
+EncoderCache::EncoderCache(size_t capacity) : capacity_(capacity) {}
+
+void EncoderCache::set_shape(size_t key_floats, size_t value_floats) {
+  if (key_floats == 0 || value_floats == 0) throw Error("encoder cache: empty key or value shape");
+  if (key_floats_ == key_floats && value_floats_ == value_floats) return;
+  if (key_floats_ != 0)
+    throw Error("encoder cache: shape " + std::to_string(key_floats) + " -> " +
+                std::to_string(value_floats) + " floats, but it holds " +
+                std::to_string(key_floats_) + " -> " + std::to_string(value_floats_));
+  key_floats_ = key_floats;
+  value_floats_ = value_floats;
+  keys_.assign(capacity_ * key_floats_, 0.f);
+  values_.assign(capacity_ * value_floats_, 0.f);
+  slot_hash_.assign(capacity_, 0);
+  used_.assign(capacity_, false);
+  index_.reserve(capacity_);
+}
+
+// FNV-1a over the bytes (an observation is mostly 0/1 floats; every byte counts).
+uint64_t EncoderCache::hash(const float* observation) const {
+  const auto* p = reinterpret_cast<const unsigned char*>(observation);
+  uint64_t h = 1469598103934665603ull;
+  for (size_t k = 0; k < key_floats_ * sizeof(float); ++k) h = (h ^ p[k]) * 1099511628211ull;
+  return h;
+}
+
+const float* EncoderCache::find(const float* observation) {
+  if (key_floats_ == 0) throw Error("encoder cache: used before set_shape");
+  if (capacity_ > 0) {
+    const auto range = index_.equal_range(hash(observation));
+    for (auto it = range.first; it != range.second; ++it)
+      if (std::memcmp(key(it->second), observation, key_floats_ * sizeof(float)) == 0) {
+        ++hits_;
+        return value(it->second);
+      }
+  }
+  ++misses_;
+  return nullptr;
+}
+
+void EncoderCache::insert(const float* observation, const float* encoding) {
+  if (key_floats_ == 0) throw Error("encoder cache: used before set_shape");
+  if (capacity_ == 0) return;
+  const size_t slot = next_;
+  next_ = (next_ + 1) % capacity_;
+  if (used_[slot]) {  // evict the oldest entry
+    const auto range = index_.equal_range(slot_hash_[slot]);
+    for (auto it = range.first; it != range.second; ++it)
+      if (it->second == slot) {
+        index_.erase(it);
+        break;
+      }
+  }
+  const uint64_t h = hash(observation);
+  std::copy(observation, observation + key_floats_, key(slot));
+  std::copy(encoding, encoding + value_floats_, value(slot));
+  slot_hash_[slot] = h;
+  used_[slot] = true;
+  index_.emplace(h, slot);
+}
+
+}  // namespace lagat
