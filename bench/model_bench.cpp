@@ -118,6 +118,58 @@ double time_encoder(Magat& model, const Scenario& s, int warmup, int reps) {
   return summarise(t).median;
 }
 
+// The graph layers + decoder alone (the encoder output precomputed), as the
+// model runs them, and in the textbook order of DESIGN §6's equations that the
+// model used before the edge terms were regrouped (an [E,De]x[De,F] product per
+// edge term, per layer): the side-by-side figure for docs/model.md.
+struct GraphTimes {
+  double regrouped = 0, textbook = 0;
+};
+
+GraphTimes time_graph_layers(Magat& model, const Scenario& s, int warmup, int reps) {
+  const int side = ObsSpec{}.side();
+  torch::InferenceMode guard;
+  const GraphBatch b = graph_batch_of(s.agents, s.obs.data(), s.graph, ObsSpec{}, torch::kCPU);
+  const torch::Tensor x0 = model->encode(torch::from_blob(
+      const_cast<float*>(s.obs.data()), {s.agents, ObsSpec::kChannels, side, side}));
+  auto children = model->named_children();
+  auto edge_mlp = children["edge_mlp"]->as<EdgeEncoder>();
+  auto gat = children["gat"]->as<torch::nn::ModuleList>();
+  auto decoder = children["decoder"]->as<ActionDecoder>();
+  auto textbook = [&] {
+    const torch::Tensor w = edge_mlp->forward(b.edge_features);
+    const torch::Tensor src = b.edge_index[0], dst = b.edge_index[1];
+    torch::Tensor x = x0;
+    for (size_t k = 0; k < gat->size(); ++k) {
+      auto p = (*gat)[k]->named_parameters();
+      const auto lin = [&](const char* name, const torch::Tensor& in) {
+        return torch::matmul(in, p[std::string(name) + ".weight"].t());
+      };
+      const torch::Tensor key = lin("theta_n", x).index_select(0, src) + lin("theta_e", w);
+      const torch::Tensor a = (x.index_select(0, dst) * key).sum(1);
+      const torch::Tensor alpha =
+          edge_softmax(torch::leaky_relu(a, model->config().leaky_relu_slope), dst, x.size(0));
+      const torch::Tensor value = lin("W_n", x).index_select(0, src) + lin("W_e", w);
+      const torch::Tensor m = torch::zeros_like(x).index_add(0, dst, alpha.unsqueeze(1) * value);
+      x = torch::relu(lin("W_R", x) + p["W_R.bias"] + m);
+    }
+    return decoder->forward(x);
+  };
+  const torch::Tensor reference = textbook(), ours = model->forward_encoded(x0, b);
+  if (!torch::allclose(reference, ours, 1e-3, 1e-4))
+    throw Error("the regrouped graph layers disagree with the textbook order");
+  std::vector<double> t_ours, t_textbook;
+  for (int r = 0; r < warmup + reps; ++r) {
+    auto t0 = Clock::now();
+    model->forward_encoded(x0, b);
+    if (r >= warmup) t_ours.push_back(ms_since(t0));
+    t0 = Clock::now();
+    textbook();
+    if (r >= warmup) t_textbook.push_back(ms_since(t0));
+  }
+  return {summarise(t_ours).median, summarise(t_textbook).median};
+}
+
 // One training step's throughput: a batch of `configs` pre-training-like
 // configurations (19x19 maps, `agents` agents each) through forward, backward and
 // AdamW, as the train stage runs it (featurisation excluded: see loader_bench).
@@ -167,18 +219,26 @@ int main(int argc, char** argv) {
   app.add_option("--width", width, "map width")->check(CLI::Range(8, 512));
   app.add_option("--height", height, "map height")->check(CLI::Range(8, 512));
   app.add_option("--obstacles", obstacles, "obstacle ratio")->check(CLI::Range(0.0, 0.6));
+  std::string map_path;
+  app.add_option("--map", map_path,
+                 "a MovingAI .map instead of the random map (e.g. dense-warehouse)");
   app.add_option("--warmup", warmup, "untimed passes per row")->check(CLI::NonNegativeNumber);
   app.add_option("--reps", reps, "timed passes per row")->check(CLI::PositiveNumber);
   app.add_option("--model", model_path,
                  "model.pt to time (default: a fresh 763K-parameter MAGAT*)");
   app.add_option("--device", device, "cpu or cuda[:k]");
   app.add_option("--seed", seed, "scenario seed");
+  bool default_malloc = false;
+  app.add_flag("--default-malloc", default_malloc,
+               "leave glibc's malloc as it is (no tune_allocator_for_torch): the before figure");
   app.add_flag("--train", train, "also time training steps (64 configurations x 24 agents)");
   CLI11_PARSE(app, argc, argv);
 
   try {
+    if (!default_malloc) tune_allocator_for_torch();
     std::mt19937_64 rng(seed);
-    const auto grid = random_map(width, height, obstacles, rng);
+    const auto grid = map_path.empty() ? random_map(width, height, obstacles, rng)
+                                       : std::make_shared<const Grid>(load_grid(map_path));
     const std::string tmp = (std::filesystem::temp_directory_path() /
                              ("lagat_model_bench_" + std::to_string(::getpid())))
                                 .string();
@@ -197,13 +257,22 @@ int main(int argc, char** argv) {
     std::filesystem::remove_all(tmp);
 
     std::printf(
-        "MAGAT* %lld parameters (%s), map %dx%d %.0f%% obstacles, R_obs=5 R_comm=7, device %s\n",
+        "MAGAT* %lld parameters (%s), map %s (%d free cells), R_obs=5 R_comm=7, device %s\n",
         static_cast<long long>(raw.metadata.parameter_count),
-        raw.metadata.architecture.describe().c_str(), width, height, 100 * obstacles,
-        policy.device().c_str());
-    std::printf("ms per step: median (p90) of %d passes after %d warm-up\n\n", reps, warmup);
-    std::printf("%6s %6s %7s %10s %16s %16s %10s\n", "agents", "edges", "threads", "featurise",
-                "model NCHW", "model NHWC", "encoder");
+        raw.metadata.architecture.describe().c_str(),
+        map_path.empty() ? (std::to_string(width) + "x" + std::to_string(height) + " " +
+                            std::to_string(static_cast<int>(100 * obstacles)) + "% obstacles")
+                               .c_str()
+                         : map_path.c_str(),
+        grid->num_vertices(), policy.device().c_str());
+    std::printf("malloc: %s\n", default_malloc ? "glibc defaults (--default-malloc)"
+                                               : "tune_allocator_for_torch()");
+    std::printf(
+        "ms per step: median (p90) of %d passes after %d warm-up; graph = GAT layers +\n"
+        "decoder alone (regrouped edge terms | textbook order, the pre-change code)\n\n",
+        reps, warmup);
+    std::printf("%6s %6s %7s %10s %16s %16s %10s %17s\n", "agents", "edges", "threads", "featurise",
+                "model NCHW", "model NHWC", "encoder", "graph new | old");
     for (int n : agents) {
       if (n > grid->num_vertices()) throw Error("more agents than free cells");
       const Scenario s = make_scenario(grid, n, reps, rng);
@@ -212,8 +281,11 @@ int main(int argc, char** argv) {
         const Stats a = time_policy(policy, s, warmup, reps);
         const Stats b = time_policy(policy_nhwc, s, warmup, reps);
         const double enc = device == "cpu" ? time_encoder(raw.model, s, warmup, reps) : 0.0;
-        std::printf("%6d %6zu %7d %8.3fms %8.2f (%5.2f) %8.2f (%5.2f) %8.2fms\n", n,
-                    s.graph.num_edges(), th, s.featurise_ms, a.median, a.p90, b.median, b.p90, enc);
+        const GraphTimes gt =
+            device == "cpu" ? time_graph_layers(raw.model, s, warmup, reps) : GraphTimes{};
+        std::printf("%6d %6zu %7d %8.3fms %8.2f (%5.2f) %8.2f (%5.2f) %8.2fms %7.2f | %6.2f\n", n,
+                    s.graph.num_edges(), th, s.featurise_ms, a.median, a.p90, b.median, b.p90, enc,
+                    gt.regrouped, gt.textbook);
       }
     }
     std::printf("\npaper (GPU): <= 5 ms per step for 128 agents\n");
