@@ -1,6 +1,7 @@
 #include "lagat/model/policy.hpp"
 
 #include <ATen/Parallel.h>
+#include <dlfcn.h>
 #include <torch/cuda.h>
 
 #include <algorithm>
@@ -130,6 +131,12 @@ std::string Policy::device() const { return impl_->device.str(); }
 void set_torch_threads(int n) {
   if (n <= 0) n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   at::set_num_threads(n);
+  // Debian's libtorch runs its linear layers in the system BLAS; OpenBLAS keeps
+  // its own thread pool (one thread per core) that at::set_num_threads does not
+  // bound. With the other core busy (an LNS refiner, another job) its threaded
+  // sgemm stalled: the graph layers took 100 ms instead of 7 (docs/model.md).
+  using SetThreads = void (*)(int);
+  if (auto* f = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(n);
 }
 
 int torch_threads() { return at::get_num_threads(); }

@@ -57,7 +57,8 @@ class Policy {
   std::unique_ptr<Impl> impl_;
 };
 
-// torch's intra-op thread count (Debian's libtorch starts with 1; DESIGN §9).
+// torch's intra-op thread count (Debian's libtorch starts with 1; DESIGN §9),
+// and OpenBLAS's, which torch does not set (its sgemm runs the linear layers).
 // n <= 0 means std::thread::hardware_concurrency(). Process-wide: call from main().
 void set_torch_threads(int n);
 int torch_threads();
