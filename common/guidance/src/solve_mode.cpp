@@ -42,13 +42,15 @@ SearchConfig search_config_for(const SolveOptions& o) {
   // LaGAT: LaCAM* whose successors come from ONE model-guided PIBT run per
   // constraint (guided candidates are deterministic, so Monte-Carlo samples
   // would repeat it), the swap operation kept, no space-utilisation hints (the
-  // model replaces them), and the expert's LNS refiner after the first solution.
+  // model replaces them), and after the first solution the expert's refiner
+  // exactly as the expert runs it: LNS replans and recursive LaCAM* calls with
+  // the adaptive split (docs/solve.md: LNS alone refined dense-warehouse 64
+  // from 4899 to 4502, the expert's helpers to 3377 in the same 30 s).
   SearchConfig c;
   c.star = true;
   c.pibt_num = 1;
   c.scatter = false;
   c.refiner = o.lns;
-  c.recursive_rate = 0;  // pure LNS refinement
   return c;
 }
 
