@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "lagat/util/error.hpp"
 
@@ -26,12 +28,10 @@ void EncoderCache::set_shape(size_t key_floats, size_t value_floats) {
   index_.reserve(capacity_);
 }
 
-// FNV-1a over the bytes (an observation is mostly 0/1 floats; every byte counts).
+// libstdc++'s string hash (Murmur-style, 8 bytes a step) over the raw floats.
 uint64_t EncoderCache::hash(const float* observation) const {
-  const auto* p = reinterpret_cast<const unsigned char*>(observation);
-  uint64_t h = 1469598103934665603ull;
-  for (size_t k = 0; k < key_floats_ * sizeof(float); ++k) h = (h ^ p[k]) * 1099511628211ull;
-  return h;
+  return std::hash<std::string_view>{}(std::string_view(
+      reinterpret_cast<const char*>(observation), key_floats_ * sizeof(float)));
 }
 
 const float* EncoderCache::find(const float* observation) {
