@@ -78,16 +78,6 @@ struct Policy::Impl {
   }
 };
 
-namespace {
-std::vector<ActionProbabilities> rows(const torch::Tensor& t) {
-  std::vector<ActionProbabilities> out(static_cast<size_t>(t.size(0)));
-  const float* p = t.data_ptr<float>();
-  for (size_t i = 0; i < out.size(); ++i)
-    std::copy(p + i * kNumActions, p + (i + 1) * kNumActions, out[i].begin());
-  return out;
-}
-}  // namespace
-
 Policy::Policy(const std::string& weights_path, const ModelExpectation& expected,
                const PolicyOptions& options)
     : impl_(std::make_unique<Impl>()) {
@@ -107,21 +97,19 @@ Policy& Policy::operator=(Policy&&) noexcept = default;
 
 std::vector<ActionProbabilities> Policy::action_probabilities(int n, const float* observations,
                                                               const CommGraph& graph) const {
-  torch::InferenceMode guard;
-  return rows(torch::softmax(impl_->forward(n, observations, graph), 1));
+  return action_rows(impl_->forward(n, observations, graph), /*softmax=*/true);
 }
 
 std::vector<ActionProbabilities> Policy::action_probabilities(int n, const float* observations,
                                                               const CommGraph& graph,
                                                               EncoderCache* cache) const {
   if (cache == nullptr) return action_probabilities(n, observations, graph);
-  torch::InferenceMode guard;
-  return rows(torch::softmax(impl_->forward(n, observations, graph, *cache), 1));
+  return action_rows(impl_->forward(n, observations, graph, *cache), /*softmax=*/true);
 }
 
 std::vector<ActionProbabilities> Policy::logits(int n, const float* observations,
                                                 const CommGraph& graph) const {
-  return rows(impl_->forward(n, observations, graph));
+  return action_rows(impl_->forward(n, observations, graph), /*softmax=*/false);
 }
 
 const ModelMetadata& Policy::metadata() const { return impl_->loaded.metadata; }

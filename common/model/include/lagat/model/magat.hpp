@@ -6,7 +6,9 @@
 // the edge indices offset, so one forward pass covers them all.
 #include <torch/nn.h>
 
+#include <array>
 #include <cstdint>
+#include <vector>
 
 #include "lagat/model/model_config.hpp"
 #include "lagat/obs/comm_graph.hpp"
@@ -114,6 +116,11 @@ class MagatImpl : public torch::nn::Module {
   ActionDecoder decoder_{nullptr};
 };
 TORCH_MODULE(Magat);
+
+// One row per agent of a [N, 5] logits tensor, on the host: the softmax of
+// each row (`softmax`) or the logits themselves. Shared by Policy (solve) and the
+// trainer's MagatActionModel (DAgger), so both read the model the same way.
+std::vector<std::array<float, kNumActions>> action_rows(const torch::Tensor& logits, bool softmax);
 
 int64_t count_parameters(const torch::nn::Module& module);
 

@@ -24,6 +24,14 @@ struct DaggerOptions {
   bool progress = true;
 
   bool enabled() const { return !index_path.empty() && every > 0 && instances > 0; }
+  // every, instances and expert_timeouts_s unset (0, 0, empty): the training
+  // profile's values apply (TrainOptions::dagger_options()).
+  static DaggerOptions profile_defaults() {
+    DaggerOptions d;
+    d.every = d.instances = 0;
+    d.expert_timeouts_s.clear();
+    return d;
+  }
 };
 
 // A training instance DAgger may sample: an index.csv row with an expert

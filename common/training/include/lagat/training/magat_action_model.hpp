@@ -1,7 +1,7 @@
 #pragma once
 // The model being trained as a lagat::ActionModel, for DAgger's CS-PIBT
 // rollouts inside the training loop: the same input path as solve's Policy
-// (graph_batch_of), softmax over the logits, inference mode. The caller puts
+// (graph_batch_of), the same reading of the logits (action_rows), inference mode. The caller puts
 // the module in eval() mode for the rollouts and back in train() afterwards.
 #include <torch/nn.h>
 
@@ -16,16 +16,11 @@ class MagatActionModel : public ActionModel {
   const ObsSpec& observation_spec() const override { return model_->observation_spec(); }
   std::vector<ActionScores> action_probabilities(int n, const float* observations,
                                                  const CommGraph& graph) const override {
-    std::vector<ActionScores> out(static_cast<size_t>(n));
-    if (n == 0) return out;
+    if (n == 0) return {};
     torch::InferenceMode guard;
     const GraphBatch b =
         graph_batch_of(n, observations, graph, model_->observation_spec(), device_);
-    const torch::Tensor p = torch::softmax(model_->forward(b), 1).to(torch::kCPU).contiguous();
-    const float* data = p.data_ptr<float>();
-    for (int i = 0; i < n; ++i)
-      std::copy(data + i * kNumActions, data + (i + 1) * kNumActions, out[i].begin());
-    return out;
+    return action_rows(model_->forward(b), /*softmax=*/true);
   }
 
  private:

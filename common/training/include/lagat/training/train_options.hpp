@@ -48,7 +48,7 @@ struct TrainOptions {
   ObsSpec obs;
   // DAgger: on when dagger.index_path is set. every / instances <= 0 and empty
   // expert_timeouts_s mean "the profile's" (see dagger_options()).
-  DaggerOptions dagger{"", 0, 0, 2, {}, true};
+  DaggerOptions dagger = DaggerOptions::profile_defaults();
   // Called after each epoch's checkpoint is written (tests inject faults here).
   std::function<void(int epoch)> after_checkpoint;
 
