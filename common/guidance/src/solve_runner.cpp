@@ -29,6 +29,7 @@ SearchResult run_cspibt(const Instance& ins, const SolveOptions& o, const Action
   *gs = r.guidance;
   SearchResult s;
   s.iterations = r.steps;
+  s.elapsed_ms = r.elapsed_ms;
   if (r.reached_goals) {
     s.solution = r.plan;
     s.cost = sum_of_loss(s.solution);
@@ -73,7 +74,8 @@ SolveRun run_solver(const Instance& ins, const SolveOptions& o, const ActionMode
   } else {
     run.search = run_search(ins, o, model, seed, deadline, &run);
   }
-  run.search.elapsed_ms = deadline.elapsed_ms();
+  // search.elapsed_ms stays the search's own (until it returned its answer), as
+  // the expert counts it: freeing a large search graph afterwards is not counted.
   if (run.search.solved()) {
     if (auto v = find_violation(ins, run.search.solution)) {
       run.problem = o.name() + " returned an invalid solution: " + v->describe();
