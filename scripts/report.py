@@ -103,23 +103,21 @@ def table(stats):
 
 
 def ablation_table(stats):
-    maps = sorted({k[0] for k in stats})
+    # One column pair per map and agent count: pooling agent counts would average
+    # each variant over a different set of solved instances (a variant that solves
+    # only the easy rows would look best).
+    rows = sorted({(k[0], k[1]) for k in stats})
     solvers = {k[2] for k in stats}
-    lines = ["| variant | " + " | ".join(f"{m} success | {m} SoC/LB" for m in maps) + " |",
-             "|---|" + "---|---|" * len(maps)]
+    lines = ["| variant | " + " | ".join(f"{m} {a} success | {m} {a} SoC/LB" for m, a in rows) + " |",
+             "|---|" + "---|---|" * len(rows)]
     for label, solver in ABLATIONS:
         cells = []
-        for mp in maps:
-            if solver not in solvers:
+        for mp, agents in rows:
+            r = stats.get((mp, agents, solver))
+            if solver not in solvers or r is None:
                 cells += ["n/a", "n/a"]
                 continue
-            # Pooled over agent counts of this map (densest rows dominate SoC/LB).
-            rs = [stats[k] for k in stats if k[0] == mp and k[2] == solver]
-            n = sum(r["n"] for r in rs)
-            solved = sum(r["solved"] for r in rs)
-            w = [(r["soc_lb"], r["solved"]) for r in rs if r["solved"] > 0]
-            m = sum(a * b for a, b in w) / max(1, sum(b for _, b in w)) if w else float("nan")
-            cells += [f"{solved}/{n}", fmt(m)]
+            cells += [f"{r['solved']}/{r['n']}", fmt(r["soc_lb"]) if r["solved"] > 0 else "—"]
         lines.append(f"| {label} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -199,7 +197,7 @@ def main():
                 "instances with a 95% t-interval; loss = sum_of_loss (lacam3's objective); "
                 "runtimes are means in ms.\n\n")
         f.write("## Per map, agent count and solver\n\n" + table(stats) + "\n\n")
-        f.write("## Ablations (pooled over agent counts)\n\n" + ablation_table(stats) + "\n\n")
+        f.write("## Ablations (per map and agent count)\n\n" + ablation_table(stats) + "\n\n")
         f.write("n/a: that variant was not run (e.g. no pre-trained-only or scratch model given).\n\n")
         if made:
             f.write("## Plots\n\n" + "\n".join(f"![{os.path.basename(p)}](plots/{os.path.basename(p)})"
