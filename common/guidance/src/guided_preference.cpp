@@ -19,7 +19,6 @@ ConfigScorer::ConfigScorer(const ActionModel& model, const Instance& ins, const 
       ins_(ins),
       dist_(dist),
       builder_(ins.grid, model.observation_spec()),
-      use_cache_(encoder_cache > 0),
       cache_(encoder_cache) {}
 
 void ConfigScorer::score(const Config& q, Guidance* out) {
@@ -33,8 +32,8 @@ void ConfigScorer::score(const Config& q, Guidance* out) {
   t0 = std::chrono::steady_clock::now();
   const long long hits = cache_.hits(), misses = cache_.misses();
   const std::vector<ActionScores> p =
-      use_cache_ ? model_.action_probabilities_cached(n, obs_.data(), graph, cache_)
-                 : model_.action_probabilities(n, obs_.data(), graph);
+      cache_.capacity() > 0 ? model_.action_probabilities_cached(n, obs_.data(), graph, cache_)
+                            : model_.action_probabilities(n, obs_.data(), graph);
   stats_.inference_ms += ms_since(t0);
   // A model without an encoder leaves the cache untouched: count its agents as encoded.
   const long long h = cache_.hits() - hits, m = cache_.misses() - misses;

@@ -24,7 +24,7 @@ SearchResult run_cspibt(const Instance& ins, const SolveOptions& o, const Action
   RolloutOptions ro;
   ro.max_steps = o.max_steps;
   ro.seed = static_cast<uint64_t>(seed);
-  ro.encoder_cache = static_cast<size_t>(o.encoder_cache);
+  ro.encoder_cache = o.encoder_cache;
   const RolloutResult r = rollout_cspibt(ins, dist, model, ro, deadline);
   *gs = r.guidance;
   SearchResult s;
@@ -47,8 +47,7 @@ SearchResult run_search(const Instance& ins, const SolveOptions& o, const Action
   std::unique_ptr<GuidedPreference> pref;
   std::unique_ptr<DeadlockDetector> dd;
   if (o.kind == SolverKind::kLagat) {
-    pref =
-        std::make_unique<GuidedPreference>(*model, ins, dist, static_cast<size_t>(o.encoder_cache));
+    pref = std::make_unique<GuidedPreference>(*model, ins, dist, o.encoder_cache);
     hooks.preference = pref.get();
     if (o.deadlock_detection) {
       dd = std::make_unique<DeadlockDetector>(*ins.grid, ins.goals, o.dd_depth);

@@ -46,8 +46,7 @@ class ConfigScorer {
   ObservationBuilder builder_;
   ObsWorkspace ws_;
   std::vector<float> obs_;
-  bool use_cache_;
-  EncoderCache cache_;
+  EncoderCache cache_;  // capacity 0: not used
   GuidanceStats stats_;
 };
 

@@ -7,6 +7,7 @@
 //   cspibt      the policy with a PIBT collision shield, no search
 #include <string>
 
+#include "lagat/obs/encoder_cache.hpp"
 #include "lagat/search/search_config.hpp"
 
 namespace lagat {
@@ -19,7 +20,7 @@ struct SolveOptions {
   int dd_depth = 2;                // lagat: ancestors examined (paper: d < 3)
   bool lns = true;                 // lagat: --no-lns: no refinement helpers (LaCAM* goes on alone)
   int max_steps = 1000;            // cspibt: step limit
-  int encoder_cache = 16384;       // lagat, cspibt: EncoderCache capacity (0: off; exact)
+  size_t encoder_cache = EncoderCache::kDefaultCapacity;  // lagat, cspibt: 0 off (exact)
   std::string label;               // solver name in outputs; empty: name()
 
   // lagat, lagat-no-dd, lagat-dd1, lagat-no-lns, lacam, lacam-star, cspibt ...
