@@ -24,7 +24,6 @@ void EncoderCache::set_shape(size_t key_floats, size_t value_floats) {
   keys_.assign(capacity_ * key_floats_, 0.f);
   values_.assign(capacity_ * value_floats_, 0.f);
   slot_hash_.assign(capacity_, 0);
-  used_.assign(capacity_, false);
   index_.reserve(capacity_);
 }
 
@@ -53,7 +52,7 @@ void EncoderCache::insert(const float* observation, const float* encoding) {
   if (capacity_ == 0) return;
   const size_t slot = next_;
   next_ = (next_ + 1) % capacity_;
-  if (used_[slot]) {  // evict the oldest entry
+  if (index_.size() == capacity_) {  // full: the slot holds the oldest entry; evict it
     const auto range = index_.equal_range(slot_hash_[slot]);
     for (auto it = range.first; it != range.second; ++it)
       if (it->second == slot) {
@@ -65,7 +64,6 @@ void EncoderCache::insert(const float* observation, const float* encoding) {
   std::copy(observation, observation + key_floats_, key(slot));
   std::copy(encoding, encoding + value_floats_, value(slot));
   slot_hash_[slot] = h;
-  used_[slot] = true;
   index_.emplace(h, slot);
 }
 

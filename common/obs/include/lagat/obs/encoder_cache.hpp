@@ -43,7 +43,6 @@ class EncoderCache {
   size_t key_floats_ = 0, value_floats_ = 0;
   std::vector<float> keys_, values_;
   std::vector<uint64_t> slot_hash_;
-  std::vector<bool> used_;
   size_t next_ = 0;
   std::unordered_multimap<uint64_t, size_t> index_;  // hash -> slot
   long long hits_ = 0, misses_ = 0;
