@@ -52,11 +52,38 @@ def mean_ci(xs):
     return m, t95(len(xs) - 1) * math.sqrt(var / len(xs))
 
 
+REQUIRED = ["map", "agents", "solver", "solved", "soc", "soc_lb", "sum_of_loss", "first_ms",
+            "first_sum_of_loss", "final_ms"]
+INT_FIELDS = ["agents", "soc", "soc_lb", "sum_of_loss"]
+FLOAT_FIELDS = ["first_ms", "first_sum_of_loss", "final_ms"]
+
+
+class BadInput(Exception):
+    pass
+
+
 def read_rows(files):
+    """Rows of solve's results.csv files; BadInput names the file, line and problem."""
     rows = []
     for f in files:
         with open(f, newline="") as fh:
-            for r in csv.DictReader(fh):
+            reader = csv.DictReader(fh)
+            missing = [c for c in REQUIRED if c not in (reader.fieldnames or [])]
+            if missing:
+                raise BadInput(f"{f}:1: missing column(s) {', '.join(missing)} (not a solve results.csv?)")
+            for r in reader:
+                where = f"{f}:{reader.line_num}"
+                if None in r or any(r[c] is None for c in REQUIRED):
+                    raise BadInput(f"{where}: wrong number of fields")
+                if r["solved"] not in ("0", "1"):
+                    raise BadInput(f"{where}: solved must be 0 or 1, got '{r['solved']}'")
+                for c in INT_FIELDS + FLOAT_FIELDS:
+                    try:
+                        (int if c in INT_FIELDS else float)(r[c])
+                    except ValueError:
+                        raise BadInput(f"{where}: {c} is not a number: '{r[c]}'") from None
+                if int(r["agents"]) <= 0:
+                    raise BadInput(f"{where}: agents must be positive, got {r['agents']}")
                 r["_file"] = f
                 rows.append(r)
     return rows
@@ -186,7 +213,10 @@ def main():
     files = a.csv or sorted(glob.glob(os.path.join(a.out_dir, "**", "results*.csv"), recursive=True))
     if not files:
         sys.exit(f"report: no results.csv under {a.out_dir}")
-    rows = read_rows(files)
+    try:
+        rows = read_rows(files)
+    except (BadInput, OSError) as e:
+        sys.exit(f"report: {e}")
     if not rows:
         sys.exit("report: the results files hold no rows")
     stats = summarise(rows)

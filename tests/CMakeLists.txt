@@ -31,3 +31,10 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
   add_subdirectory(e2e)
 endif()
+
+# scripts/report.py (the evaluation report) has its own Python unit tests.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME report_py COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report_test.py)
+  set_tests_properties(report_py PROPERTIES LABELS unit TIMEOUT 120)
+endif()
