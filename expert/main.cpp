@@ -1,8 +1,8 @@
 // expert: lacam3-class anytime LaCAM* on one instance (lacam3's flags) or over
 // an index.csv with staged time limits (batch mode). See docs/search.md.
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <string>
 
@@ -33,12 +33,15 @@ void add_search_flags(CLI::App& app, Flags& f) {
   app.add_flag("--no-swap", f.no_swap, "no swap operation in PIBT");
   app.add_flag("--no-multi-thread", f.no_multi_thread, "single thread (also disables refinement)");
   app.add_option("--pibt-num", c.pibt_num, "PIBT samples per expansion (Monte-Carlo generation)")
-      ->capture_default_str()->check(CLI::Range(1, 1000));
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   app.add_flag("--no-scatter", f.no_scatter, "no space-utilisation optimisation");
-  app.add_option("--scatter-margin", c.scatter_margin, "SUO path length margin")->capture_default_str();
+  app.add_option("--scatter-margin", c.scatter_margin, "SUO path length margin")
+      ->capture_default_str();
   app.add_flag("--no-refiner", f.no_refiner, "no LNS refinement / recursive LaCAM* helpers");
   app.add_option("--refiner-num", c.refiner_num, "helper threads (0: spare hardware threads)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--refiner-group-size", c.refiner_group_size,
                  "LNS: most agents replanned in one step")
       ->capture_default_str()
@@ -47,8 +50,10 @@ void add_search_flags(CLI::App& app, Flags& f) {
                  "LNS: SIPP label budget per agent")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--recursive-rate", c.recursive_rate, "share of helper jobs that are recursive LaCAM*")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--recursive-rate", c.recursive_rate,
+                 "share of helper jobs that are recursive LaCAM*")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--recursive-pibt-num", c.recursive_pibt_num,
                  "PIBT samples in recursive calls (0: --pibt-num)")
       ->capture_default_str()
@@ -61,11 +66,16 @@ void add_search_flags(CLI::App& app, Flags& f) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--recursive-time-limit", c.recursive_time_limit_ms, "ms per recursive call")
       ->capture_default_str();
-  app.add_option("--random-insert-prob1", c.random_insert_prob1, "push the start node on re-discovery")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  app.add_option("--random-insert-prob2", c.random_insert_prob2, "expand a random node after a solution")
-      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  app.add_flag("--random-insert-init-node", f.random_insert_init_node, "reinsert the start node instead");
+  app.add_option("--random-insert-prob1", c.random_insert_prob1,
+                 "push the start node on re-discovery")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--random-insert-prob2", c.random_insert_prob2,
+                 "expand a random node after a solution")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--random-insert-init-node", f.random_insert_init_node,
+               "reinsert the start node instead");
   app.add_option("--checkpoints-duration", c.checkpoints_duration_ms, "ms between cost checkpoints")
       ->capture_default_str();
 }
@@ -98,7 +108,8 @@ int solve_one(const Flags& f, const lagat::SearchConfig& cfg) {
   const auto& s = run.search;
   if (!s.solved()) {
     spdlog::warn("expert: {} ({:.0f} ms); wrote {}",
-                 s.exhausted ? "no solution exists (search space exhausted)" : "no solution within the limit",
+                 s.exhausted ? "no solution exists (search space exhausted)"
+                             : "no solution within the limit",
                  s.elapsed_ms, f.out);
     return 3;
   }
@@ -135,22 +146,28 @@ int main(int argc, char** argv) {
       "expert: lacam3-class anytime LaCAM* (PIBT with swap, Monte-Carlo configuration generation,\n"
       "space-utilisation optimisation, LNS refinement, recursive LaCAM*, random reinsertion).\n"
       "One instance:  expert -m MAP -i SCEN -N n -t SEC -o result.txt [-s seed]\n"
-      "Batch:         expert --index DIR/index.csv --out DIR [--timeouts 1,5,15,60] [--jobs J] [--shard i/N]\n"
+      "Batch:         expert --index DIR/index.csv --out DIR [--timeouts 1,5,15,60] [--jobs J] "
+      "[--shard i/N]\n"
       "Exit status: 0 solved / batch complete, 3 single instance unsolved, 1 errors."};
   Flags f;
   app.add_option("-m,--map", f.map, "MovingAI .map file");
   app.add_option("-i,--scen", f.scen, "MovingAI .scen file");
-  app.add_option("-N,--num", f.agents, "number of agents (first N of the scen)")->check(CLI::PositiveNumber);
-  app.add_option("-t,--time_limit_sec", f.time_limit_s, "time limit in seconds")->capture_default_str();
+  app.add_option("-N,--num", f.agents, "number of agents (first N of the scen)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("-t,--time_limit_sec", f.time_limit_s, "time limit in seconds")
+      ->capture_default_str();
   app.add_option("-o,--output", f.out, "result file (lacam3 format)")->capture_default_str();
   app.add_option("-s,--seed", f.seed, "random seed")->capture_default_str();
   app.add_option("-v,--verbose", f.verbose, "0 warnings, 1 info, 2 debug")->capture_default_str();
   app.add_option("--index", f.index, "batch: index.csv of the instances");
   app.add_option("--out", f.out_dir, "batch: output directory (solutions/, expert.csv)");
-  app.add_option("--timeouts", f.timeouts, "batch: staged time limits in seconds")->capture_default_str();
-  app.add_option("--jobs", f.jobs, "batch: instances solved at once")->capture_default_str()
+  app.add_option("--timeouts", f.timeouts, "batch: staged time limits in seconds")
+      ->capture_default_str();
+  app.add_option("--jobs", f.jobs, "batch: instances solved at once")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--shard", f.shard, "batch: i/N, this job's share (default: SLURM array variables)");
+  app.add_option("--shard", f.shard,
+                 "batch: i/N, this job's share (default: SLURM array variables)");
   app.add_flag("--no-progress", f.no_progress, "batch: no progress bar");
   add_search_flags(app, f);
   CLI11_PARSE(app, argc, argv);
@@ -162,7 +179,8 @@ int main(int argc, char** argv) {
       return solve_batch(f, cfg);
     }
     if (f.map.empty() || f.scen.empty() || f.agents <= 0)
-      throw lagat::Error("give -m MAP -i SCEN -N n (one instance) or --index FILE --out DIR (batch); see --help");
+      throw lagat::Error(
+          "give -m MAP -i SCEN -N n (one instance) or --index FILE --out DIR (batch); see --help");
     return solve_one(f, cfg);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "expert: %s\n", e.what());

@@ -7,14 +7,22 @@ namespace lagat {
 
 const char* to_string(ViolationKind k) {
   switch (k) {
-    case ViolationKind::kEmpty: return "empty solution";
-    case ViolationKind::kMissingAgent: return "missing agent";
-    case ViolationKind::kBlockedCell: return "blocked cell";
-    case ViolationKind::kWrongStart: return "wrong start";
-    case ViolationKind::kWrongGoal: return "wrong goal";
-    case ViolationKind::kJump: return "jump";
-    case ViolationKind::kVertexConflict: return "vertex conflict";
-    case ViolationKind::kSwapConflict: return "swap conflict";
+    case ViolationKind::kEmpty:
+      return "empty solution";
+    case ViolationKind::kMissingAgent:
+      return "missing agent";
+    case ViolationKind::kBlockedCell:
+      return "blocked cell";
+    case ViolationKind::kWrongStart:
+      return "wrong start";
+    case ViolationKind::kWrongGoal:
+      return "wrong goal";
+    case ViolationKind::kJump:
+      return "jump";
+    case ViolationKind::kVertexConflict:
+      return "vertex conflict";
+    case ViolationKind::kSwapConflict:
+      return "swap conflict";
   }
   return "?";
 }
@@ -28,7 +36,8 @@ std::string Violation::describe() const {
 }
 
 namespace {
-Violation violation(ViolationKind kind, int step, int agent = -1, int other = -1, std::string detail = "") {
+Violation violation(ViolationKind kind, int step, int agent = -1, int other = -1,
+                    std::string detail = "") {
   Violation v;
   v.kind = kind;
   v.step = step;
@@ -45,8 +54,9 @@ std::optional<Violation> find_violation(const Instance& ins, const Solution& sol
   if (sol.empty()) return violation(ViolationKind::kEmpty, 0);
   for (size_t t = 0; t < sol.size(); ++t)
     if (static_cast<int>(sol[t].size()) != n)
-      return violation(ViolationKind::kMissingAgent, static_cast<int>(t), -1, -1,
-                       std::to_string(sol[t].size()) + " positions for " + std::to_string(n) + " agents");
+      return violation(
+          ViolationKind::kMissingAgent, static_cast<int>(t), -1, -1,
+          std::to_string(sol[t].size()) + " positions for " + std::to_string(n) + " agents");
   for (size_t t = 0; t < sol.size(); ++t)
     for (int i = 0; i < n; ++i)
       if (sol[t][i] < 0 || sol[t][i] >= g.num_vertices())
@@ -62,7 +72,8 @@ std::optional<Violation> find_violation(const Instance& ins, const Solution& sol
       if (t > 0 && now[i] != sol[t - 1][i] && !g.adjacent(now[i], sol[t - 1][i]))
         return violation(ViolationKind::kJump, static_cast<int>(t), i);
       auto [it, fresh] = occupant.emplace(now[i], i);
-      if (!fresh) return violation(ViolationKind::kVertexConflict, static_cast<int>(t), it->second, i);
+      if (!fresh)
+        return violation(ViolationKind::kVertexConflict, static_cast<int>(t), it->second, i);
     }
     if (t == 0) continue;
     // swap: i moved u->v while the agent now at u came from v
@@ -75,7 +86,9 @@ std::optional<Violation> find_violation(const Instance& ins, const Solution& sol
       auto it = occupant.find(from);  // who is now where i was
       if (it == occupant.end() || it->second == i) continue;
       const int j = it->second;
-      if (sol[t - 1][j] == to) return violation(ViolationKind::kSwapConflict, static_cast<int>(t), std::min(i, j), std::max(i, j));
+      if (sol[t - 1][j] == to)
+        return violation(ViolationKind::kSwapConflict, static_cast<int>(t), std::min(i, j),
+                         std::max(i, j));
     }
   }
   for (int i = 0; i < n; ++i)
@@ -84,15 +97,18 @@ std::optional<Violation> find_violation(const Instance& ins, const Solution& sol
   return std::nullopt;
 }
 
-std::optional<Violation> find_violation(const Instance& ins, const std::vector<std::vector<Cell>>& cells) {
+std::optional<Violation> find_violation(const Instance& ins,
+                                        const std::vector<std::vector<Cell>>& cells) {
   const int n = ins.num_agents();
   if (cells.empty()) return violation(ViolationKind::kEmpty, 0);
   for (size_t t = 0; t < cells.size(); ++t) {
     if (static_cast<int>(cells[t].size()) != n)
-      return violation(ViolationKind::kMissingAgent, static_cast<int>(t), -1, -1,
-                       std::to_string(cells[t].size()) + " positions for " + std::to_string(n) + " agents");
+      return violation(
+          ViolationKind::kMissingAgent, static_cast<int>(t), -1, -1,
+          std::to_string(cells[t].size()) + " positions for " + std::to_string(n) + " agents");
     for (int i = 0; i < n; ++i)
-      if (ins.grid->vertex(cells[t][i]) == kNoVertex) return violation(ViolationKind::kBlockedCell, static_cast<int>(t), i);
+      if (ins.grid->vertex(cells[t][i]) == kNoVertex)
+        return violation(ViolationKind::kBlockedCell, static_cast<int>(t), i);
   }
   return find_violation(ins, to_solution(*ins.grid, cells));
 }

@@ -16,7 +16,6 @@ namespace lagat {
 
 namespace {
 
-
 [[maybe_unused]] bool is_valid(const Instance& ins, const Solution& sol) {
   return !find_violation(ins, sol);
 }

@@ -22,8 +22,8 @@ bool refiner_available() {
 #endif
 }
 
-Improver::Improver(const Instance& ins, const DistTable& dist, const SearchConfig& cfg, uint64_t seed,
-                   RecursiveCall recursive)
+Improver::Improver(const Instance& ins, const DistTable& dist, const SearchConfig& cfg,
+                   uint64_t seed, RecursiveCall recursive)
     : ins_(ins), dist_(dist), cfg_(cfg), seed_(seed), recursive_(std::move(recursive)) {}
 
 Improver::~Improver() { stop(); }

@@ -80,7 +80,8 @@ bool Planner::generate(HNode* h, const LNode& constraint, Config* out) {
     sample_f_[k] = ok ? edge_cost(h->config(), q) + heuristic(q) : INT_MAX;
   };
   // Once helpers run they own the spare cores; samples then run on this thread.
-  const bool parallel = cfg_.multi_thread && k_max > 1 && (improver_ == nullptr || hardware_threads() > 2);
+  const bool parallel =
+      cfg_.multi_thread && k_max > 1 && (improver_ == nullptr || hardware_threads() > 2);
   if (parallel) {
     tbb::parallel_for(0, k_max, sample);
   } else {
@@ -216,7 +217,8 @@ SearchResult Planner::solve(const Deadline& deadline) {
                     scatter_->collisions());
   }
   for (int k = 0; k < cfg_.pibt_num; ++k)
-    pibts_.push_back(std::make_unique<Pibt>(ins_, dist_, mix_seed(seed_, k), cfg_.swap, scatter_.get()));
+    pibts_.push_back(
+        std::make_unique<Pibt>(ins_, dist_, mix_seed(seed_, k), cfg_.swap, scatter_.get()));
   samples_.assign(cfg_.pibt_num, Config());
   sample_f_.assign(cfg_.pibt_num, INT_MAX);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -224,7 +226,8 @@ SearchResult Planner::solve(const Deadline& deadline) {
   Config q;
   bool stopped_early = false;
   while (!open_.empty()) {
-    if (deadline.expired() || (hooks_.cancel != nullptr && hooks_.cancel->load(std::memory_order_relaxed))) {
+    if (deadline.expired() ||
+        (hooks_.cancel != nullptr && hooks_.cancel->load(std::memory_order_relaxed))) {
       stopped_early = true;
       break;
     }
@@ -242,7 +245,8 @@ SearchResult Planner::solve(const Deadline& deadline) {
       result_.time_initial_ms = deadline.elapsed_ms();
       result_.cost_initial = h->g();
       if (cfg_.depth == 0)
-        spdlog::debug("search: first solution, cost {} at {:.0f} ms", h->g(), result_.time_initial_ms);
+        spdlog::debug("search: first solution, cost {} at {:.0f} ms", h->g(),
+                      result_.time_initial_ms);
       shortcut_best();
       if (!cfg_.star) {
         stopped_early = true;
@@ -271,7 +275,8 @@ SearchResult Planner::solve(const Deadline& deadline) {
   Solution helper_best;  // a helper's last word, when better than the graph's best
   if (improver_ != nullptr) {
     improver_->stop();
-    if (cfg_.depth == 0) spdlog::debug("search: helpers joined at {:.0f} ms", deadline.elapsed_ms());
+    if (cfg_.depth == 0)
+      spdlog::debug("search: helpers joined at {:.0f} ms", deadline.elapsed_ms());
     // No more merging (it would cost time past the deadline): keep the best
     // complete solution handed over since the last merge, if it beats the graph.
     std::vector<Solution> late;
@@ -288,7 +293,8 @@ SearchResult Planner::solve(const Deadline& deadline) {
   result_.exhausted = !stopped_early && open_.empty();
   update_checkpoints(deadline.elapsed_ms());
   result_.high_level_nodes = static_cast<long long>(nodes_.size());
-  result_.low_level_nodes += result_.high_level_nodes;  // every node starts with an empty constraint
+  result_.low_level_nodes +=
+      result_.high_level_nodes;  // every node starts with an empty constraint
   if (!helper_best.empty()) {
     result_.cost = sum_of_loss(helper_best);
     result_.solution = std::move(helper_best);
@@ -298,14 +304,16 @@ SearchResult Planner::solve(const Deadline& deadline) {
   }
   result_.elapsed_ms = deadline.elapsed_ms();
   if (cfg_.depth == 0)
-    spdlog::debug("search: done at {:.0f} ms: {} iterations, {} nodes, {} refine steps, {} recursive calls, {} merged",
-                  result_.elapsed_ms, result_.iterations, result_.high_level_nodes, result_.refine_steps,
-                  result_.recursive_calls, result_.improvements_applied);
+    spdlog::debug(
+        "search: done at {:.0f} ms: {} iterations, {} nodes, {} refine steps, {} recursive calls, "
+        "{} merged",
+        result_.elapsed_ms, result_.iterations, result_.high_level_nodes, result_.refine_steps,
+        result_.recursive_calls, result_.improvements_applied);
   return result_;
 }
 
-SearchResult solve_lacam(const Instance& ins, const SearchConfig& cfg, uint64_t seed, const Deadline& deadline,
-                         PlannerHooks hooks) {
+SearchResult solve_lacam(const Instance& ins, const SearchConfig& cfg, uint64_t seed,
+                         const Deadline& deadline, PlannerHooks hooks) {
   const DistTable dist(ins);
   Planner planner(ins, dist, cfg, seed, hooks);
   return planner.solve(deadline);

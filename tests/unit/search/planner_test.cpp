@@ -138,10 +138,12 @@ TEST(Planner, SolvesCorridorSwapCases) {
     std::vector<Cell> starts, goals;
   };
   const std::vector<Case> cases = {
-      {{".......", "@@@.@@@"}, {{0, 0}, {6, 0}}, {{6, 0}, {0, 0}}},           // pocket in the middle
-      {{"......", "@@@@.@"}, {{0, 0}, {5, 0}}, {{5, 0}, {0, 0}}},             // pocket near the end
-      {{"........", "@.@@@@.@"}, {{0, 0}, {2, 0}, {7, 0}}, {{7, 0}, {5, 0}, {0, 0}}},  // three agents
-      {{"@.@", "...", "@.@", "@.@"}, {{1, 0}, {1, 3}}, {{1, 3}, {1, 0}}},     // cross junction
+      {{".......", "@@@.@@@"}, {{0, 0}, {6, 0}}, {{6, 0}, {0, 0}}},  // pocket in the middle
+      {{"......", "@@@@.@"}, {{0, 0}, {5, 0}}, {{5, 0}, {0, 0}}},    // pocket near the end
+      {{"........", "@.@@@@.@"},
+       {{0, 0}, {2, 0}, {7, 0}},
+       {{7, 0}, {5, 0}, {0, 0}}},                                          // three agents
+      {{"@.@", "...", "@.@", "@.@"}, {{1, 0}, {1, 3}}, {{1, 3}, {1, 0}}},  // cross junction
   };
   for (size_t k = 0; k < cases.size(); ++k) {
     const Instance ins = instance_of(grid_of(cases[k].rows), cases[k].starts, cases[k].goals);
@@ -225,8 +227,9 @@ TEST(Planner, ResultFieldsFollowLacam3) {
   const auto extra = result_extra_fields(r);
   std::vector<std::string> keys;
   for (const auto& kv : extra) keys.push_back(kv.first);
-  EXPECT_EQ(keys, (std::vector<std::string>{"checkpoints", "comp_time_initial_solution", "cost_initial_solution",
-                                            "search_iteration", "num_high_level_node", "num_low_level_node"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"checkpoints", "comp_time_initial_solution",
+                                            "cost_initial_solution", "search_iteration",
+                                            "num_high_level_node", "num_low_level_node"}));
   EXPECT_EQ(extra[2].second, std::to_string(r.cost_initial));
 }
 

@@ -25,9 +25,9 @@ const char* to_string(ViolationKind k);
 
 struct Violation {
   ViolationKind kind;
-  int step = 0;    // timestep t where it happens
-  int agent = -1;  // first agent involved (-1 when not about one agent)
-  int other = -1;  // second agent for conflicts
+  int step = 0;        // timestep t where it happens
+  int agent = -1;      // first agent involved (-1 when not about one agent)
+  int other = -1;      // second agent for conflicts
   std::string detail;  // extra words (e.g. how many agents a config holds)
   std::string describe() const;
 };
@@ -35,7 +35,8 @@ struct Violation {
 // The first violation in time order (then by agent), or nullopt if valid.
 std::optional<Violation> find_violation(const Instance& ins, const Solution& sol);
 // Same for positions read from a file (cells may be blocked or off the map).
-std::optional<Violation> find_violation(const Instance& ins, const std::vector<std::vector<Cell>>& cells);
+std::optional<Violation> find_violation(const Instance& ins,
+                                        const std::vector<std::vector<Cell>>& cells);
 // Cells -> vertex ids; call only after find_violation(cells) found nothing.
 Solution to_solution(const Grid& g, const std::vector<std::vector<Cell>>& cells);
 

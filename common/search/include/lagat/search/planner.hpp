@@ -106,7 +106,7 @@ class Planner {
 };
 
 // One call: plans from ins.starts with a fresh distance table.
-SearchResult solve_lacam(const Instance& ins, const SearchConfig& cfg, uint64_t seed, const Deadline& deadline,
-                         PlannerHooks hooks = {});
+SearchResult solve_lacam(const Instance& ins, const SearchConfig& cfg, uint64_t seed,
+                         const Deadline& deadline, PlannerHooks hooks = {});
 
 }  // namespace lagat

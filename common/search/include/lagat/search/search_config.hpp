@@ -4,17 +4,17 @@
 namespace lagat {
 
 struct SearchConfig {
-  bool star = true;          // LaCAM*: keep searching after the first solution (anytime)
-  bool swap = true;          // lacam3's swap operation inside PIBT
-  bool multi_thread = true;  // Monte-Carlo samples in parallel (TBB) and helper threads
-  int pibt_num = 10;         // Monte-Carlo configuration generation: PIBT samples per expansion
-  bool scatter = true;       // space-utilisation optimisation (SUO)
-  int scatter_margin = 10;   // SUO allows paths up to dist + margin
-  bool refiner = true;       // anytime improvement helpers (LNS refinement + recursive LaCAM*)
-  int refiner_num = 0;       // helper threads; 0 = one per spare hardware thread (at least 1)
-  int refiner_group_size = 30;          // LNS: agents replanned together (at most)
+  bool star = true;             // LaCAM*: keep searching after the first solution (anytime)
+  bool swap = true;             // lacam3's swap operation inside PIBT
+  bool multi_thread = true;     // Monte-Carlo samples in parallel (TBB) and helper threads
+  int pibt_num = 10;            // Monte-Carlo configuration generation: PIBT samples per expansion
+  bool scatter = true;          // space-utilisation optimisation (SUO)
+  int scatter_margin = 10;      // SUO allows paths up to dist + margin
+  bool refiner = true;          // anytime improvement helpers (LNS refinement + recursive LaCAM*)
+  int refiner_num = 0;          // helper threads; 0 = one per spare hardware thread (at least 1)
+  int refiner_group_size = 30;  // LNS: agents replanned together (at most)
   long long refiner_sipp_max_nodes = 1'000'000;  // LNS: SIPP label budget per replanned agent
-  double recursive_rate = 0.2;          // share of helper time spent in recursive LaCAM* calls
+  double recursive_rate = 0.2;            // share of helper time spent in recursive LaCAM* calls
   double recursive_time_limit_ms = 1000;  // budget of one recursive call
   // PIBT samples per expansion in recursive calls (0: pibt_num). Plain PIBT (1)
   // gives far shorter plans than the lowest-f of ten on crowded maps
@@ -26,11 +26,11 @@ struct SearchConfig {
   // [recursive_rate, recursive_rate_max].
   bool recursive_adaptive = true;
   double recursive_rate_max = 0.9;
-  double random_insert_prob1 = 0.001;   // on re-discovery, push the start node instead
-  double random_insert_prob2 = 0.01;    // after a solution, expand a random OPEN node
+  double random_insert_prob1 = 0.001;    // on re-discovery, push the start node instead
+  double random_insert_prob2 = 0.01;     // after a solution, expand a random OPEN node
   bool random_insert_init_node = false;  // ... the start node instead of a random one
-  bool shortcut = true;      // merge shortcuts of the best solution into the graph (lagat's addition)
-  int shortcut_window = 32;  // ... looking this many steps ahead
+  bool shortcut = true;  // merge shortcuts of the best solution into the graph (lagat's addition)
+  int shortcut_window = 32;               // ... looking this many steps ahead
   double checkpoints_duration_ms = 5000;  // cost snapshot interval (result.txt checkpoints)
   int depth = 0;                          // recursion depth (recursive calls use depth + 1)
 
