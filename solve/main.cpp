@@ -1,8 +1,8 @@
 // solve: LaGAT and baselines on one instance or an index; `solve check` validates
 // a lacam3 result.txt against its instance. See docs/solve.md.
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 
@@ -20,7 +20,8 @@
 
 namespace {
 
-int run_check(const std::string& map, const std::string& scen, int n, const std::string& result_path) {
+int run_check(const std::string& map, const std::string& scen, int n,
+              const std::string& result_path) {
   const lagat::ResultFile r = lagat::read_result(result_path);
   if (n <= 0) n = static_cast<int>(r.get_int("agents", result_path));
   const lagat::Instance ins = lagat::load_instance(map, scen, n);
@@ -29,10 +30,11 @@ int run_check(const std::string& map, const std::string& scen, int n, const std:
     std::printf("invalid: %s: %s\n", result_path.c_str(), c.problem.c_str());
     return 1;
   }
-  std::printf("valid: agents=%d soc=%d soc_lb=%d soc/lb=%.3f makespan=%d makespan_lb=%d sum_of_loss=%d\n",
-              ins.num_agents(), c.metrics.soc, c.metrics.soc_lb,
-              c.metrics.soc_lb > 0 ? static_cast<double>(c.metrics.soc) / c.metrics.soc_lb : 1.0,
-              c.metrics.makespan, c.metrics.makespan_lb, c.metrics.sum_of_loss);
+  std::printf(
+      "valid: agents=%d soc=%d soc_lb=%d soc/lb=%.3f makespan=%d makespan_lb=%d sum_of_loss=%d\n",
+      ins.num_agents(), c.metrics.soc, c.metrics.soc_lb,
+      c.metrics.soc_lb > 0 ? static_cast<double>(c.metrics.soc) / c.metrics.soc_lb : 1.0,
+      c.metrics.makespan, c.metrics.makespan_lb, c.metrics.sum_of_loss);
   return 0;
 }
 
@@ -55,7 +57,8 @@ std::vector<lagat::SolveOptions> solvers(const Flags& f) {
     out.push_back(o);
   }
   if (!f.label.empty()) {
-    if (out.size() != 1) throw lagat::Error("--label names one solver; give a single --mode with it");
+    if (out.size() != 1)
+      throw lagat::Error("--label names one solver; give a single --mode with it");
     out[0].label = f.label;
   }
   return out;
@@ -70,15 +73,17 @@ bool any_needs_model(const std::vector<lagat::SolveOptions>& s) {
 std::unique_ptr<lagat::ActionModel> load_model(const Flags& f) {
 #ifdef LAGAT_HAVE_MODEL
   if (!std::filesystem::exists(f.model))
-    throw lagat::Error("model " + f.model + " not found (give --model DIR/model.pt; see docs/solve.md)");
+    throw lagat::Error("model " + f.model +
+                       " not found (give --model DIR/model.pt; see docs/solve.md)");
   lagat::PolicyOptions po;
   po.device = f.device;
   po.channels_last = f.channels_last;
   auto policy = std::make_shared<const lagat::Policy>(f.model, lagat::ModelExpectation{}, po);
   return std::make_unique<lagat::PolicyActionModel<lagat::Policy>>(policy);
 #else
-  throw lagat::Error("this solve was built without libtorch: modes lagat and cspibt are unavailable (" +
-                     f.model + ")");
+  throw lagat::Error(
+      "this solve was built without libtorch: modes lagat and cspibt are unavailable (" + f.model +
+      ")");
 #endif
 }
 
@@ -90,7 +95,8 @@ int solve_one(const Flags& f, const lagat::SolveOptions& o) {
   if (o.needs_model()) model = load_model(f);
   spdlog::info("solve: {} with {} agents on {}, limit {} s", o.name(), ins.num_agents(), map.name,
                f.time_limit_s);
-  const lagat::SolveRun run = lagat::run_solver(ins, o, model.get(), f.seed, f.time_limit_s * 1000.0);
+  const lagat::SolveRun run =
+      lagat::run_solver(ins, o, model.get(), f.seed, f.time_limit_s * 1000.0);
   if (!run.problem.empty()) throw lagat::Error(run.problem);
   lagat::write_result(f.out, run.result);
   const auto& s = run.search;
@@ -105,9 +111,11 @@ int solve_one(const Flags& f, const lagat::SolveOptions& o) {
                  s.exhausted ? ", search space exhausted" : "", f.out);
     return 3;
   }
-  spdlog::info("solve: soc={} (lb {}), first solution at {:.0f} ms (sum_of_loss {}), final sum_of_loss {}; wrote {}",
-               *run.result.find("soc"), *run.result.find("soc_lb"), s.time_initial_ms, s.cost_initial, s.cost,
-               f.out);
+  spdlog::info(
+      "solve: soc={} (lb {}), first solution at {:.0f} ms (sum_of_loss {}), final sum_of_loss {}; "
+      "wrote {}",
+      *run.result.find("soc"), *run.result.find("soc_lb"), s.time_initial_ms, s.cost_initial,
+      s.cost, f.out);
   return 0;
 }
 
@@ -125,8 +133,8 @@ int solve_batch(const Flags& f, const std::vector<lagat::SolveOptions>& s) {
     o.make_model = [&f] { return load_model(f); };
   }
   const lagat::SolveBatchSummary r = lagat::run_solve_batch(o);
-  spdlog::info("solve: {} runs: {} solved, {} skipped (done before), {} unsolved, {} errors", r.runs, r.solved,
-               r.skipped, r.unsolved, r.errors);
+  spdlog::info("solve: {} runs: {} solved, {} skipped (done before), {} unsolved, {} errors",
+               r.runs, r.solved, r.skipped, r.unsolved, r.errors);
   return r.errors > 0 ? 1 : 0;
 }
 
@@ -135,37 +143,49 @@ int solve_batch(const Flags& f, const std::vector<lagat::SolveOptions>& s) {
 int main(int argc, char** argv) {
   CLI::App app{
       "solve: plan collision-free paths with LaGAT (LaCAM* guided by MAGAT*) or a baseline.\n"
-      "One instance: solve -m MAP -i SCEN -N n -t SEC -o result.txt [--mode lagat|lacam|lacam-star|cspibt]\n"
+      "One instance: solve -m MAP -i SCEN -N n -t SEC -o result.txt [--mode "
+      "lagat|lacam|lacam-star|cspibt]\n"
       "              [--model DIR/model.pt] [-s seed] [--no-dd] [--no-lns] [--dd-depth d]\n"
-      "Batch:        solve --index DIR/index.csv --out DIR --mode lagat,lacam-star,... [--jobs J] [--shard i/N]\n"
+      "Batch:        solve --index DIR/index.csv --out DIR --mode lagat,lacam-star,... [--jobs J] "
+      "[--shard i/N]\n"
       "Check:        solve check -m MAP -i SCEN -N n RESULT\n"
       "Exit status: 0 solved / batch complete, 3 single instance unsolved, 1-2 errors."};
   app.require_subcommand(0, 1);
   std::string cmap, cscen, cresult;
   int cn = 0;
-  auto* check = app.add_subcommand(
-      "check", "exit 0 iff RESULT is a valid solution of the instance; exit 1 with the first violation otherwise");
+  auto* check = app.add_subcommand("check",
+                                   "exit 0 iff RESULT is a valid solution of the instance; exit 1 "
+                                   "with the first violation otherwise");
   check->add_option("-m,--map", cmap, "MovingAI .map file")->required()->check(CLI::ExistingFile);
-  check->add_option("-i,--scen", cscen, "MovingAI .scen file")->required()->check(CLI::ExistingFile);
+  check->add_option("-i,--scen", cscen, "MovingAI .scen file")
+      ->required()
+      ->check(CLI::ExistingFile);
   check->add_option("-N,--agents", cn, "number of agents (default: the file's agents=)");
   check->add_option("RESULT", cresult, "lacam3 result.txt")->required()->check(CLI::ExistingFile);
 
   Flags f;
-  app.add_option("-m,--map", f.map, "MovingAI .map file or a built-in layout name (e.g. dense-warehouse)");
+  app.add_option("-m,--map", f.map,
+                 "MovingAI .map file or a built-in layout name (e.g. dense-warehouse)");
   app.add_option("-i,--scen", f.scen, "MovingAI .scen file");
-  app.add_option("-N,--num", f.agents, "number of agents (first N of the scen)")->check(CLI::PositiveNumber);
-  app.add_option("-t,--time_limit_sec", f.time_limit_s, "time limit in seconds (per run)")->capture_default_str();
+  app.add_option("-N,--num", f.agents, "number of agents (first N of the scen)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("-t,--time_limit_sec", f.time_limit_s, "time limit in seconds (per run)")
+      ->capture_default_str();
   app.add_option("-o,--output", f.out, "result file (lacam3 format)")->capture_default_str();
-  app.add_option("-s,--seed", f.seed, "random seed (batch: the index's seed column)")->capture_default_str();
+  app.add_option("-s,--seed", f.seed, "random seed (batch: the index's seed column)")
+      ->capture_default_str();
   app.add_option("-v,--verbose", f.verbose, "0 warnings, 1 info, 2 debug")->capture_default_str();
   app.add_option("--mode", f.modes, "lagat, lacam, lacam-star or cspibt (batch: a comma list)")
       ->capture_default_str();
-  app.add_option("--model", f.model, "model.pt (model.json beside it) for lagat and cspibt")->capture_default_str();
-  app.add_option("--device", f.device, "model device: cpu or cuda[:K]")->capture_default_str();
-  app.add_option("--threads", f.threads,
-                 "torch intra-op threads (0: all cores; 1 leaves the other core to the LNS refiner)")
+  app.add_option("--model", f.model, "model.pt (model.json beside it) for lagat and cspibt")
       ->capture_default_str();
-  app.add_option("--channels-last", f.channels_last, "NHWC convolutions (faster on CPU, docs/model.md)")
+  app.add_option("--device", f.device, "model device: cpu or cuda[:K]")->capture_default_str();
+  app.add_option(
+         "--threads", f.threads,
+         "torch intra-op threads (0: all cores; 1 leaves the other core to the LNS refiner)")
+      ->capture_default_str();
+  app.add_option("--channels-last", f.channels_last,
+                 "NHWC convolutions (faster on CPU, docs/model.md)")
       ->capture_default_str();
   app.add_option("--encoder-cache", f.base.encoder_cache,
                  "lagat, cspibt: agents' CNN encodings kept per search, reused when an agent's "
@@ -175,15 +195,20 @@ int main(int argc, char** argv) {
   app.add_flag("--no-dd", f.no_dd, "lagat: no deadlock detection");
   app.add_flag("--no-lns", f.no_lns, "lagat: no LNS refinement after the first solution");
   app.add_option("--dd-depth", f.base.dd_depth, "lagat: deadlock detection depth (ancestors)")
-      ->capture_default_str()->check(CLI::Range(1, 64));
-  app.add_option("--max-steps", f.base.max_steps, "cspibt: step limit")->capture_default_str()
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  app.add_option("--max-steps", f.base.max_steps, "cspibt: step limit")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--label", f.label, "solver name in outputs (e.g. lagat-no-finetune for another model)");
+  app.add_option("--label", f.label,
+                 "solver name in outputs (e.g. lagat-no-finetune for another model)");
   app.add_option("--index", f.index, "batch: index.csv of the instances");
   app.add_option("--out", f.out_dir, "batch: output directory (results/, results.csv)");
-  app.add_option("--jobs", f.jobs, "batch: instances solved at once")->capture_default_str()
+  app.add_option("--jobs", f.jobs, "batch: instances solved at once")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--shard", f.shard, "batch: i/N, this job's share (default: SLURM array variables)");
+  app.add_option("--shard", f.shard,
+                 "batch: i/N, this job's share (default: SLURM array variables)");
   app.add_flag("--no-progress", f.no_progress, "batch: no progress bar");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -199,7 +224,9 @@ int main(int argc, char** argv) {
       return solve_batch(f, s);
     }
     if (f.map.empty() || f.scen.empty() || f.agents <= 0)
-      throw lagat::Error("give -m MAP -i SCEN -N n (one instance), --index FILE --out DIR (batch) or check; see --help");
+      throw lagat::Error(
+          "give -m MAP -i SCEN -N n (one instance), --index FILE --out DIR (batch) or check; see "
+          "--help");
     if (s.size() != 1) throw lagat::Error("one instance takes one --mode");
     return solve_one(f, s[0]);
   } catch (const std::exception& e) {

@@ -14,10 +14,14 @@ SolverKind parse_solver_kind(const std::string& mode) {
 
 std::string to_string(SolverKind k) {
   switch (k) {
-    case SolverKind::kLagat: return "lagat";
-    case SolverKind::kLacam: return "lacam";
-    case SolverKind::kLacamStar: return "lacam-star";
-    case SolverKind::kCsPibt: return "cspibt";
+    case SolverKind::kLagat:
+      return "lagat";
+    case SolverKind::kLacam:
+      return "lacam";
+    case SolverKind::kLacamStar:
+      return "lacam-star";
+    case SolverKind::kCsPibt:
+      return "cspibt";
   }
   return "?";
 }
@@ -26,18 +30,24 @@ std::string SolveOptions::name() const {
   if (!label.empty()) return label;
   std::string s = to_string(kind);
   if (kind != SolverKind::kLagat) return s;
-  if (!deadlock_detection) s += "-no-dd";
-  else if (dd_depth != 2) s += "-dd" + std::to_string(dd_depth);
+  if (!deadlock_detection)
+    s += "-no-dd";
+  else if (dd_depth != 2)
+    s += "-dd" + std::to_string(dd_depth);
   if (!lns) s += "-no-lns";
   return s;
 }
 
 SearchConfig search_config_for(const SolveOptions& o) {
   switch (o.kind) {
-    case SolverKind::kLacam: return SearchConfig::vanilla();
-    case SolverKind::kLacamStar: return SearchConfig();
-    case SolverKind::kCsPibt: return SearchConfig::vanilla();  // unused
-    case SolverKind::kLagat: break;
+    case SolverKind::kLacam:
+      return SearchConfig::vanilla();
+    case SolverKind::kLacamStar:
+      return SearchConfig();
+    case SolverKind::kCsPibt:
+      return SearchConfig::vanilla();  // unused
+    case SolverKind::kLagat:
+      break;
   }
   // LaGAT: LaCAM* whose successors come from ONE model-guided PIBT run per
   // constraint (guided candidates are deterministic, so Monte-Carlo samples

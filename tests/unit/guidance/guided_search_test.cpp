@@ -116,7 +116,8 @@ TEST(LagatCompleteness, FullSolverWithStayModel) {
 TEST(SolveRunner, EveryModeSolvesAndValidates) {
   const Instance ins = test::random_instance(12, 12, 0.0, 25, 5);
   test::CostToGoModel model;
-  for (SolverKind k : {SolverKind::kLagat, SolverKind::kLacam, SolverKind::kLacamStar, SolverKind::kCsPibt}) {
+  for (SolverKind k :
+       {SolverKind::kLagat, SolverKind::kLacam, SolverKind::kLacamStar, SolverKind::kCsPibt}) {
     SolveOptions o;
     o.kind = k;
     const double limit = k == SolverKind::kLacamStar || k == SolverKind::kLagat ? 500 : 20000;
@@ -168,7 +169,8 @@ TEST(SolveMode, NamesAndParsing) {
 }
 
 TEST(CsPibt, ReachesGoalsWithAGoodPolicy) {
-  const Instance ins = test::random_instance(12, 12, 0.0, 20, 8);  // biconnected: PIBT reaches all goals
+  const Instance ins =
+      test::random_instance(12, 12, 0.0, 20, 8);  // biconnected: PIBT reaches all goals
   const DistTable dist(ins);
   test::CostToGoModel model;
   RolloutOptions ro;

@@ -11,7 +11,9 @@ class Ring : public ::testing::Test {
  protected:
   test::ScratchDir dir;
   std::string map = dir.file("ring.map", test::kRingMap);
-  Instance instance_of(const test::Case& c) { return load_instance(map, dir.file(c.name + ".scen", test::scen_of(c)), 0); }
+  Instance instance_of(const test::Case& c) {
+    return load_instance(map, dir.file(c.name + ".scen", test::scen_of(c)), 0);
+  }
 };
 
 TEST_F(Ring, EachViolationKindIsCaughtAtItsStepAndAgent) {
@@ -43,9 +45,14 @@ TEST_F(Ring, MetricsFollowLacam3) {
   // agent 0 waits one step at its start, then moves 2 steps; agent 1 reaches its goal at t=1,
   // leaves it at t=2 and comes back at t=3.
   using C = std::vector<Cell>;
-  test::Case c{"m", {{0, 0}, {2, 1}}, {{2, 0}, {2, 2}},
-               {C{{0, 0}, {2, 1}}, C{{0, 0}, {2, 2}}, C{{1, 0}, {1, 2}}, C{{2, 0}, {2, 2}}}, true,
-               ViolationKind::kEmpty, 0, 0};
+  test::Case c{"m",
+               {{0, 0}, {2, 1}},
+               {{2, 0}, {2, 2}},
+               {C{{0, 0}, {2, 1}}, C{{0, 0}, {2, 2}}, C{{1, 0}, {1, 2}}, C{{2, 0}, {2, 2}}},
+               true,
+               ViolationKind::kEmpty,
+               0,
+               0};
   const Instance ins = instance_of(c);
   const Solution sol = to_solution(*ins.grid, c.solution);
   ASSERT_FALSE(find_violation(ins, sol));
@@ -63,8 +70,14 @@ TEST_F(Ring, MetricsFollowLacam3) {
 TEST_F(Ring, SumOfLossSkipsRestingSteps) {
   // agent 1 starts on its goal and stays: cost 0, loss 0. agent 0 arrives at t=1 and rests.
   using C = std::vector<Cell>;
-  test::Case c{"l", {{0, 0}, {2, 2}}, {{1, 0}, {2, 2}}, {C{{0, 0}, {2, 2}}, C{{1, 0}, {2, 2}}, C{{1, 0}, {2, 2}}},
-               true, ViolationKind::kEmpty, 0, 0};
+  test::Case c{"l",
+               {{0, 0}, {2, 2}},
+               {{1, 0}, {2, 2}},
+               {C{{0, 0}, {2, 2}}, C{{1, 0}, {2, 2}}, C{{1, 0}, {2, 2}}},
+               true,
+               ViolationKind::kEmpty,
+               0,
+               0};
   const Instance ins = instance_of(c);
   const Metrics m = compute_metrics(ins, to_solution(*ins.grid, c.solution));
   EXPECT_EQ(m.soc, 1);
@@ -75,10 +88,12 @@ TEST_F(Ring, SumOfLossSkipsRestingSteps) {
 TEST(Metrics, MatchTheLacam3Fixtures) {
   LAGAT_REQUIRE_SHARED();
   const std::string maps = test::shared_dir() + "/maps/movingai/";
-  for (const char* name : {"lacam3_random-32-32-10_random-1_N100_t1.txt", "lacam3_random-32-32-10_random-1_N400_t10.txt"}) {
+  for (const char* name : {"lacam3_random-32-32-10_random-1_N100_t1.txt",
+                           "lacam3_random-32-32-10_random-1_N400_t10.txt"}) {
     const ResultFile r = read_result(test::shared_dir() + "/fixtures/" + name);
     const int n = static_cast<int>(r.get_int("agents", name));
-    const Instance ins = load_instance(maps + "random-32-32-10.map", maps + "random-32-32-10-random-1.scen", n);
+    const Instance ins =
+        load_instance(maps + "random-32-32-10.map", maps + "random-32-32-10-random-1.scen", n);
     ASSERT_FALSE(find_violation(ins, r.solution)) << name;
     const Metrics m = compute_metrics(ins, to_solution(*ins.grid, r.solution));
     EXPECT_EQ(m.soc, r.get_int("soc", name)) << name;

@@ -21,7 +21,7 @@ struct SolveOptions {
   bool lns = true;                 // lagat: --no-lns: no refinement helpers (LaCAM* goes on alone)
   int max_steps = 1000;            // cspibt: step limit
   size_t encoder_cache = EncoderCache::kDefaultCapacity;  // lagat, cspibt: 0 off (exact)
-  std::string label;               // solver name in outputs; empty: name()
+  std::string label;                                      // solver name in outputs; empty: name()
 
   // lagat, lagat-no-dd, lagat-dd1, lagat-no-lns, lacam, lacam-star, cspibt ...
   std::string name() const;
