@@ -32,15 +32,18 @@ struct Row {
   std::string mode;
   long long iterations = 0;
   double seconds = 0;
-  int loss = 0;
+  int loss = 0, soc = 0;
+  int cost(Objective o) const { return o == Objective::kSoc ? soc : loss; }
 };
 
-void print_row(int n, int lb, double pp_ms, int initial, const Row& r) {
+// initial and final are in the run's objective; loss/lb and soc/lb both show.
+void print_row(int n, int lb, double pp_ms, int initial, Objective o, const Row& r) {
   // pp_ms < 0: the start came from a file.
-  const double reduction = initial > lb ? 100.0 * (initial - r.loss) / (initial - lb) : 0.0;
-  std::printf("%5d %-16s %8.1f %8d %8d %8d %10lld %10.0f %12.1f%% %8.4f\n", n, r.mode.c_str(),
-              pp_ms, lb, initial, r.loss, r.iterations, r.iterations / r.seconds, reduction,
-              static_cast<double>(r.loss) / lb);
+  const int final_cost = r.cost(o);
+  const double reduction = initial > lb ? 100.0 * (initial - final_cost) / (initial - lb) : 0.0;
+  std::printf("%5d %-16s %8.1f %8d %8d %8d %10lld %10.0f %12.1f%% %8.4f %8.4f\n", n, r.mode.c_str(),
+              pp_ms, lb, initial, final_cost, r.iterations, r.iterations / r.seconds, reduction,
+              static_cast<double>(r.loss) / lb, static_cast<double>(r.soc) / lb);
   std::fflush(stdout);
 }
 
@@ -60,6 +63,7 @@ Row run_session(const Instance& ins, const DistTable& dist, const Solution& init
   const Solution out = session.solution();
   if (auto v = find_violation(ins, out)) throw Error("refined solution invalid: " + v->describe());
   r.loss = sum_of_loss(out);
+  r.soc = sum_of_costs(out);
   return r;
 }
 
@@ -78,6 +82,7 @@ Row run_concurrent(const Instance& ins, const DistTable& dist, const Solution& i
   const Solution out = refiner.best();
   if (auto v = find_violation(ins, out)) throw Error("refined solution invalid: " + v->describe());
   r.loss = sum_of_loss(out);
+  r.soc = sum_of_costs(out);
   return r;
 }
 
@@ -85,7 +90,7 @@ Row run_concurrent(const Instance& ins, const DistTable& dist, const Solution& i
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "Benchmark of the LNS refiner: iterations/s and sum_of_loss reduction from a "
+      "Benchmark of the LNS refiner: iterations/s and cost (--objective) reduction from a "
       "prioritized-planning start"};
   std::string shared = LAGAT_SHARED_DIR;
   std::string map = shared + "/maps/movingai/random-32-32-10.map";
@@ -96,6 +101,7 @@ int main(int argc, char** argv) {
   int group = RefinerConfig{}.max_group_size;
   int threads = 2;
   std::vector<std::string> modes{"adaptive", "random"};
+  std::string objective_name = "loss";
   std::vector<std::string> starts{
       shared + "/fixtures/lacam3_random-32-32-10_random-1_N100_t1.txt",
       shared + "/fixtures/lacam3_random-32-32-10_random-1_N400_t10.txt"};
@@ -106,6 +112,10 @@ int main(int argc, char** argv) {
   app.add_option("-s,--seed", seed, "seed")->capture_default_str();
   app.add_option("--group", group, "max group size")->capture_default_str();
   app.add_option("--threads", threads, "IterativeRefiner threads (0: skip)")->capture_default_str();
+  app.add_option("--objective", objective_name,
+                 "what refinement minimises: loss (sum_of_loss) or soc")
+      ->check(CLI::IsMember({"loss", "soc"}))
+      ->capture_default_str();
   app.add_option("--modes", modes, "neighbourhoods: adaptive, random, agent-walk, map-area")
       ->delimiter(',');
   app.add_option("--start", starts,
@@ -113,23 +123,27 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
-    std::printf("%5s %-16s %8s %8s %8s %8s %10s %10s %13s %8s\n", "N", "mode", "pp_ms", "loss_lb",
-                "initial", "final", "iters", "iters/s", "gap_closed", "loss/lb");
+    const Objective objective = objective_name == "soc" ? Objective::kSoc : Objective::kLoss;
+    std::printf("%5s %-16s %8s %8s %8s %8s %10s %10s %13s %8s %8s\n", "N", "mode", "pp_ms", "lb",
+                "initial", "final", "iters", "iters/s", "gap_closed", "loss/lb", "soc/lb");
     const auto bench = [&](const Instance& ins, const DistTable& dist, const Solution& init,
                            double pp_ms) {
       if (auto v = find_violation(ins, init))
         throw Error("initial solution invalid: " + v->describe());
       const int n = ins.num_agents();
       const int lb = sum_of_costs_lower_bound(ins, dist);
-      const int initial = sum_of_loss(init);
+      const int initial = solution_cost(init, objective);
       for (const auto& m : modes) {
         RefinerConfig cfg;
         cfg.max_group_size = group;
         cfg.neighborhood = parse_neighborhood(m);
-        print_row(n, lb, pp_ms, initial, run_session(ins, dist, init, cfg, seconds, seed));
+        cfg.objective = objective;
+        print_row(n, lb, pp_ms, initial, objective,
+                  run_session(ins, dist, init, cfg, seconds, seed));
         if (threads > 0) {
           cfg.num_refiners = threads;
-          print_row(n, lb, pp_ms, initial, run_concurrent(ins, dist, init, cfg, seconds, seed));
+          print_row(n, lb, pp_ms, initial, objective,
+                    run_concurrent(ins, dist, init, cfg, seconds, seed));
         }
       }
     };

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <map>
 #include <string>
 
 #include "lagat/mapf/instance.hpp"
@@ -32,9 +33,15 @@ void add_search_flags(CLI::App& app, Flags& f) {
   app.add_flag("--no-star", f.no_star, "stop at the first solution (no anytime LaCAM*)");
   app.add_flag("--no-swap", f.no_swap, "no swap operation in PIBT");
   app.add_flag("--no-multi-thread", f.no_multi_thread, "single thread (also disables refinement)");
-  app.add_option("--pibt-num", c.pibt_num, "PIBT samples per expansion (Monte-Carlo generation)")
+  app.add_option("--pibt-num", c.pibt_num,
+                 "PIBT samples per expansion (Monte-Carlo generation); 0: 10, or 1 when the agents "
+                 "fill at least --crowded-density of the free cells")
       ->capture_default_str()
-      ->check(CLI::Range(1, 1000));
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--crowded-density", c.crowded_density,
+                 "--pibt-num 0: agents per free cell from which plain PIBT is used")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e9));
   app.add_flag("--no-scatter", f.no_scatter, "no space-utilisation optimisation");
   app.add_option("--scatter-margin", c.scatter_margin, "SUO path length margin")
       ->capture_default_str();
@@ -50,6 +57,17 @@ void add_search_flags(CLI::App& app, Flags& f) {
                  "LNS: SIPP label budget per agent")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_option_function<std::string>(
+         "--objective", [&c](const std::string& s) { c.objective = lagat::parse_objective(s); },
+         "what picks the answer: soc (sum of costs; the helpers end with SoC refinement) or "
+         "loss (lacam3's sum_of_loss); the search itself always minimises loss")
+      ->check(CLI::IsMember({"soc", "loss"}))
+      ->default_str(lagat::to_string(c.objective));
+  app.add_option("--soc-polish-share", c.soc_polish_share,
+                 "with --objective soc: share of the time limit (at its end) the helpers spend on "
+                 "SoC refinement")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--recursive-rate", c.recursive_rate,
                  "share of helper jobs that are recursive LaCAM*")
       ->capture_default_str()

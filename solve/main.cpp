@@ -192,6 +192,13 @@ int main(int argc, char** argv) {
                  "observation recurs (exact; 0: off)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  app.add_option_function<std::string>(
+         "--objective",
+         [&f](const std::string& s) { f.base.objective = lagat::parse_objective(s); },
+         "lagat, lacam-star: what picks the answer: soc (sum of costs; the helpers end with "
+         "SoC refinement) or loss (lacam3's sum_of_loss; the solver name gets -loss)")
+      ->check(CLI::IsMember({"soc", "loss"}))
+      ->default_str(lagat::to_string(f.base.objective));
   app.add_flag("--no-dd", f.no_dd, "lagat: no deadlock detection");
   app.add_flag("--no-lns", f.no_lns, "lagat: no LNS refinement after the first solution");
   app.add_option("--dd-depth", f.base.dd_depth, "lagat: deadlock detection depth (ancestors)")

@@ -29,6 +29,8 @@ std::string to_string(SolverKind k) {
 std::string SolveOptions::name() const {
   if (!label.empty()) return label;
   std::string s = to_string(kind);
+  const bool anytime = kind == SolverKind::kLagat || kind == SolverKind::kLacamStar;
+  if (anytime && objective == Objective::kLoss) s += "-loss";
   if (kind != SolverKind::kLagat) return s;
   if (!deadlock_detection)
     s += "-no-dd";
@@ -42,8 +44,11 @@ SearchConfig search_config_for(const SolveOptions& o) {
   switch (o.kind) {
     case SolverKind::kLacam:
       return SearchConfig::vanilla();
-    case SolverKind::kLacamStar:
-      return SearchConfig();
+    case SolverKind::kLacamStar: {
+      SearchConfig c;
+      c.objective = o.objective;
+      return c;
+    }
     case SolverKind::kCsPibt:
       return SearchConfig::vanilla();  // unused
     case SolverKind::kLagat:
@@ -61,6 +66,7 @@ SearchConfig search_config_for(const SolveOptions& o) {
   c.pibt_num = 1;
   c.scatter = false;
   c.refiner = o.lns;
+  c.objective = o.objective;
   return c;
 }
 

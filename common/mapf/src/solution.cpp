@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "lagat/util/error.hpp"
+
 namespace lagat {
 
 const char* to_string(ViolationKind k) {
@@ -147,6 +149,18 @@ int sum_of_loss(const Solution& sol) {
       if (sol[t - 1][i] != g || sol[t][i] != g) ++c;
   }
   return c;
+}
+
+int solution_cost(const Solution& sol, Objective objective) {
+  return objective == Objective::kSoc ? sum_of_costs(sol) : sum_of_loss(sol);
+}
+
+const char* to_string(Objective o) { return o == Objective::kSoc ? "soc" : "loss"; }
+
+Objective parse_objective(const std::string& name) {
+  if (name == "soc") return Objective::kSoc;
+  if (name == "loss") return Objective::kLoss;
+  throw Error("unknown objective '" + name + "' (valid: soc, loss)");
 }
 
 int sum_of_costs_lower_bound(const Instance& ins, const DistTable& dist) {

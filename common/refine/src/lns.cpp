@@ -21,14 +21,14 @@ void LnsSession::reset(const Solution& sol) {
   paths_ = to_paths(sol);
   const int n = ins_.num_agents();
   assert(static_cast<int>(paths_.size()) == n);
-  loss_.assign(n, 0);
+  cost_.assign(n, 0);
   delay_.assign(n, 0);
-  total_loss_ = 0;
+  total_cost_ = 0;
   for (int i = 0; i < n; ++i) {
     ct_.enroll(i, paths_[i]);
-    loss_[i] = path_loss(paths_[i]);
-    delay_[i] = loss_[i] - dist_.get(i, ins_.starts[i]);
-    total_loss_ += loss_[i];
+    cost_[i] = agent_cost(paths_[i]);
+    delay_[i] = cost_[i] - dist_.get(i, ins_.starts[i]);
+    total_cost_ += cost_[i];
   }
 }
 
@@ -48,7 +48,7 @@ void LnsSession::restore(int replanned) {
 LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) {
   ++steps_;
   LnsStepResult res;
-  res.loss_before = res.loss_after = total_loss_;
+  res.cost_before = res.cost_after = total_cost_;
   if (ins_.num_agents() == 0) return res;
   const int size = draw_group_size(rng);
   res.neighborhood = selector_.pick(cfg_.neighborhood, size, paths_, delay_, ct_, rng, &group_);
@@ -56,14 +56,14 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
   const int m = static_cast<int>(group_.size());
   res.group_size = m;
 
-  int old_loss = 0, lower_bound_rest = 0;
+  int old_cost = 0, lower_bound_rest = 0;
   for (int agent : group_) {
-    old_loss += loss_[agent];
+    old_cost += cost_[agent];
     lower_bound_rest += dist_.get(agent, ins_.starts[agent]);
     ct_.clear(agent, paths_[agent]);
   }
   if (static_cast<int>(new_paths_.size()) < m) new_paths_.resize(m);
-  int new_loss = 0, replanned = 0;
+  int new_cost = 0, replanned = 0;
   for (; replanned < m; ++replanned) {
     const int agent = group_[replanned];
     lower_bound_rest -= dist_.get(agent, ins_.starts[agent]);
@@ -71,14 +71,15 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
     req.start = ins_.starts[agent];
     req.goal = ins_.goals[agent];
     req.cost_to_go = &dist_.table(agent);
-    req.max_loss = old_loss - new_loss - lower_bound_rest;  // keeps the group non-worse
+    req.max_cost = old_cost - new_cost - lower_bound_rest;  // keeps the group non-worse
+    req.minimise_time = cfg_.objective == Objective::kSoc;
     req.max_nodes = cfg_.sipp_max_nodes;
     new_paths_[replanned] = sipp_.plan(req, ct_, stop);
     if (new_paths_[replanned].empty()) break;
-    new_loss += path_loss(new_paths_[replanned]);
+    new_cost += agent_cost(new_paths_[replanned]);
     ct_.enroll(agent, new_paths_[replanned]);
   }
-  if (replanned < m || new_loss > old_loss) {
+  if (replanned < m || new_cost > old_cost) {
     restore(replanned);
     selector_.report(res.neighborhood, 0, m);
     return res;
@@ -86,13 +87,13 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
   for (int k = 0; k < m; ++k) {
     const int agent = group_[k];
     paths_[agent].swap(new_paths_[k]);
-    loss_[agent] = path_loss(paths_[agent]);
-    delay_[agent] = loss_[agent] - dist_.get(agent, ins_.starts[agent]);
+    cost_[agent] = agent_cost(paths_[agent]);
+    delay_[agent] = cost_[agent] - dist_.get(agent, ins_.starts[agent]);
   }
-  total_loss_ += new_loss - old_loss;
-  selector_.report(res.neighborhood, old_loss - new_loss, m);
+  total_cost_ += new_cost - old_cost;
+  selector_.report(res.neighborhood, old_cost - new_cost, m);
   res.accepted = true;
-  res.loss_after = total_loss_;
+  res.cost_after = total_cost_;
   return res;
 }
 

@@ -38,4 +38,10 @@ int path_loss(const Path& path) {
   return loss;
 }
 
+int path_arrival(const Path& path) {
+  for (size_t t = path.size(); t-- > 0;)
+    if (path[t] != path.back()) return static_cast<int>(t) + 1;
+  return 0;
+}
+
 }  // namespace lagat

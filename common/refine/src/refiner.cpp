@@ -57,7 +57,7 @@ struct IterativeRefiner::Impl {
 
   mutable std::mutex mutex;  // guards best
   Solution best;
-  std::atomic<int> best_loss{INT_MAX};
+  std::atomic<int> best_cost{INT_MAX};
   std::atomic<uint64_t> version{0};  // bumped on every change of best
   std::atomic<bool> stop_flag{false};
   std::atomic<long long> iterations{0};
@@ -69,11 +69,11 @@ struct IterativeRefiner::Impl {
       : ins(i), dist(d), cfg(c), seed(s) {}
 
   // Installs `sol` as best when strictly better; the caller holds no lock.
-  bool publish(Solution sol, int loss) {
+  bool publish(Solution sol, int cost) {
     std::lock_guard<std::mutex> lock(mutex);
-    if (loss >= best_loss.load()) return false;
+    if (cost >= best_cost.load()) return false;
     best = std::move(sol);
-    best_loss.store(loss);
+    best_cost.store(cost);
     version.fetch_add(1);
     return true;
   }
@@ -94,17 +94,17 @@ struct IterativeRefiner::Impl {
     }
     LnsSession session(ins, dist, start, cfg);
     while (!stop.reached()) {
-      if (version.load() != seen_version && best_loss.load() < session.loss()) {
+      if (version.load() != seen_version && best_cost.load() < session.cost()) {
         std::lock_guard<std::mutex> lock(mutex);
         seen_version = version.load();
         session.reset(best);
       }
       const LnsStepResult res = session.step(rng, stop);
       iterations.fetch_add(1, std::memory_order_relaxed);
-      if (res.accepted && res.loss_after < best_loss.load()) {
+      if (res.accepted && res.cost_after < best_cost.load()) {
         Solution sol = session.solution();
         assert(is_valid(ins, sol));
-        if (publish(std::move(sol), res.loss_after)) seen_version = version.load();
+        if (publish(std::move(sol), res.cost_after)) seen_version = version.load();
       }
     }
   }
@@ -118,16 +118,16 @@ IterativeRefiner::~IterativeRefiner() { stop(); }
 
 void IterativeRefiner::offer(const Solution& sol) {
   if (sol.empty()) return;
-  const int loss = sum_of_loss(sol);
-  if (loss >= impl_->best_loss.load()) return;
+  const int cost = solution_cost(sol, impl_->cfg.objective);
+  if (cost >= impl_->best_cost.load()) return;
   if (auto v = find_violation(impl_->ins, sol))
     throw Error("IterativeRefiner::offer: invalid solution: " + v->describe());
-  impl_->publish(sol, loss);
+  impl_->publish(sol, cost);
 }
 
 void IterativeRefiner::start(const Deadline& deadline) {
   if (!impl_->threads.empty()) throw Error("IterativeRefiner::start: already running");
-  if (impl_->best_loss.load() == INT_MAX)
+  if (impl_->best_cost.load() == INT_MAX)
     throw Error("IterativeRefiner::start: no solution offered yet");
   impl_->stop_flag.store(false);
   const uint64_t round = impl_->starts++;
@@ -149,7 +149,7 @@ Solution IterativeRefiner::best() const {
   return impl_->best;
 }
 
-int IterativeRefiner::best_loss() const { return impl_->best_loss.load(); }
+int IterativeRefiner::best_cost() const { return impl_->best_cost.load(); }
 
 long long IterativeRefiner::iterations() const { return impl_->iterations.load(); }
 

@@ -94,7 +94,8 @@ void SippPlanner::push(VertexId v, int interval, int t, int g, int parent, int h
 void SippPlanner::expand(int node_index, const SippRequest& req, const CollisionTable& ct) {
   const Node cur = nodes_[node_index];
   const int cur_end = keys_[cur.interval].interval.end;
-  const bool at_goal = cur.v == req.goal;
+  // Waiting at the goal is free for the loss (not for the arrival time).
+  const bool at_goal = cur.v == req.goal && !req.minimise_time;
   const int horizon = ct.horizon();
   const std::vector<int>& h = *req.cost_to_go;
   for (VertexId u : grid_.neighbors(cur.v)) {
@@ -111,7 +112,7 @@ void SippPlanner::expand(int node_index, const SippRequest& req, const Collision
       while (depart <= last && depart < horizon && ct.swap_conflict(cur.v, u, depart)) ++depart;
       if (depart > last) continue;
       const int g = cur.g + (at_goal ? 1 : depart + 1 - cur.t);
-      if (g + hu > req.max_loss) continue;
+      if (g + hu > req.max_cost) continue;
       push(u, k, depart + 1, g, node_index, hu);
       if (!at_goal) continue;
       // Waiting at the goal is free: also leave as late as possible.
@@ -136,7 +137,7 @@ Path SippPlanner::plan(const SippRequest& req, const CollisionTable& ct,
   assert(req.cost_to_go != nullptr);
   reset_search();
   const int h_start = (*req.cost_to_go)[req.start];
-  if (h_start >= DistTable::kUnreachable || h_start > req.max_loss) return {};
+  if (h_start >= DistTable::kUnreachable || h_start > req.max_cost) return {};
   const auto [lo, hi] = intervals_of(req.start, ct);
   if (lo == hi || keys_[lo].interval.begin != 0) return {};  // start taken at t = 0
   push(req.start, lo, 0, 0, -1, h_start);

@@ -38,6 +38,7 @@ void Improver::publish(const Solution& best, int loss) {
   if (best_.empty() || loss < best_loss_) {
     best_ = best;
     best_loss_ = loss;
+    ++best_version_;
   }
 }
 
@@ -78,7 +79,15 @@ void Improver::run(int worker, Deadline deadline) {
   const bool can_refine = refiner_available();
   if (!can_recurse && !can_refine) return;
   Solution local;  // the best solution this helper knows (stale while `unposted`)
-  int local_loss = 0;
+  // The helper works on the loss (as lacam3's) until, with cfg_.objective = kSoc,
+  // the last soc_polish_share of the time: then it refines the SoC of the best
+  // solution by LNS only (recursive calls search on the loss).
+  Objective objective = Objective::kLoss;
+  const double polish_from_ms = cfg_.objective == Objective::kSoc && can_refine
+                                    ? deadline.limit_ms() * (1 - cfg_.soc_polish_share)
+                                    : Deadline::kNoLimit;
+  int local_cost = 0;         // in `objective`
+  uint64_t seen_version = 0;  // of best_
   bool have_local = false;
   bool unposted = false;  // `local` is better than what the search was told
   double last_post_ms = deadline.elapsed_ms();
@@ -98,16 +107,33 @@ void Improver::run(int worker, Deadline deadline) {
     last_post_ms = deadline.elapsed_ms();
   };
   while (!stop_ && !deadline.expired()) {
+    if (objective == Objective::kLoss && have_local && deadline.elapsed_ms() >= polish_from_ms) {
+#ifdef LAGAT_HAVE_REFINE
+      if (unposted) {
+        local = session->solution();
+        post_local();
+      }
+      rc.objective = Objective::kSoc;
+      session.reset();
+#endif
+      objective = Objective::kSoc;
+      local_cost = solution_cost(local, objective);
+      seen_version = 0;  // look at the search's best again, by SoC
+    }
     {
       std::lock_guard<std::mutex> lock(mu_);
-      if (!have_local || best_loss_ < local_loss) {
-        have_local = true;
-        local = best_;
-        local_loss = best_loss_;
-        unposted = false;
+      if (best_version_ != seen_version) {
+        seen_version = best_version_;
+        const int c = objective == Objective::kLoss ? best_loss_ : solution_cost(best_, objective);
+        if (!have_local || c < local_cost) {
+          have_local = true;
+          local = best_;
+          local_cost = c;
+          unposted = false;
 #ifdef LAGAT_HAVE_REFINE
-        if (session) session->reset(local);
+          if (session) session->reset(local);
 #endif
+        }
       }
     }
     // lacam3 draws "recursive call or refinement" per job, but a recursive call
@@ -115,7 +141,7 @@ void Improver::run(int worker, Deadline deadline) {
     // recursive_rate is the share of this helper's time, drawn at random.
     const double busy_ms = deadline.elapsed_ms() - started_ms;
     const double share = recursive_share(cfg_, yield);
-    const bool recurse = can_recurse && local.size() > 3 &&
+    const bool recurse = can_recurse && objective == Objective::kLoss && local.size() > 3 &&
                          (!can_refine || (recursive_ms <= share * busy_ms && unit(rng) < share));
     if (recurse) {
       const double t0 = deadline.elapsed_ms();
@@ -137,12 +163,12 @@ void Improver::run(int worker, Deadline deadline) {
       // The plan the search can now build at least: our prefix, then the call's plan.
       Solution joined(local.begin(), local.begin() + at);
       joined.insert(joined.end(), sol.begin(), sol.end());
-      const int joined_loss = sum_of_loss(joined);
+      const int joined_cost = sum_of_loss(joined);
       post(std::move(sol));
-      if (joined_loss < local_loss) {  // go on from it at once (the search will merge it too)
-        yield.recursive_gain += local_loss - joined_loss;
+      if (joined_cost < local_cost) {  // go on from it at once (the search will merge it too)
+        yield.recursive_gain += local_cost - joined_cost;
         local = std::move(joined);
-        local_loss = joined_loss;
+        local_cost = joined_cost;
 #ifdef LAGAT_HAVE_REFINE
         if (session) session->reset(local);
 #endif
@@ -150,14 +176,15 @@ void Improver::run(int worker, Deadline deadline) {
       continue;
     }
 #ifdef LAGAT_HAVE_REFINE
-    if (!session) session = std::make_unique<LnsSession>(ins_, dist_, local, rc);
+    if (!session)
+      session = std::make_unique<LnsSession>(ins_, dist_, local, rc);  // rc.objective = objective
     const double t0 = deadline.elapsed_ms();
     const LnsStepResult res = session->step(rng, stop);
     ++refine_steps_;
     yield.refine_ms += deadline.elapsed_ms() - t0;
-    if (res.accepted && res.loss_after < local_loss) {
-      yield.refine_gain += local_loss - res.loss_after;
-      local_loss = res.loss_after;
+    if (res.accepted && res.cost_after < local_cost) {
+      yield.refine_gain += local_cost - res.cost_after;
+      local_cost = res.cost_after;
       unposted = true;
     }
     // Hand improvements over at most every 100 ms: merging costs the search time.
@@ -173,8 +200,7 @@ void Improver::run(int worker, Deadline deadline) {
   if (unposted) post(local);
   if (cfg_.depth == 0)
     spdlog::debug(
-        "helper {}: recursive {:.0f} loss in {:.0f} ms, refine {:.0f} loss in {:.0f} ms, share "
-        "{:.2f}",
+        "helper {}: recursive {:.0f} loss in {:.0f} ms, refine {:.0f} in {:.0f} ms, share {:.2f}",
         worker, yield.recursive_gain, yield.recursive_ms, yield.refine_gain, yield.refine_ms,
         recursive_share(cfg_, yield));
 }

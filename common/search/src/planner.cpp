@@ -29,7 +29,7 @@ int hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()
 Planner::Planner(const Instance& ins, const DistTable& dist, const SearchConfig& cfg, uint64_t seed,
                  PlannerHooks hooks)
     : ins_(ins), dist_(dist), cfg_(cfg), seed_(seed), hooks_(hooks), rng_(mix_seed(seed, 1000003)) {
-  cfg_.pibt_num = std::max(1, cfg_.pibt_num);
+  cfg_.pibt_num = resolved_pibt_num(cfg_, ins);
   rows_.resize(ins.num_agents());
   for (int i = 0; i < ins.num_agents(); ++i) rows_[i] = dist.table(i).data();
 }
@@ -135,8 +135,20 @@ void Planner::merge_solution(const Solution& plan) {
 void Planner::merge_improvements() {
   std::vector<Solution> sols;
   if (!improver_->take(&sols)) return;
-  for (const Solution& s : sols) merge_solution(s);
+  for (const Solution& s : sols) {
+    consider(s);
+    merge_solution(s);
+  }
   publish_if_better();
+}
+
+void Planner::consider(const Solution& plan) {
+  if (cfg_.objective != Objective::kSoc || plan.empty() || plan.front() != ins_.starts) return;
+  const int c = sum_of_costs(plan);
+  if (c < best_soc_cost_) {
+    best_soc_cost_ = c;
+    best_soc_ = plan;
+  }
 }
 
 void Planner::shortcut_best() {
@@ -151,7 +163,9 @@ void Planner::publish_if_better() {
   shortcut_best();
   if (cfg_.depth == 0) spdlog::debug("search: cost {} -> {}", published_cost_, goal_->g());
   published_cost_ = goal_->g();
-  improver_->publish(backtrack(goal_), published_cost_);
+  Solution plan = backtrack(goal_);
+  consider(plan);
+  improver_->publish(plan, published_cost_);
 }
 
 void Planner::start_improver(const Deadline& deadline) {
@@ -173,7 +187,9 @@ void Planner::start_improver(const Deadline& deadline) {
   };
   improver_ = std::make_unique<Improver>(ins_, dist_, cfg_, mix_seed(seed_, 77), recursive);
   published_cost_ = goal_->g();
-  improver_->start(backtrack(goal_), deadline, threads);
+  Solution plan = backtrack(goal_);
+  consider(plan);
+  improver_->start(plan, deadline, threads);
 }
 
 void Planner::update_checkpoints(double now_ms) {
@@ -216,6 +232,9 @@ SearchResult Planner::solve(const Deadline& deadline) {
       spdlog::debug("search: scatter done at {:.0f} ms, {} collisions", deadline.elapsed_ms(),
                     scatter_->collisions());
   }
+  if (cfg_.depth == 0)
+    spdlog::debug("search: {} PIBT samples per expansion, objective {}", cfg_.pibt_num,
+                  to_string(cfg_.objective));
   for (int k = 0; k < cfg_.pibt_num; ++k)
     pibts_.push_back(
         std::make_unique<Pibt>(ins_, dist_, mix_seed(seed_, k), cfg_.swap, scatter_.get()));
@@ -272,7 +291,9 @@ SearchResult Planner::solve(const Deadline& deadline) {
     }
   }
   if (cfg_.depth == 0) spdlog::debug("search: loop ended at {:.0f} ms", deadline.elapsed_ms());
-  Solution helper_best;  // a helper's last word, when better than the graph's best
+  // The answer when it is not the graph's best path: with kLoss a helper's last word that
+  // beats the graph, with kSoc the lowest-SoC complete solution seen.
+  Solution helper_best;
   if (improver_ != nullptr) {
     improver_->stop();
     if (cfg_.depth == 0)
@@ -281,12 +302,18 @@ SearchResult Planner::solve(const Deadline& deadline) {
     // complete solution handed over since the last merge, if it beats the graph.
     std::vector<Solution> late;
     improver_->take(&late);
-    int best = goal_ != nullptr ? goal_->g() : INT_MAX;
-    for (Solution& s : late)
-      if (!s.empty() && s.front() == ins_.starts && sum_of_loss(s) < best) {
-        best = sum_of_loss(s);
-        helper_best = std::move(s);
-      }
+    if (cfg_.objective == Objective::kSoc) {
+      if (goal_ != nullptr) consider(backtrack(goal_));
+      for (const Solution& s : late) consider(s);
+      helper_best = std::move(best_soc_);
+    } else {
+      int best = goal_ != nullptr ? goal_->g() : INT_MAX;
+      for (Solution& s : late)
+        if (!s.empty() && s.front() == ins_.starts && sum_of_loss(s) < best) {
+          best = sum_of_loss(s);
+          helper_best = std::move(s);
+        }
+    }
     result_.refine_steps = improver_->refine_steps();
     result_.recursive_calls = improver_->recursive_calls();
   }
@@ -310,6 +337,13 @@ SearchResult Planner::solve(const Deadline& deadline) {
         result_.elapsed_ms, result_.iterations, result_.high_level_nodes, result_.refine_steps,
         result_.recursive_calls, result_.improvements_applied);
   return result_;
+}
+
+int resolved_pibt_num(const SearchConfig& cfg, const Instance& ins) {
+  if (cfg.pibt_num > 0) return cfg.pibt_num;
+  const int free_cells = ins.grid->num_vertices();
+  const bool crowded = free_cells > 0 && ins.num_agents() >= cfg.crowded_density * free_cells;
+  return crowded ? 1 : 10;
 }
 
 SearchResult solve_lacam(const Instance& ins, const SearchConfig& cfg, uint64_t seed,

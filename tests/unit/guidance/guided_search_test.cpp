@@ -166,6 +166,19 @@ TEST(SolveMode, NamesAndParsing) {
   const SearchConfig l = search_config_for(SolveOptions{});
   EXPECT_TRUE(l.star && l.refiner);
   EXPECT_EQ(l.pibt_num, 1);
+  // The objective reaches the search of both anytime modes; loss shows in the name.
+  EXPECT_EQ(l.objective, Objective::kSoc);
+  EXPECT_EQ(star.name(), "lacam-star");
+  star.objective = Objective::kLoss;
+  EXPECT_EQ(search_config_for(star).objective, Objective::kLoss);
+  EXPECT_EQ(star.name(), "lacam-star-loss");
+  SolveOptions lagat_loss;
+  lagat_loss.objective = Objective::kLoss;
+  lagat_loss.deadlock_detection = false;
+  EXPECT_EQ(search_config_for(lagat_loss).objective, Objective::kLoss);
+  EXPECT_EQ(lagat_loss.name(), "lagat-loss-no-dd");
+  lacam.objective = Objective::kLoss;
+  EXPECT_EQ(lacam.name(), "lacam");  // vanilla LaCAM has no helpers: the objective does not apply
 }
 
 TEST(CsPibt, ReachesGoalsWithAGoodPolicy) {

@@ -2,6 +2,7 @@
 
 #include "cases.hpp"
 #include "lagat/mapf/result_io.hpp"
+#include "lagat/util/error.hpp"
 #include "test_util.hpp"
 
 namespace lagat {
@@ -83,6 +84,29 @@ TEST_F(Ring, SumOfLossSkipsRestingSteps) {
   EXPECT_EQ(m.soc, 1);
   EXPECT_EQ(m.sum_of_loss, 1);
   EXPECT_EQ(m.makespan, 2);
+}
+
+TEST_F(Ring, SolutionCostFollowsTheObjective) {
+  // agent 0 reaches its goal at t = 1, steps off at t = 2 and is back at t = 3: loss 3, SoC 3;
+  // agent 1 rests from t = 0: loss 0, SoC 0. Then both wait: neither counts.
+  using C = std::vector<Cell>;
+  test::Case c{"o",
+               {{0, 0}, {2, 2}},
+               {{1, 0}, {2, 2}},
+               {C{{0, 0}, {2, 2}}, C{{1, 0}, {2, 2}}, C{{0, 0}, {2, 2}}, C{{1, 0}, {2, 2}},
+                C{{1, 0}, {2, 2}}},
+               true,
+               ViolationKind::kEmpty,
+               0,
+               0};
+  const Instance ins = instance_of(c);
+  const Solution sol = to_solution(*ins.grid, c.solution);
+  EXPECT_EQ(solution_cost(sol, Objective::kLoss), sum_of_loss(sol));
+  EXPECT_EQ(solution_cost(sol, Objective::kSoc), sum_of_costs(sol));
+  EXPECT_EQ(sum_of_costs(sol), 3);
+  EXPECT_EQ(parse_objective("soc"), Objective::kSoc);
+  EXPECT_EQ(parse_objective(to_string(Objective::kLoss)), Objective::kLoss);
+  EXPECT_THROW(parse_objective("makespan"), Error);
 }
 
 TEST(Metrics, MatchTheLacam3Fixtures) {

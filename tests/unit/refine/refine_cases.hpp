@@ -107,6 +107,33 @@ inline int brute_force_loss(const Grid& g, const CollisionTable& ct, VertexId st
   return INT_MAX;
 }
 
+// Earliest time the agent can be at `goal` for good (its SoC term) by
+// breadth-first search over the time-expanded graph; INT_MAX when it cannot.
+inline int brute_force_arrival(const Grid& g, const CollisionTable& ct, VertexId start,
+                               VertexId goal) {
+  const int nv = g.num_vertices();
+  const int t_max = ct.horizon() + nv + 2;
+  if (ct.occupied(start, 0) || ct.rest_from(goal) != CollisionTable::kNever) return INT_MAX;
+  int goal_free_from = 0;
+  for (int t = 0; t < ct.horizon(); ++t)
+    if (ct.occupied(goal, t)) goal_free_from = t + 1;
+  std::vector<char> now(nv, 0), next(nv, 0);
+  now[start] = 1;
+  for (int t = 0; t <= t_max; ++t) {
+    if (now[goal] && t >= goal_free_from) return t;
+    std::fill(next.begin(), next.end(), 0);
+    for (VertexId v = 0; v < nv; ++v) {
+      if (!now[v]) continue;
+      std::vector<VertexId> moves = g.neighbors(v);
+      moves.push_back(v);
+      for (VertexId u : moves)
+        if (!ct.occupied(u, t + 1) && !ct.swap_conflict(v, u, t)) next[u] = 1;
+    }
+    now.swap(next);
+  }
+  return INT_MAX;
+}
+
 // A valid but wasteful solution: everybody waits `wait` steps at the start first.
 inline Solution delayed(const Solution& sol, int wait) {
   Solution out(wait, sol.front());

@@ -97,18 +97,45 @@ TEST(LnsSession, StepsKeepTheLossConsistentWithTheSolution) {
   Problem p = random_problem(rng, 10, 0.1, 16, 2);
   ASSERT_FALSE(p.initial.empty());
   LnsSession session(p.ins, *p.dist, p.initial, RefinerConfig{});
-  EXPECT_EQ(session.loss(), sum_of_loss(p.initial));
+  EXPECT_EQ(session.cost(), sum_of_loss(p.initial));
   for (int k = 0; k < 200; ++k) {
     const LnsStepResult r = session.step(rng, {});
-    ASSERT_LE(r.loss_after, r.loss_before);
-    ASSERT_EQ(session.loss(), r.loss_after);
+    ASSERT_LE(r.cost_after, r.cost_before);
+    ASSERT_EQ(session.cost(), r.cost_after);
   }
   const Solution sol = session.solution();
   EXPECT_FALSE(find_violation(p.ins, sol));
-  EXPECT_EQ(sum_of_loss(sol), session.loss());
+  EXPECT_EQ(sum_of_loss(sol), session.cost());
   session.reset(p.initial);
-  EXPECT_EQ(session.loss(), sum_of_loss(p.initial));
+  EXPECT_EQ(session.cost(), sum_of_loss(p.initial));
   EXPECT_EQ(session.solution(), to_solution(to_paths(p.initial)));
+}
+
+// With the SoC objective the session's cost is the solution's sum of costs, and
+// no step raises it (its sum_of_loss may rise).
+TEST(LnsSession, SocObjectiveNeverRaisesTheSumOfCosts) {
+  std::mt19937_64 rng(13);
+  int improved = 0;
+  for (int round = 0; round < 10; ++round) {
+    Problem p = random_problem(rng, 10, 0.15, 20, 2);
+    if (p.initial.empty()) continue;
+    RefinerConfig cfg;
+    cfg.objective = Objective::kSoc;
+    cfg.neighborhood = static_cast<Neighborhood>(round % 4);
+    LnsSession session(p.ins, *p.dist, p.initial, cfg);
+    EXPECT_EQ(session.cost(), sum_of_costs(p.initial));
+    for (int k = 0; k < 100; ++k) {
+      const LnsStepResult r = session.step(rng, {});
+      ASSERT_LE(r.cost_after, r.cost_before) << "round " << round;
+      ASSERT_EQ(session.cost(), r.cost_after);
+    }
+    const Solution sol = session.solution();
+    const auto v = find_violation(p.ins, sol);
+    ASSERT_FALSE(v) << v->describe();
+    EXPECT_EQ(sum_of_costs(sol), session.cost());
+    if (session.cost() < sum_of_costs(p.initial)) ++improved;
+  }
+  EXPECT_GE(improved, 5);
 }
 
 TEST(LnsSession, SippNodeBudgetBoundsEachReplan) {
@@ -119,10 +146,10 @@ TEST(LnsSession, SippNodeBudgetBoundsEachReplan) {
   starved.sipp_max_nodes = 1;  // no search gets past its start label
   LnsSession a(p.ins, *p.dist, p.initial, starved);
   for (int k = 0; k < 50; ++k) EXPECT_FALSE(a.step(rng, {}).accepted);
-  EXPECT_EQ(a.loss(), sum_of_loss(p.initial));
+  EXPECT_EQ(a.cost(), sum_of_loss(p.initial));
   LnsSession b(p.ins, *p.dist, p.initial, RefinerConfig{});  // default budget
   for (int k = 0; k < 50; ++k) b.step(rng, {});
-  EXPECT_LT(b.loss(), sum_of_loss(p.initial));
+  EXPECT_LT(b.cost(), sum_of_loss(p.initial));
 }
 
 TEST(IterativeRefiner, ImprovesABadSolutionAndStopsAtTheDeadline) {
@@ -132,11 +159,11 @@ TEST(IterativeRefiner, ImprovesABadSolutionAndStopsAtTheDeadline) {
   RefinerConfig cfg;
   cfg.num_refiners = 2;
   IterativeRefiner refiner(p.ins, *p.dist, cfg, 1);
-  EXPECT_EQ(refiner.best_loss(), INT_MAX);
+  EXPECT_EQ(refiner.best_cost(), INT_MAX);
   EXPECT_TRUE(refiner.best().empty());
   EXPECT_THROW(refiner.start(Deadline(1000)), Error);  // nothing offered yet
   refiner.offer(p.initial);
-  EXPECT_EQ(refiner.best_loss(), sum_of_loss(p.initial));
+  EXPECT_EQ(refiner.best_cost(), sum_of_loss(p.initial));
   const Deadline deadline(300);
   refiner.start(deadline);
   EXPECT_THROW(refiner.start(deadline), Error);
@@ -149,8 +176,8 @@ TEST(IterativeRefiner, ImprovesABadSolutionAndStopsAtTheDeadline) {
   EXPECT_GT(iterations, 0);
   const Solution best = refiner.best();
   EXPECT_FALSE(find_violation(p.ins, best));
-  EXPECT_EQ(sum_of_loss(best), refiner.best_loss());
-  EXPECT_LT(refiner.best_loss(), sum_of_loss(p.initial));
+  EXPECT_EQ(sum_of_loss(best), refiner.best_cost());
+  EXPECT_LT(refiner.best_cost(), sum_of_loss(p.initial));
   refiner.stop();
   refiner.stop();  // idempotent
   EXPECT_EQ(refiner.iterations(), iterations);

@@ -11,13 +11,13 @@ namespace {
 using test::grid_of;
 
 Path plan(const Grid& g, const DistTable& dist, int agent, VertexId start, const CollisionTable& ct,
-          int max_loss = INT_MAX, const StopCondition& stop = {}) {
+          int max_cost = INT_MAX, const StopCondition& stop = {}) {
   SippPlanner sipp(g);
   SippRequest req;
   req.start = start;
   req.goal = dist.goals()[agent];
   req.cost_to_go = &dist.table(agent);
-  req.max_loss = max_loss;
+  req.max_cost = max_cost;
   return sipp.plan(req, ct, stop);
 }
 
@@ -176,6 +176,61 @@ TEST(Sipp, MatchesBruteForceOnRandomTraffic) {
   EXPECT_GT(compared, 200);
   EXPECT_GT(unsolvable, 0);
   EXPECT_LE(inexact, compared / 50);
+}
+
+// With minimise_time SIPP is plain earliest-arrival SIPP: the arrival (the
+// agent's SoC term) equals the brute-force earliest arrival, always.
+TEST(Sipp, MinimiseTimeGivesTheEarliestArrival) {
+  std::mt19937_64 rng(17);
+  int compared = 0, unsolvable = 0, differs_from_loss = 0;
+  for (int round = 0; round < 600; ++round) {
+    auto grid = test::random_grid(7, 7, 0.2, rng);
+    const Instance ins = test::random_instance(grid, 12, rng);
+    if (ins.num_agents() < 2) continue;
+    const DistTable dist(ins);
+    CollisionTable ct(grid->num_vertices());
+    SippPlanner sipp(*grid);
+    Paths paths(ins.num_agents());
+    bool ok = true;
+    for (int i = 1; i < ins.num_agents() && ok; ++i) {
+      paths[i] = sipp.plan({ins.starts[i], ins.goals[i], &dist.table(i), INT_MAX}, ct);
+      ok = !paths[i].empty() && !ct.occupied(ins.starts[0], 0);
+      if (ok) ct.enroll(i, paths[i]);
+    }
+    if (!ok) continue;
+    const int expected = test::brute_force_arrival(*grid, ct, ins.starts[0], ins.goals[0]);
+    SippRequest req{ins.starts[0], ins.goals[0], &dist.table(0), INT_MAX};
+    req.minimise_time = true;
+    paths[0] = sipp.plan(req, ct);
+    if (expected == INT_MAX) {
+      EXPECT_TRUE(paths[0].empty()) << "round " << round;
+      ++unsolvable;
+      continue;
+    }
+    ASSERT_FALSE(paths[0].empty()) << "round " << round;
+    EXPECT_EQ(path_arrival(paths[0]), expected) << "round " << round;
+    EXPECT_EQ(path_cost(paths[0], Objective::kSoc), expected);
+    req.minimise_time = false;
+    const Path by_loss = sipp.plan(req, ct);
+    EXPECT_GE(path_arrival(by_loss), expected) << "round " << round;
+    EXPECT_GE(path_loss(paths[0]), path_loss(by_loss)) << "round " << round;
+    if (path_arrival(by_loss) != expected) ++differs_from_loss;
+    const auto v = find_violation(ins, to_solution(paths));
+    EXPECT_FALSE(v) << "round " << round << ": " << v->describe();
+    ++compared;
+  }
+  EXPECT_GT(compared, 150);
+  EXPECT_GT(unsolvable, 0);
+  EXPECT_GT(differs_from_loss, 0);  // the two objectives do pick different paths
+}
+
+TEST(Paths, ArrivalIsTheLastStepOffTheEndVertex) {
+  EXPECT_EQ(path_arrival(Path{4}), 0);
+  EXPECT_EQ(path_arrival(Path{1, 2, 3}), 2);
+  EXPECT_EQ(path_arrival(Path{3, 3, 2, 3, 3}), 3);  // at the goal early, leaves, back at t = 3
+  EXPECT_EQ(path_loss(Path{3, 3, 2, 3, 3}), 2);
+  EXPECT_EQ(path_cost(Path{3, 3, 2, 3}, Objective::kLoss), 2);
+  EXPECT_EQ(path_cost(Path{3, 3, 2, 3}, Objective::kSoc), 3);
 }
 
 }  // namespace

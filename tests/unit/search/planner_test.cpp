@@ -81,7 +81,8 @@ TEST(Planner, SolvesRandomInstancesValidly) {
 
 TEST(Planner, AllEnhancementsGiveValidSolutions) {
   const Instance ins = test::random_instance(20, 20, 0.2, 80, 11);
-  SearchConfig cfg;  // lacam3 defaults: MC, scatter, helpers, reinsertion
+  SearchConfig cfg;                  // lacam3 defaults: MC, scatter, helpers, reinsertion
+  cfg.objective = Objective::kLoss;  // lacam3's
   const auto r = solve_lacam(ins, cfg, 5, Deadline(1500));
   ASSERT_TRUE(r.solved());
   EXPECT_FALSE(find_violation(ins, r.solution));
@@ -90,10 +91,34 @@ TEST(Planner, AllEnhancementsGiveValidSolutions) {
   EXPECT_FALSE(r.checkpoints.empty());
 }
 
+// The SoC objective (the default): helpers refine the sum of costs and the
+// answer is the lowest-SoC solution seen, so it beats the first solution's SoC
+// (vanilla LaCAM's plan, the same first solution as the anytime search's with
+// these switches) and its reported cost is still its sum_of_loss.
+TEST(Planner, SocObjectiveLowersTheSumOfCosts) {
+  const Instance ins = test::random_instance(16, 16, 0.15, 70, 8);
+  SearchConfig first = quick(false);
+  first.scatter = false;
+  first.pibt_num = 1;
+  const auto r0 = solve_lacam(ins, first, 2, Deadline(5000));
+  ASSERT_TRUE(r0.solved());
+  SearchConfig cfg = first;
+  cfg.star = cfg.refiner = cfg.multi_thread = true;
+  cfg.refiner_num = 1;
+  ASSERT_EQ(cfg.objective, Objective::kSoc);
+  const auto r = solve_lacam(ins, cfg, 2, Deadline(1000));
+  ASSERT_TRUE(r.solved());
+  EXPECT_FALSE(find_violation(ins, r.solution));
+  EXPECT_EQ(r.cost, sum_of_loss(r.solution));
+  EXPECT_GT(r.refine_steps, 0);
+  EXPECT_LT(sum_of_costs(r.solution), sum_of_costs(r0.solution));
+}
+
 TEST(Planner, RecursiveHelpersWithEitherGenerationGiveValidSolutions) {
   const Instance ins = test::random_instance(12, 12, 0.1, 70, 4);  // crowded
   for (int recursive_pibt_num : {1, 0}) {
     SearchConfig cfg;
+    cfg.objective = Objective::kLoss;  // the cost check below is lacam3's (loss)
     cfg.refiner_num = 1;
     cfg.recursive_rate = 1;  // helper time goes to recursive calls only
     cfg.recursive_time_limit_ms = 200;
@@ -107,6 +132,24 @@ TEST(Planner, RecursiveHelpersWithEitherGenerationGiveValidSolutions) {
       EXPECT_GT(r.recursive_calls, 0) << recursive_pibt_num;
     }
   }
+}
+
+TEST(Planner, AutoPibtNumIsPlainPibtOnlyOnCrowdedInstances) {
+  const Instance sparse = test::random_instance(12, 12, 0.1, 30, 1);
+  const Instance crowded = test::random_instance(8, 8, 0.1, 45, 1);
+  SearchConfig cfg;
+  ASSERT_EQ(cfg.pibt_num, 0);
+  ASSERT_LT(sparse.num_agents(), 0.6 * sparse.grid->num_vertices());
+  ASSERT_GE(crowded.num_agents(), 0.6 * crowded.grid->num_vertices());
+  EXPECT_EQ(resolved_pibt_num(cfg, sparse), 10);
+  EXPECT_EQ(resolved_pibt_num(cfg, crowded), 1);
+  cfg.crowded_density = 0.1;
+  EXPECT_EQ(resolved_pibt_num(cfg, sparse), 1);
+  cfg.pibt_num = 4;  // an explicit count is kept
+  EXPECT_EQ(resolved_pibt_num(cfg, crowded), 4);
+  const auto r = solve_lacam(crowded, SearchConfig{}, 2, Deadline(1000));
+  ASSERT_TRUE(r.solved());
+  EXPECT_FALSE(find_violation(crowded, r.solution));
 }
 
 TEST(Planner, VanillaLacamIsValid) {

@@ -21,9 +21,12 @@ struct SolveOptions {
   bool lns = true;                 // lagat: --no-lns: no refinement helpers (LaCAM* goes on alone)
   int max_steps = 1000;            // cspibt: step limit
   size_t encoder_cache = EncoderCache::kDefaultCapacity;  // lagat, cspibt: 0 off (exact)
-  std::string label;                                      // solver name in outputs; empty: name()
+  // lagat, lacam-star: what picks the answer (SearchConfig::objective; loss = lacam3's)
+  Objective objective = SearchConfig{}.objective;
+  std::string label;  // solver name in outputs; empty: name()
 
   // lagat, lagat-no-dd, lagat-dd1, lagat-no-lns, lacam, lacam-star, cspibt ...
+  // (with the loss objective lagat and lacam-star get "-loss" appended)
   std::string name() const;
   bool needs_model() const { return kind == SolverKind::kLagat || kind == SolverKind::kCsPibt; }
 };

@@ -40,6 +40,13 @@ std::optional<Violation> find_violation(const Instance& ins,
 // Cells -> vertex ids; call only after find_violation(cells) found nothing.
 Solution to_solution(const Grid& g, const std::vector<std::vector<Cell>>& cells);
 
+// What anytime refinement minimises: lacam3's sum_of_loss (steps not spent
+// staying at the goal; Markovian, so LaCAM*'s own edge cost) or the sum of costs
+// (SoC, each agent's last arrival at its goal: the quality DESIGN §1 reports).
+enum class Objective { kLoss, kSoc };
+const char* to_string(Objective o);                  // "loss", "soc"
+Objective parse_objective(const std::string& name);  // throws lagat::Error on other names
+
 struct Metrics {
   int soc = 0, soc_lb = 0;
   int makespan = 0, makespan_lb = 0;
@@ -51,6 +58,8 @@ int path_cost(const Solution& sol, int i);
 int sum_of_costs(const Solution& sol);
 int makespan(const Solution& sol);
 int sum_of_loss(const Solution& sol);
+// sum_of_loss or sum_of_costs.
+int solution_cost(const Solution& sol, Objective objective);
 int sum_of_costs_lower_bound(const Instance& ins, const DistTable& dist);
 int makespan_lower_bound(const Instance& ins, const DistTable& dist);
 Metrics compute_metrics(const Instance& ins, const Solution& sol, const DistTable& dist);

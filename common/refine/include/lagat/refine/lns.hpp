@@ -19,8 +19,8 @@ namespace lagat {
 
 struct LnsStepResult {
   bool accepted = false;  // the group's new paths replaced the old ones
-  int loss_before = 0;    // the whole solution's sum_of_loss before the step
-  int loss_after = 0;
+  int cost_before = 0;    // the whole solution's cost (cfg.objective) before the step
+  int cost_after = 0;
   int group_size = 0;
   Neighborhood neighborhood = Neighborhood::kRandom;
 };
@@ -34,10 +34,10 @@ class LnsSession {
   // Replaces the current plan (e.g. by a better one found elsewhere).
   void reset(const Solution& sol);
   // One LNS step: pick a group, replan it with SIPP in random order against the
-  // others, keep the new paths when the sum_of_loss is not worse.
+  // others, keep the new paths when the cost (cfg.objective) is not worse.
   LnsStepResult step(std::mt19937_64& rng, const StopCondition& stop);
 
-  int loss() const { return total_loss_; }
+  int cost() const { return total_cost_; }  // in cfg.objective: sum_of_loss or SoC
   const Paths& paths() const { return paths_; }
   Solution solution() const { return to_solution(paths_); }
   long long steps() const { return steps_; }
@@ -51,9 +51,10 @@ class LnsSession {
   const DistTable& dist_;
   RefinerConfig cfg_;
   Paths paths_;
-  std::vector<int> loss_;   // per agent
-  std::vector<int> delay_;  // loss minus dist(start, goal)
-  int total_loss_ = 0;
+  int agent_cost(const Path& p) const { return path_cost(p, cfg_.objective); }
+  std::vector<int> cost_;   // per agent
+  std::vector<int> delay_;  // cost minus dist(start, goal)
+  int total_cost_ = 0;
   CollisionTable ct_;
   SippPlanner sipp_;
   GroupSelector selector_;

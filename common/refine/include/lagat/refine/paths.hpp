@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "lagat/mapf/config.hpp"
+#include "lagat/mapf/solution.hpp"
 
 namespace lagat {
 
@@ -19,5 +20,12 @@ Solution to_solution(const Paths& paths);
 // Steps not spent staying at the path's end vertex (lacam3's path loss);
 // sum over agents = sum_of_loss of the joined solution.
 int path_loss(const Path& path);
+// The agent's arrival time T_i (its term of the sum of costs): the last t at
+// which it is not at the path's end vertex, plus one; 0 if it never leaves it.
+int path_arrival(const Path& path);
+// The path's term of `objective`: path_loss or path_arrival.
+inline int path_cost(const Path& path, Objective objective) {
+  return objective == Objective::kSoc ? path_arrival(path) : path_loss(path);
+}
 
 }  // namespace lagat

@@ -1,7 +1,7 @@
 #pragma once
 // Iterative refinement (lacam3's LNS refiner): repeatedly take a group of
 // agents, drop their paths, replan them one by one with SIPP against everyone
-// else's paths, and keep the result when its sum_of_loss is not worse.
+// else's paths, and keep the result when its cost (sum_of_loss, or SoC) is not worse.
 // This header is the contract between the search core (common/search) and the
 // refiner implementation (common/refine/src).
 #include <atomic>
@@ -12,6 +12,7 @@
 #include "lagat/mapf/config.hpp"
 #include "lagat/mapf/dist_table.hpp"
 #include "lagat/mapf/instance.hpp"
+#include "lagat/mapf/solution.hpp"
 #include "lagat/refine/neighborhood.hpp"
 #include "lagat/util/deadline.hpp"
 
@@ -29,10 +30,13 @@ struct RefinerConfig {
   // SIPP label budget per replanned agent (SippRequest::max_nodes); a replan
   // that runs out of it counts as failed.
   long long sipp_max_nodes = 1'000'000;
+  // What a step must not make worse (and SIPP minimises): lacam3's sum_of_loss,
+  // or the sum of costs (SIPP then minimises each agent's arrival time).
+  Objective objective = Objective::kLoss;
 };
 
 // One LNS step on `sol` (a valid solution of `ins`). Returns a valid solution
-// whose sum_of_loss is <= sum_of_loss(sol); `sol` itself when the group's replan
+// whose cost (cfg.objective) is <= that of `sol`; `sol` itself when the group's replan
 // failed, was worse, or the deadline passed. Deterministic given `rng`'s state.
 Solution refine_once(const Instance& ins, const DistTable& dist, const Solution& sol,
                      std::mt19937_64& rng, const Deadline& deadline, const RefinerConfig& cfg);
@@ -44,7 +48,7 @@ Solution refine_until(const Instance& ins, const DistTable& dist, Solution sol,
                       long long max_iterations = -1);
 
 // cfg.num_refiners threads refining concurrently until stop() or the deadline.
-// Keeps the best (lowest sum_of_loss) valid solution seen, from its own work or
+// Keeps the best (lowest cost in cfg.objective) valid solution seen, from its own work or
 // offered from outside (e.g. a better solution the search just found).
 class IterativeRefiner {
  public:
@@ -58,7 +62,7 @@ class IterativeRefiner {
   void start(const Deadline& deadline);  // spawns the threads; needs an offered solution
   void stop();                           // signals and joins; idempotent
   Solution best() const;                 // snapshot (empty before any offer)
-  int best_loss() const;                 // sum_of_loss of best(); INT_MAX before any offer
+  int best_cost() const;                 // cost (cfg.objective) of best(); INT_MAX before any offer
   long long iterations() const;          // LNS steps done so far, all threads
   bool running() const;                  // some thread still refining (false after the deadline)
 

@@ -1,7 +1,8 @@
 #pragma once
 // Safe-interval path planning (Phillips & Likhachev 2011) for one agent against
 // the paths in a CollisionTable, minimising the path's loss (lacam3's sum_of_loss
-// term: every step counts except staying at the goal). The agent avoids vertex
+// term: every step counts except staying at the goal) or, with
+// SippRequest::minimise_time, its arrival time (the SoC term). The agent avoids vertex
 // and swap conflicts with every enrolled path and must be able to rest at its
 // goal forever once it arrives (nobody enrolled uses the goal afterwards).
 // A SippPlanner owns its search buffers, so repeated calls allocate nothing
@@ -31,16 +32,19 @@ struct SippRequest {
   VertexId start = kNoVertex;
   VertexId goal = kNoVertex;
   const std::vector<int>* cost_to_go = nullptr;  // distances to `goal` (DistTable row)
-  int max_loss = INT_MAX;                        // prune plans whose loss would exceed this
+  int max_cost = INT_MAX;                        // prune plans whose cost would exceed this
   long long max_nodes = 1'000'000;               // give up (no path) past this many labels
+  // Minimise the arrival time at the goal (the agent's SoC term) instead of the
+  // loss: waiting at the goal before the final arrival then costs like any wait.
+  bool minimise_time = false;
 };
 
 class SippPlanner {
  public:
   explicit SippPlanner(const Grid& grid);
 
-  // A minimum-loss path from start to goal (trimmed at arrival), or an empty
-  // path when none within max_loss exists or `stop` was reached first.
+  // A minimum-cost path from start to goal (trimmed at arrival), or an empty
+  // path when none within max_cost exists or `stop` was reached first.
   Path plan(const SippRequest& req, const CollisionTable& ct, const StopCondition& stop = {});
 
   long long expansions() const { return expansions_; }  // total over all calls
@@ -53,7 +57,7 @@ class SippPlanner {
     VertexId v;
     int interval;  // index into keys_
     int t;         // arrival time at v
-    int g;         // loss so far
+    int g;         // cost so far (loss, or t with minimise_time)
     int parent;    // node index, -1 at the start
   };
   struct HeapEntry {

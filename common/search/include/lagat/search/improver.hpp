@@ -5,6 +5,8 @@
 // SIPP, keeping non-worse plans) or, with probability recursive_rate, runs a
 // recursive LaCAM* from one of its intermediate configurations. Results are
 // handed to the search, which merges them into its graph (LaCAM* rewiring).
+// With cfg.objective = kSoc the helpers spend the last cfg.soc_polish_share of
+// the time refining the best solution's sum of costs instead (LNS, SoC objective).
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -71,6 +73,7 @@ class Improver {
   mutable std::mutex mu_;
   Solution best_;
   int best_loss_ = 0;
+  uint64_t best_version_ = 0;  // bumped by every publish that replaced best_
   std::vector<Solution> results_;
 };
 

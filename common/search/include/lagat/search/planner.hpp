@@ -8,6 +8,7 @@
 // by LNS refinement and recursive LaCAM* calls (see improver.hpp).
 // Complete: an exhausted OPEN without a solution means there is none.
 #include <atomic>
+#include <climits>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -74,6 +75,7 @@ class Planner {
   void rewire(HNode* from, HNode* to);
   void merge_solution(const Solution& plan);
   void merge_improvements();
+  void consider(const Solution& plan);
   void publish_if_better();
   void shortcut_best();
   void start_improver(const Deadline& deadline);
@@ -99,11 +101,17 @@ class Planner {
   std::deque<HNode*> open_;
   HNode* root_ = nullptr;
   HNode* goal_ = nullptr;
-  int published_cost_ = -1;
+  int published_cost_ = -1;  // sum_of_loss of the graph's best, as last told the helpers
+  // With cfg.objective = kSoc: the complete solution of lowest SoC seen (graph or helpers).
+  Solution best_soc_;
+  int best_soc_cost_ = INT_MAX;
   std::unique_ptr<class Improver> improver_;
   SearchResult result_;
   double checkpoint_next_ms_ = 0;
 };
+
+// PIBT samples per expansion that cfg.pibt_num means on `ins` (resolves 0 = auto).
+int resolved_pibt_num(const SearchConfig& cfg, const Instance& ins);
 
 // One call: plans from ins.starts with a fresh distance table.
 SearchResult solve_lacam(const Instance& ins, const SearchConfig& cfg, uint64_t seed,

@@ -1,13 +1,20 @@
 #pragma once
 // Switches of the LaCAM* search, one per lacam3 enhancement (defaults = lacam3's
 // defaults). Passed by value to every planner: no global flags.
+#include "lagat/mapf/solution.hpp"
+
 namespace lagat {
 
 struct SearchConfig {
-  bool star = true;             // LaCAM*: keep searching after the first solution (anytime)
-  bool swap = true;             // lacam3's swap operation inside PIBT
-  bool multi_thread = true;     // Monte-Carlo samples in parallel (TBB) and helper threads
-  int pibt_num = 10;            // Monte-Carlo configuration generation: PIBT samples per expansion
+  bool star = true;          // LaCAM*: keep searching after the first solution (anytime)
+  bool swap = true;          // lacam3's swap operation inside PIBT
+  bool multi_thread = true;  // Monte-Carlo samples in parallel (TBB) and helper threads
+  // Monte-Carlo configuration generation: PIBT samples per expansion. 0 = auto:
+  // lacam3's 10, but plain PIBT (1) when the agents fill at least
+  // crowded_density of the free cells: there the lowest-f of ten samples is
+  // greedy and makes far longer plans (docs/search.md; lagat's addition).
+  int pibt_num = 0;
+  double crowded_density = 0.6;
   bool scatter = true;          // space-utilisation optimisation (SUO)
   int scatter_margin = 10;      // SUO allows paths up to dist + margin
   bool refiner = true;          // anytime improvement helpers (LNS refinement + recursive LaCAM*)
@@ -16,7 +23,7 @@ struct SearchConfig {
   long long refiner_sipp_max_nodes = 1'000'000;  // LNS: SIPP label budget per replanned agent
   double recursive_rate = 0.2;            // share of helper time spent in recursive LaCAM* calls
   double recursive_time_limit_ms = 1000;  // budget of one recursive call
-  // PIBT samples per expansion in recursive calls (0: pibt_num). Plain PIBT (1)
+  // PIBT samples per expansion in recursive calls (0: the top search's). Plain PIBT (1)
   // gives far shorter plans than the lowest-f of ten on crowded maps
   // (dense-warehouse), the reverse elsewhere; recursive calls with it add that
   // alternative to the graph (lagat's addition).
@@ -29,6 +36,13 @@ struct SearchConfig {
   double random_insert_prob1 = 0.001;    // on re-discovery, push the start node instead
   double random_insert_prob2 = 0.01;     // after a solution, expand a random OPEN node
   bool random_insert_init_node = false;  // ... the start node instead of a random one
+  // What picks the answer (lagat's addition; lacam3: loss). The search graph and
+  // the helpers work on sum_of_loss, LaCAM*'s (Markovian) edge cost; with kSoc the
+  // helpers spend the last soc_polish_share of the time limit refining the best
+  // solution's sum of costs (LNS with the SoC objective) and the planner returns
+  // the complete solution of lowest SoC it has seen (docs/search.md).
+  Objective objective = Objective::kSoc;
+  double soc_polish_share = 0.2;
   bool shortcut = true;  // merge shortcuts of the best solution into the graph (lagat's addition)
   int shortcut_window = 32;               // ... looking this many steps ahead
   double checkpoints_duration_ms = 5000;  // cost snapshot interval (result.txt checkpoints)
