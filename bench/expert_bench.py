@@ -9,6 +9,7 @@ ms, and lacam3's figures beside ours. Needs ../shared (benchmark maps); takes ab
 8 minutes of wall time (the limits add up to ~7.4 min). Usage:
 
   bench/expert_bench.py [--bin build/bin] [--shared ../shared] [--quick] [--work DIR]
+                        [--expert-args "--objective loss ..."]
 """
 import argparse
 import os
@@ -105,6 +106,7 @@ def main():
     ap.add_argument("--work", default=None, help="keep result files here (default: a temp dir)")
     ap.add_argument("--quick", action="store_true", help="MovingAI rows only")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--expert-args", default="", help="extra expert flags for every run (e.g. \"--objective loss\")")
     args = ap.parse_args()
     expert = os.path.join(args.bin, "expert")
     movingai = os.path.join(args.shared, "maps", "movingai")
@@ -114,11 +116,12 @@ def main():
     work = args.work or tempfile.mkdtemp(prefix="expert_bench_")
     os.makedirs(work, exist_ok=True)
     table = []
+    extra = args.expert_args.split()
 
     for m, scen, n, limit, ref, ref_first in MOVINGAI_ROWS:
         out = os.path.join(work, f"{m}-{n}-{limit}s.txt")
         rc, log = run([expert, "-m", os.path.join(movingai, m + ".map"), "-i", os.path.join(movingai, scen + ".scen"),
-                       "-N", str(n), "-t", str(limit), "-s", str(args.seed), "-o", out, "-v", "0"])
+                       "-N", str(n), "-t", str(limit), "-s", str(args.seed), "-o", out, "-v", "0"] + extra)
         r = read_result(out) if os.path.exists(out) else {}
         solved = r.get("solved") == "1"
         ratio = int(r["soc"]) / int(r["soc_lb"]) if solved else None
@@ -147,7 +150,7 @@ def main():
                         write_scen(map_path, os.path.join(d, "scens", iid + ".scen"), DENSE_AGENTS, 1000 + k)
                         f.write(f"{iid},maps/{m}.map,scens/{iid}.scen,{DENSE_AGENTS},{k},eval\n")
             rc, log = run([expert, "--index", os.path.join(d, "index.csv"), "--out", d, "--timeouts",
-                           str(DENSE_LIMIT), "--no-progress", "-v", "0"])
+                           str(DENSE_LIMIT), "--no-progress", "-v", "0"] + extra)
             ratios, firsts, solved, total = [], [], 0, 0
             with open(os.path.join(d, "index.csv")) as f:
                 ids = [l.split(",")[0] for l in f.read().splitlines()[1:] if l]
