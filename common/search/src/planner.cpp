@@ -53,11 +53,11 @@ int Planner::heuristic(const Config& q) const {
 HNode* Planner::create_node(Config&& q, HNode* parent) {
   const int g = parent == nullptr ? 0 : parent->g() + edge_cost(parent->config(), q);
   const int h = heuristic(q);
-  auto it = explored_.emplace(std::move(q), nullptr).first;
-  nodes_.push_back(std::make_unique<HNode>(it->first, parent, g, h, dist_, rng_));
+  ExploredTable::Entry& entry = explored_.add(std::move(q));
+  nodes_.push_back(std::make_unique<HNode>(entry.first, parent, g, h, dist_, rng_));
   HNode* node = nodes_.back().get();
   node->id_ = static_cast<long long>(nodes_.size()) - 1;
-  it->second = node;
+  entry.second = node;
   return node;
 }
 
@@ -114,14 +114,11 @@ void Planner::rewire(HNode* from, HNode* to) {
 
 void Planner::merge_solution(const Solution& plan) {
   if (plan.empty()) return;
-  auto it = explored_.find(plan[0]);
-  if (it == explored_.end()) return;
-  HNode* from = it->second;
+  HNode* from = explored_.find(plan[0]);
+  if (from == nullptr) return;
   for (size_t t = 1; t < plan.size(); ++t) {
-    HNode* to;
-    auto known = explored_.find(plan[t]);
-    if (known != explored_.end()) {
-      to = known->second;
+    HNode* to = explored_.find(plan[t]);
+    if (to != nullptr) {
       if (to != from) rewire(from, to);
     } else {
       to = create_node(Config(plan[t]), from);
@@ -244,14 +241,18 @@ SearchResult Planner::solve(const Deadline& deadline) {
   LNode constraint;
   Config q;
   bool stopped_early = false;
+  double last_ms = deadline.elapsed_ms(), longest_iteration_ms = 0;  // for the debug log
   while (!open_.empty()) {
-    if (deadline.expired() ||
+    const double now_ms = deadline.elapsed_ms();
+    longest_iteration_ms = std::max(longest_iteration_ms, now_ms - last_ms);
+    last_ms = now_ms;
+    if (now_ms >= deadline.limit_ms() ||
         (hooks_.cancel != nullptr && hooks_.cancel->load(std::memory_order_relaxed))) {
       stopped_early = true;
       break;
     }
     ++result_.iterations;
-    update_checkpoints(deadline.elapsed_ms());
+    update_checkpoints(now_ms);
     if (improver_ != nullptr && improver_->has_results()) merge_improvements();
     HNode* h = pick_node();
     const bool front = h == open_.front();
@@ -279,11 +280,10 @@ SearchResult Planner::solve(const Deadline& deadline) {
       continue;
     }
     if (!generate(h, constraint, &q)) continue;
-    auto it = explored_.find(q);
-    if (it != explored_.end()) {
-      rewire(h, it->second);
+    if (HNode* known = explored_.find(q)) {
+      rewire(h, known);
       publish_if_better();
-      open_.push_front(unit(rng_) >= cfg_.random_insert_prob1 ? it->second : root_);
+      open_.push_front(unit(rng_) >= cfg_.random_insert_prob1 ? known : root_);
     } else {
       HNode* node = create_node(std::move(q), h);
       open_.push_front(node);
@@ -332,10 +332,10 @@ SearchResult Planner::solve(const Deadline& deadline) {
   result_.elapsed_ms = deadline.elapsed_ms();
   if (cfg_.depth == 0)
     spdlog::debug(
-        "search: done at {:.0f} ms: {} iterations, {} nodes, {} refine steps, {} recursive calls, "
-        "{} merged",
-        result_.elapsed_ms, result_.iterations, result_.high_level_nodes, result_.refine_steps,
-        result_.recursive_calls, result_.improvements_applied);
+        "search: done at {:.0f} ms: {} iterations (longest {:.1f} ms), {} nodes, {} refine steps, "
+        "{} recursive calls, {} merged",
+        result_.elapsed_ms, result_.iterations, longest_iteration_ms, result_.high_level_nodes,
+        result_.refine_steps, result_.recursive_calls, result_.improvements_applied);
   return result_;
 }
 

@@ -2,7 +2,8 @@
 // LaCAM* (Okumura 2023a/b, lacam3 2024): depth-first search over
 // configurations; each high-level node lazily generates successors through a
 // breadth-first tree of low-level constraints and PIBT (Monte-Carlo: the best
-// of several PIBT samples); the explored table is keyed by configuration;
+// of several PIBT samples); the explored table (explored_table.hpp) is keyed by
+// configuration;
 // re-discovering a configuration rewires parents Dijkstra-style, and the search
 // keeps going after the first solution (anytime, converging to optimal), helped
 // by LNS refinement and recursive LaCAM* calls (see improver.hpp).
@@ -13,12 +14,12 @@
 #include <deque>
 #include <memory>
 #include <random>
-#include <unordered_map>
 #include <vector>
 
 #include "lagat/mapf/config.hpp"
 #include "lagat/mapf/dist_table.hpp"
 #include "lagat/mapf/instance.hpp"
+#include "lagat/search/explored_table.hpp"
 #include "lagat/search/hnode.hpp"
 #include "lagat/search/pibt.hpp"
 #include "lagat/search/preference.hpp"
@@ -96,7 +97,7 @@ class Planner {
   std::vector<std::unique_ptr<Pibt>> pibts_;
   std::vector<Config> samples_;
   std::vector<int> sample_f_;
-  std::unordered_map<Config, HNode*, ConfigHash> explored_;
+  ExploredTable explored_;
   std::vector<std::unique_ptr<HNode>> nodes_;
   std::deque<HNode*> open_;
   HNode* root_ = nullptr;
