@@ -84,6 +84,10 @@ void add_search_flags(CLI::App& app, Flags& f) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--recursive-time-limit", c.recursive_time_limit_ms, "ms per recursive call")
       ->capture_default_str();
+  app.add_option("--recursive-time-share", c.recursive_time_share,
+                 "a recursive call gets at most this share of the time limit")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--random-insert-prob1", c.random_insert_prob1,
                  "push the start node on re-discovery")
       ->capture_default_str()

@@ -86,6 +86,8 @@ void Improver::run(int worker, Deadline deadline) {
   const double polish_from_ms = cfg_.objective == Objective::kSoc && can_refine
                                     ? deadline.limit_ms() * (1 - cfg_.soc_polish_share)
                                     : Deadline::kNoLimit;
+  const double recursive_limit_ms =
+      std::min(cfg_.recursive_time_limit_ms, cfg_.recursive_time_share * deadline.limit_ms());
   int local_cost = 0;         // in `objective`
   uint64_t seen_version = 0;  // of best_
   bool have_local = false;
@@ -154,7 +156,7 @@ void Improver::run(int worker, Deadline deadline) {
       std::uniform_int_distribution<size_t> pick(1, local.size() - 2);
       const size_t at = pick(rng);
       Solution sol =
-          recursive_(local[at], deadline.sub(cfg_.recursive_time_limit_ms), rng(), &stop_);
+          recursive_(local[at], deadline.sub(recursive_limit_ms), rng(), &stop_);
       ++recursive_calls_;
       const double ms = deadline.elapsed_ms() - t0;
       recursive_ms += ms;

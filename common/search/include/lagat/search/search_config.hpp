@@ -22,7 +22,10 @@ struct SearchConfig {
   int refiner_group_size = 30;  // LNS: agents replanned together (at most)
   long long refiner_sipp_max_nodes = 1'000'000;  // LNS: SIPP label budget per replanned agent
   double recursive_rate = 0.2;            // share of helper time spent in recursive LaCAM* calls
-  double recursive_time_limit_ms = 1000;  // budget of one recursive call
+  double recursive_time_limit_ms = 1000;  // budget of one recursive call, at most ...
+  // ... this share of the whole time limit (lagat's addition: a recursive call runs
+  // anytime to its budget, so at a 1 s limit one call took the helper's whole second)
+  double recursive_time_share = 0.1;
   // PIBT samples per expansion in recursive calls (0: the top search's). Plain PIBT (1)
   // gives far shorter plans than the lowest-f of ten on crowded maps
   // (dense-warehouse), the reverse elsewhere; recursive calls with it add that
