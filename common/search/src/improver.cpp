@@ -155,8 +155,7 @@ void Improver::run(int worker, Deadline deadline) {
       }
       std::uniform_int_distribution<size_t> pick(1, local.size() - 2);
       const size_t at = pick(rng);
-      Solution sol =
-          recursive_(local[at], deadline.sub(recursive_limit_ms), rng(), &stop_);
+      Solution sol = recursive_(local[at], deadline.sub(recursive_limit_ms), rng(), &stop_);
       ++recursive_calls_;
       const double ms = deadline.elapsed_ms() - t0;
       recursive_ms += ms;
@@ -165,12 +164,12 @@ void Improver::run(int worker, Deadline deadline) {
       // The plan the search can now build at least: our prefix, then the call's plan.
       Solution joined(local.begin(), local.begin() + at);
       joined.insert(joined.end(), sol.begin(), sol.end());
-      const int joined_cost = sum_of_loss(joined);
+      const int joined_loss = sum_of_loss(joined);  // recursive calls run in the loss phase only
       post(std::move(sol));
-      if (joined_cost < local_cost) {  // go on from it at once (the search will merge it too)
-        yield.recursive_gain += local_cost - joined_cost;
+      if (joined_loss < local_cost) {  // go on from it at once (the search will merge it too)
+        yield.recursive_gain += local_cost - joined_loss;
         local = std::move(joined);
-        local_cost = joined_cost;
+        local_cost = joined_loss;
 #ifdef LAGAT_HAVE_REFINE
         if (session) session->reset(local);
 #endif
@@ -178,8 +177,8 @@ void Improver::run(int worker, Deadline deadline) {
       continue;
     }
 #ifdef LAGAT_HAVE_REFINE
-    if (!session)
-      session = std::make_unique<LnsSession>(ins_, dist_, local, rc);  // rc.objective = objective
+    // rc.objective is the phase's objective (a new session starts at the switch).
+    if (!session) session = std::make_unique<LnsSession>(ins_, dist_, local, rc);
     const double t0 = deadline.elapsed_ms();
     const LnsStepResult res = session->step(rng, stop);
     ++refine_steps_;
