@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "lagat/mapf/solution.hpp"
 #include "refine_cases.hpp"
 
@@ -127,6 +129,39 @@ TEST(Sipp, RespectsTheLossBoundAndTheStopCondition) {
   EXPECT_TRUE(plan(*grid, dist, 0, ins.starts[0], ct, INT_MAX, {nullptr, &stop}).empty());
 }
 
+// One round of the random-traffic tests: a 7x7 map with 12 agents, agents
+// 1..n-1 planned one after the other (loss objective) and enrolled, agent 0
+// left to plan; nullptr when the round is skipped (fewer than two agents, or
+// one could not be planned).
+struct Traffic {
+  std::shared_ptr<const Grid> grid;
+  Instance ins;
+  std::unique_ptr<DistTable> dist;
+  std::unique_ptr<CollisionTable> ct;
+  std::unique_ptr<SippPlanner> sipp;
+  Paths paths;
+  SippRequest request(int i) const {
+    return {ins.starts[i], ins.goals[i], &dist->table(i), INT_MAX};
+  }
+};
+
+std::unique_ptr<Traffic> random_traffic(std::mt19937_64& rng) {
+  auto t = std::make_unique<Traffic>();
+  t->grid = test::random_grid(7, 7, 0.2, rng);
+  t->ins = test::random_instance(t->grid, 12, rng);
+  if (t->ins.num_agents() < 2) return nullptr;
+  t->dist = std::make_unique<DistTable>(t->ins);
+  t->ct = std::make_unique<CollisionTable>(t->grid->num_vertices());
+  t->sipp = std::make_unique<SippPlanner>(*t->grid);
+  t->paths.resize(t->ins.num_agents());
+  for (int i = 1; i < t->ins.num_agents(); ++i) {
+    t->paths[i] = t->sipp->plan(t->request(i), *t->ct);
+    if (t->paths[i].empty() || t->ct->occupied(t->ins.starts[0], 0)) return nullptr;
+    t->ct->enroll(i, t->paths[i]);
+  }
+  return t;
+}
+
 // Random dense instances: agents 1..n-1 planned one after the other, then
 // agent 0 against all of them. SIPP's loss must equal a brute-force Dijkstra
 // over the time-expanded graph (but for rare detours through a goal that others
@@ -135,25 +170,13 @@ TEST(Sipp, MatchesBruteForceOnRandomTraffic) {
   std::mt19937_64 rng(7);
   int compared = 0, unsolvable = 0, inexact = 0;
   for (int round = 0; round < 1000; ++round) {
-    auto grid = test::random_grid(7, 7, 0.2, rng);
-    const Instance ins = test::random_instance(grid, 12, rng);
-    if (ins.num_agents() < 2) continue;
-    const DistTable dist(ins);
-    CollisionTable ct(grid->num_vertices());
-    SippPlanner sipp(*grid);
-    Paths paths(ins.num_agents());
-    bool ok = true;
-    for (int i = 1; i < ins.num_agents() && ok; ++i) {
-      paths[i] = sipp.plan({ins.starts[i], ins.goals[i], &dist.table(i), INT_MAX}, ct);
-      if (paths[i].empty() || ct.occupied(ins.starts[0], 0)) {
-        ok = false;
-        break;
-      }
-      ct.enroll(i, paths[i]);
-    }
-    if (!ok) continue;
-    const int expected = test::brute_force_loss(*grid, ct, ins.starts[0], ins.goals[0]);
-    paths[0] = sipp.plan({ins.starts[0], ins.goals[0], &dist.table(0), INT_MAX}, ct);
+    const auto t = random_traffic(rng);
+    if (!t) continue;
+    const Instance& ins = t->ins;
+    const CollisionTable& ct = *t->ct;
+    Paths& paths = t->paths;
+    const int expected = test::brute_force_loss(*t->grid, ct, ins.starts[0], ins.goals[0]);
+    paths[0] = t->sipp->plan(t->request(0), ct);
     if (expected == INT_MAX) {
       EXPECT_TRUE(paths[0].empty()) << "round " << round;
       ++unsolvable;
@@ -184,24 +207,15 @@ TEST(Sipp, MinimiseTimeGivesTheEarliestArrival) {
   std::mt19937_64 rng(17);
   int compared = 0, unsolvable = 0, differs_from_loss = 0;
   for (int round = 0; round < 600; ++round) {
-    auto grid = test::random_grid(7, 7, 0.2, rng);
-    const Instance ins = test::random_instance(grid, 12, rng);
-    if (ins.num_agents() < 2) continue;
-    const DistTable dist(ins);
-    CollisionTable ct(grid->num_vertices());
-    SippPlanner sipp(*grid);
-    Paths paths(ins.num_agents());
-    bool ok = true;
-    for (int i = 1; i < ins.num_agents() && ok; ++i) {
-      paths[i] = sipp.plan({ins.starts[i], ins.goals[i], &dist.table(i), INT_MAX}, ct);
-      ok = !paths[i].empty() && !ct.occupied(ins.starts[0], 0);
-      if (ok) ct.enroll(i, paths[i]);
-    }
-    if (!ok) continue;
-    const int expected = test::brute_force_arrival(*grid, ct, ins.starts[0], ins.goals[0]);
-    SippRequest req{ins.starts[0], ins.goals[0], &dist.table(0), INT_MAX};
+    const auto t = random_traffic(rng);
+    if (!t) continue;
+    const Instance& ins = t->ins;
+    const CollisionTable& ct = *t->ct;
+    Paths& paths = t->paths;
+    const int expected = test::brute_force_arrival(*t->grid, ct, ins.starts[0], ins.goals[0]);
+    SippRequest req = t->request(0);
     req.minimise_time = true;
-    paths[0] = sipp.plan(req, ct);
+    paths[0] = t->sipp->plan(req, ct);
     if (expected == INT_MAX) {
       EXPECT_TRUE(paths[0].empty()) << "round " << round;
       ++unsolvable;
@@ -211,7 +225,7 @@ TEST(Sipp, MinimiseTimeGivesTheEarliestArrival) {
     EXPECT_EQ(path_arrival(paths[0]), expected) << "round " << round;
     EXPECT_EQ(path_cost(paths[0], Objective::kSoc), expected);
     req.minimise_time = false;
-    const Path by_loss = sipp.plan(req, ct);
+    const Path by_loss = t->sipp->plan(req, ct);
     EXPECT_GE(path_arrival(by_loss), expected) << "round " << round;
     EXPECT_GE(path_loss(paths[0]), path_loss(by_loss)) << "round " << round;
     if (path_arrival(by_loss) != expected) ++differs_from_loss;
