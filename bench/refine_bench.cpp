@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
-    const Objective objective = objective_name == "soc" ? Objective::kSoc : Objective::kLoss;
+    const Objective objective = parse_objective(objective_name);
     std::printf("%5s %-16s %8s %8s %8s %8s %10s %10s %13s %8s %8s\n", "N", "mode", "pp_ms", "lb",
                 "initial", "final", "iters", "iters/s", "gap_closed", "loss/lb", "soc/lb");
     const auto bench = [&](const Instance& ins, const DistTable& dist, const Solution& init,

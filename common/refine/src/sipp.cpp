@@ -95,7 +95,7 @@ void SippPlanner::expand(int node_index, const SippRequest& req, const Collision
   const Node cur = nodes_[node_index];
   const int cur_end = keys_[cur.interval].interval.end;
   // Waiting at the goal is free for the loss (not for the arrival time).
-  const bool at_goal = cur.v == req.goal && !req.minimise_time;
+  const bool free_wait = cur.v == req.goal && !req.minimise_time;
   const int horizon = ct.horizon();
   const std::vector<int>& h = *req.cost_to_go;
   for (VertexId u : grid_.neighbors(cur.v)) {
@@ -111,10 +111,10 @@ void SippPlanner::expand(int node_index, const SippRequest& req, const Collision
       int depart = first;  // earliest departure without a swap
       while (depart <= last && depart < horizon && ct.swap_conflict(cur.v, u, depart)) ++depart;
       if (depart > last) continue;
-      const int g = cur.g + (at_goal ? 1 : depart + 1 - cur.t);
+      const int g = cur.g + (free_wait ? 1 : depart + 1 - cur.t);
       if (g + hu > req.max_cost) continue;
       push(u, k, depart + 1, g, node_index, hu);
-      if (!at_goal) continue;
+      if (!free_wait) continue;
       // Waiting at the goal is free: also leave as late as possible.
       int late = last;
       while (late > depart && late < horizon && ct.swap_conflict(cur.v, u, late)) --late;
