@@ -1,11 +1,12 @@
 // model_bench: MAGAT* inference time per step (one batched forward pass over all
-// agents of a configuration), as LaGAT's PIBT preference provider pays it.
-// Scenario: a random 32x32 map with 10% obstacles (or --width/--height), agents
-// on distinct random cells with random goals, the real ObservationBuilder and
-// communication graph (R_comm 7); 32/64/128 agents, 1 and 2 intra-op threads,
-// NCHW and channels-last convolutions. Also: featurisation time, and the share
-// of the forward pass spent in the CNN encoder. The paper's figure: <= 5 ms per
-// step for 128 agents on a GPU.
+// agents of a configuration), as LaGAT's PIBT preference provider pays it, for
+// the libtorch backend (NCHW and channels-last) and the Eigen backend side by
+// side. Scenario: a random 32x32 map with 10% obstacles (or --width/--height)
+// or --map; agents placed as gen_instances places them and, with --map, the
+// configuration halfway along LaCAM (PIBT with swap)'s solution (what a search meets);
+// the real ObservationBuilder and communication graph (R_comm 7). Columns: the
+// whole call, the CNN encoder alone, the graph layers + decoder alone.
+// The paper's figure: <= 5 ms per step for 128 agents on a GPU.
 #include <torch/nn.h>
 #include <torch/optim/adamw.h>
 #include <unistd.h>
@@ -20,12 +21,17 @@
 #include <string>
 #include <vector>
 
+#include "lagat/gen/agents.hpp"
+#include "lagat/gen/layouts.hpp"
+#include "lagat/inference/eigen_magat.hpp"
+#include "lagat/inference/policy.hpp"
 #include "lagat/mapf/dist_table.hpp"
 #include "lagat/model/magat.hpp"
 #include "lagat/model/model_io.hpp"
-#include "lagat/model/policy.hpp"
+#include "lagat/model/torch_backend.hpp"
 #include "lagat/obs/comm_graph.hpp"
 #include "lagat/obs/observation.hpp"
+#include "lagat/search/planner.hpp"
 #include "lagat/util/error.hpp"
 
 namespace {
@@ -70,12 +76,29 @@ struct Scenario {
   double featurise_ms = 0;
 };
 
+// LaCAM with lacam3's PIBT swap, first solution only: quick on dense maps.
+SearchConfig first_solution_search() {
+  SearchConfig c = SearchConfig::vanilla();
+  c.swap = true;
+  return c;
+}
+
+// With `from_search`, the configuration halfway along LaCAM (PIBT with swap)'s solution
+// of a random instance (starts and goals as gen_instances places them).
 Scenario make_scenario(const std::shared_ptr<const Grid>& grid, int n, int reps,
-                       std::mt19937_64& rng) {
+                       std::mt19937_64& rng, bool from_search = false) {
   Scenario s;
   s.agents = n;
   s.q = random_config(*grid, n, rng);
-  DistTable dist(grid, random_config(*grid, n, rng));
+  Config goals = random_config(*grid, n, rng);
+  if (from_search) {
+    const Instance ins = gen::place_agents(grid, n, gen::Placement::kDistinct, rng);
+    const SearchResult r = solve_lacam(ins, first_solution_search(), rng(), Deadline(30000));
+    if (!r.solved()) throw Error("LaCAM (PIBT with swap) found no solution for the scenario");
+    s.q = r.solution[r.solution.size() / 2];
+    goals = ins.goals;
+  }
+  DistTable dist(grid, goals);
   for (int i = 0; i < n; ++i) dist.table(i);  // BFS once per agent (search caches them too)
   ObservationBuilder builder(grid);
   ObsWorkspace ws;
@@ -119,7 +142,7 @@ double time_encoder(Magat& model, const Scenario& s, int warmup, int reps) {
 }
 
 // The graph layers + decoder alone (the encoder output precomputed), as the
-// model runs them, and in the textbook order of DESIGN §6's equations that the
+// model runs them, and in the textbook order of docs/model.md's equations that the
 // model used before the edge terms were regrouped (an [E,De]x[De,F] product per
 // edge term, per layer): the side-by-side figure for docs/model.md.
 struct GraphTimes {
@@ -170,6 +193,26 @@ GraphTimes time_graph_layers(Magat& model, const Scenario& s, int warmup, int re
   return {summarise(t_ours).median, summarise(t_textbook).median};
 }
 
+// The Eigen engine's halves: the encoder alone and the graph layers + decoder alone.
+struct EigenTimes {
+  double encoder = 0, graph = 0;
+};
+
+EigenTimes time_eigen(const EigenMagat& m, const Scenario& s, int warmup, int reps) {
+  std::vector<float> x(static_cast<size_t>(s.agents) * m.node_features()),
+      logits(static_cast<size_t>(s.agents) * kNumActions);
+  std::vector<double> te, tg;
+  for (int r = 0; r < warmup + reps; ++r) {
+    auto t0 = Clock::now();
+    m.encode(s.agents, s.obs.data(), x.data());
+    if (r >= warmup) te.push_back(ms_since(t0));
+    t0 = Clock::now();
+    m.decode(s.agents, x.data(), s.graph, logits.data());
+    if (r >= warmup) tg.push_back(ms_since(t0));
+  }
+  return {summarise(te).median, summarise(tg).median};
+}
+
 // One training step's throughput: a batch of `configs` pre-training-like
 // configurations (19x19 maps, `agents` agents each) through forward, backward and
 // AdamW, as the train stage runs it (featurisation excluded: see loader_bench).
@@ -213,15 +256,19 @@ int main(int argc, char** argv) {
   double obstacles = 0.1;
   uint64_t seed = 0;
   std::string model_path, device = "cpu";
-  bool train = false;
+  bool train = false, random_configs = false;
   app.add_option("--agents", agents, "agent counts")->delimiter(',');
-  app.add_option("--threads", threads, "torch intra-op thread counts")->delimiter(',');
+  app.add_option("--threads", threads, "thread counts (torch intra-op; Eigen agent chunks)")
+      ->delimiter(',');
   app.add_option("--width", width, "map width")->check(CLI::Range(8, 512));
   app.add_option("--height", height, "map height")->check(CLI::Range(8, 512));
   app.add_option("--obstacles", obstacles, "obstacle ratio")->check(CLI::Range(0.0, 0.6));
   std::string map_path;
   app.add_option("--map", map_path,
-                 "a MovingAI .map instead of the random map (e.g. dense-warehouse)");
+                 "a MovingAI .map or built-in layout instead of the random map (e.g. "
+                 "dense-warehouse)");
+  app.add_flag("--random-configs", random_configs,
+               "with --map: agents on random cells instead of a configuration from a search");
   app.add_option("--warmup", warmup, "untimed passes per row")->check(CLI::NonNegativeNumber);
   app.add_option("--reps", reps, "timed passes per row")->check(CLI::PositiveNumber);
   app.add_option("--model", model_path,
@@ -238,7 +285,8 @@ int main(int argc, char** argv) {
     if (!default_malloc) tune_allocator_for_torch();
     std::mt19937_64 rng(seed);
     const auto grid = map_path.empty() ? random_map(width, height, obstacles, rng)
-                                       : std::make_shared<const Grid>(load_grid(map_path));
+                                       : gen::resolve_map(map_path).grid;
+    const bool from_search = !map_path.empty() && !random_configs;
     const std::string tmp = (std::filesystem::temp_directory_path() /
                              ("lagat_model_bench_" + std::to_string(::getpid())))
                                 .string();
@@ -252,40 +300,52 @@ int main(int argc, char** argv) {
     PolicyOptions nchw, nhwc;
     nchw.device = nhwc.device = device;
     nhwc.channels_last = true;
-    Policy policy(model_path, ModelExpectation{}, nchw),
-        policy_nhwc(model_path, ModelExpectation{}, nhwc);
+    const Policy policy = load_torch_policy(model_path, ModelExpectation{}, nchw);
+    const Policy policy_nhwc = load_torch_policy(model_path, ModelExpectation{}, nhwc);
+    const ModelMetadata meta = read_checked_metadata(model_path, ModelExpectation{});
+    const ModelWeights weights = read_model_weights(weights_path_for(model_path), meta);
     std::filesystem::remove_all(tmp);
 
     std::printf(
-        "MAGAT* %lld parameters (%s), map %s (%d free cells), R_obs=5 R_comm=7, device %s\n",
+        "MAGAT* %lld parameters (%s), map %s (%d free cells), %s configurations, R_obs=5 "
+        "R_comm=7, torch device %s\n",
         static_cast<long long>(raw.metadata.parameter_count),
         raw.metadata.architecture.describe().c_str(),
         map_path.empty() ? (std::to_string(width) + "x" + std::to_string(height) + " " +
                             std::to_string(static_cast<int>(100 * obstacles)) + "% obstacles")
                                .c_str()
                          : map_path.c_str(),
-        grid->num_vertices(), policy.device().c_str());
+        grid->num_vertices(), from_search ? "search" : "random", policy.backend().c_str());
     std::printf("malloc: %s\n", default_malloc ? "glibc defaults (--default-malloc)"
                                                : "tune_allocator_for_torch()");
     std::printf(
-        "ms per step: median (p90) of %d passes after %d warm-up; graph = GAT layers +\n"
-        "decoder alone (regrouped edge terms | textbook order, the pre-change code)\n\n",
+        "ms per step: median (p90) of %d passes after %d warm-up. whole = Policy's call;\n"
+        "encoder = the CNN alone; graph = GAT layers + decoder alone (torch: regrouped edge\n"
+        "terms; checked against the textbook order)\n\n",
         reps, warmup);
-    std::printf("%6s %6s %7s %10s %16s %16s %10s %17s\n", "agents", "edges", "threads", "featurise",
-                "model NCHW", "model NHWC", "encoder", "graph new | old");
+    std::printf("%6s %6s %7s %9s | %14s %14s %14s | %8s %8s | %8s %8s\n", "agents", "edges",
+                "threads", "featurise", "torch NCHW", "torch NHWC", "eigen", "enc tch", "enc eig",
+                "gph tch", "gph eig");
     for (int n : agents) {
       if (n > grid->num_vertices()) throw Error("more agents than free cells");
-      const Scenario s = make_scenario(grid, n, reps, rng);
+      const Scenario s = make_scenario(grid, n, reps, rng, from_search);
       for (int th : threads) {
         set_torch_threads(th);
+        const Policy eigen(make_eigen_backend(meta, weights, th), meta);
+        EigenMagat engine(meta.architecture, meta.observation, weights);
+        engine.set_threads(th);
         const Stats a = time_policy(policy, s, warmup, reps);
         const Stats b = time_policy(policy_nhwc, s, warmup, reps);
+        const Stats c = time_policy(eigen, s, warmup, reps);
         const double enc = device == "cpu" ? time_encoder(raw.model, s, warmup, reps) : 0.0;
         const GraphTimes gt =
             device == "cpu" ? time_graph_layers(raw.model, s, warmup, reps) : GraphTimes{};
-        std::printf("%6d %6zu %7d %8.3fms %8.2f (%5.2f) %8.2f (%5.2f) %8.2fms %7.2f | %6.2f\n", n,
-                    s.graph.num_edges(), th, s.featurise_ms, a.median, a.p90, b.median, b.p90, enc,
-                    gt.regrouped, gt.textbook);
+        const EigenTimes et = time_eigen(engine, s, warmup, reps);
+        std::printf(
+            "%6d %6zu %7d %7.3fms | %6.2f (%5.2f) %6.2f (%5.2f) %6.2f (%5.2f) | %8.2f %8.2f | "
+            "%8.2f %8.2f\n",
+            n, s.graph.num_edges(), th, s.featurise_ms, a.median, a.p90, b.median, b.p90, c.median,
+            c.p90, enc, et.encoder, gt.regrouped, et.graph);
       }
     }
     std::printf("\npaper (GPU): <= 5 ms per step for 128 agents\n");

@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "lagat/model/model_metadata.hpp"
-#include "lagat/model/policy.hpp"
+#include "lagat/model/torch_backend.hpp"
 #include "lagat/training/train_cli.hpp"
 #include "lagat/training/trainer.hpp"
 #include "lagat/util/error.hpp"

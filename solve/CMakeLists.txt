@@ -1,8 +1,8 @@
-# solve: LaGAT and baselines (lagat_guidance); the model modes need libtorch
-# through lagat_model. Without it, solve still runs lacam / lacam-star / check.
+# solve: LaGAT and baselines (lagat_guidance); the model modes run MAGAT* through
+# lagat_inference (Eigen, torch-free). With libtorch, --backend torch too.
 add_executable(solve main.cpp)
-target_link_libraries(solve PRIVATE lagat_guidance lagat_gen lagat_mapf CLI11::CLI11)
+target_link_libraries(solve PRIVATE lagat_guidance lagat_inference lagat_gen lagat_mapf CLI11::CLI11)
 if(TARGET lagat_model)
   target_link_libraries(solve PRIVATE lagat_model)
-  target_compile_definitions(solve PRIVATE LAGAT_HAVE_MODEL=1)
+  target_compile_definitions(solve PRIVATE LAGAT_HAVE_TORCH=1)
 endif()

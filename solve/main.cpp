@@ -3,19 +3,22 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <thread>
 
 #include "lagat/gen/layouts.hpp"
 #include "lagat/guidance/solve_batch.hpp"
 #include "lagat/guidance/solve_runner.hpp"
+#include "lagat/inference/policy.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/result_io.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/log.hpp"
 #include "lagat/util/strings.hpp"
-#ifdef LAGAT_HAVE_MODEL
-#include "lagat/model/policy.hpp"
+#ifdef LAGAT_HAVE_TORCH
+#include "lagat/model/torch_backend.hpp"
 #endif
 
 namespace {
@@ -40,7 +43,7 @@ int run_check(const std::string& map, const std::string& scen, int n,
 
 struct Flags {
   std::string map, scen, out = "result.txt", index, out_dir, shard, modes = "lagat", label;
-  std::string model = "models/magat-quick/model.pt", device = "cpu";
+  std::string model = "models/magat-quick/model.pt", device = "cpu", backend = "eigen";
   int agents = 0, seed = 0, verbose = 1, jobs = 1, threads = 1;
   double time_limit_s = 30;
   bool no_dd = false, no_lns = false, no_progress = false, channels_last = true;
@@ -70,21 +73,31 @@ bool any_needs_model(const std::vector<lagat::SolveOptions>& s) {
   return false;
 }
 
-std::unique_ptr<lagat::ActionModel> load_model(const Flags& f) {
-#ifdef LAGAT_HAVE_MODEL
+std::shared_ptr<const lagat::Policy> load_policy(const Flags& f) {
   if (!std::filesystem::exists(f.model))
     throw lagat::Error("model " + f.model +
                        " not found (give --model DIR/model.pt; see docs/solve.md)");
   lagat::PolicyOptions po;
   po.device = f.device;
   po.channels_last = f.channels_last;
-  auto policy = std::make_shared<const lagat::Policy>(f.model, lagat::ModelExpectation{}, po);
-  return std::make_unique<lagat::PolicyActionModel<lagat::Policy>>(policy);
+  po.threads = f.threads;
+  if (f.backend == "torch") {
+#ifdef LAGAT_HAVE_TORCH
+    return std::make_shared<const lagat::Policy>(
+        lagat::load_torch_policy(f.model, lagat::ModelExpectation{}, po));
 #else
-  throw lagat::Error(
-      "this solve was built without libtorch: modes lagat and cspibt are unavailable (" + f.model +
-      ")");
+    throw lagat::Error(
+        "--backend torch: this solve was built without libtorch (use --backend eigen)");
 #endif
+  }
+  if (f.device != "cpu")
+    throw lagat::Error("--device " + f.device +
+                       " needs --backend torch (the Eigen backend is CPU)");
+  return std::make_shared<const lagat::Policy>(f.model, lagat::ModelExpectation{}, po);
+}
+
+std::unique_ptr<lagat::ActionModel> action_model(std::shared_ptr<const lagat::Policy> policy) {
+  return std::make_unique<lagat::PolicyActionModel<lagat::Policy>>(std::move(policy));
 }
 
 int solve_one(const Flags& f, const lagat::SolveOptions& o) {
@@ -92,7 +105,11 @@ int solve_one(const Flags& f, const lagat::SolveOptions& o) {
   lagat::Instance ins = lagat::load_instance(map.grid, f.scen, f.agents);
   ins.map_path = f.map;
   std::unique_ptr<lagat::ActionModel> model;
-  if (o.needs_model()) model = load_model(f);
+  if (o.needs_model()) {
+    const auto policy = load_policy(f);
+    spdlog::info("solve: model {} ({} backend)", f.model, policy->backend());
+    model = action_model(policy);
+  }
   spdlog::info("solve: {} with {} agents on {}, limit {} s", o.name(), ins.num_agents(), map.name,
                f.time_limit_s);
   const lagat::SolveRun run =
@@ -129,8 +146,11 @@ int solve_batch(const Flags& f, const std::vector<lagat::SolveOptions>& s) {
   o.shard = lagat::parse_shard(f.shard);
   o.progress = !f.no_progress;
   if (any_needs_model(s)) {
-    load_model(f);  // fail early on a bad model path
-    o.make_model = [&f] { return load_model(f); };
+    // One policy (its weights read once) for every job: a forward pass is const and
+    // thread-safe.
+    const auto policy = load_policy(f);
+    spdlog::info("solve: model {} ({} backend)", f.model, policy->backend());
+    o.make_model = [policy] { return action_model(policy); };
   }
   const lagat::SolveBatchSummary r = lagat::run_solve_batch(o);
   spdlog::info("solve: {} runs: {} solved, {} skipped (done before), {} unsolved, {} errors",
@@ -177,15 +197,23 @@ int main(int argc, char** argv) {
   app.add_option("-v,--verbose", f.verbose, "0 warnings, 1 info, 2 debug")->capture_default_str();
   app.add_option("--mode", f.modes, "lagat, lacam, lacam-star or cspibt (batch: a comma list)")
       ->capture_default_str();
-  app.add_option("--model", f.model, "model.pt (model.json beside it) for lagat and cspibt")
+  app.add_option("--model", f.model,
+                 "model for lagat and cspibt: DIR/model.pt or DIR (model.json beside it; the eigen "
+                 "backend reads model.h5, torch model.pt)")
       ->capture_default_str();
-  app.add_option("--device", f.device, "model device: cpu or cuda[:K]")->capture_default_str();
   app.add_option(
-         "--threads", f.threads,
-         "torch intra-op threads (0: all cores; 1 leaves the other core to the LNS refiner)")
+         "--backend", f.backend,
+         "model inference: eigen (CPU, torch-free) or torch (libtorch; CPU or --device cuda)")
+      ->check(CLI::IsMember({"eigen", "torch"}))
       ->capture_default_str();
+  app.add_option("--device", f.device, "torch backend: cpu or cuda[:K]")->capture_default_str();
+  app.add_option("--threads", f.threads,
+                 "model inference threads (eigen: agent chunks; torch: intra-op; 0: all cores; 1 "
+                 "leaves the other core to the search's helpers)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--channels-last", f.channels_last,
-                 "NHWC convolutions (faster on CPU, docs/model.md)")
+                 "torch backend: NHWC convolutions (faster on CPU, docs/model.md)")
       ->capture_default_str();
   app.add_option("--encoder-cache", f.base.encoder_cache,
                  "lagat, cspibt: agents' CNN encodings kept per search, reused when an agent's "
@@ -221,9 +249,13 @@ int main(int argc, char** argv) {
   try {
     if (*check) return run_check(cmap, cscen, cn, cresult);
     lagat::init_logging(f.verbose);
-#ifdef LAGAT_HAVE_MODEL
-    lagat::set_torch_threads(f.threads);
-    lagat::tune_allocator_for_torch();
+    if (f.threads == 0)
+      f.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+#ifdef LAGAT_HAVE_TORCH
+    if (f.backend == "torch") {
+      lagat::set_torch_threads(f.threads);
+      lagat::tune_allocator_for_torch();
+    }
 #endif
     const std::vector<lagat::SolveOptions> s = solvers(f);
     if (!f.index.empty()) {

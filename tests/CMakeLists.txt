@@ -38,3 +38,9 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME report_py COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report_test.py)
   set_tests_properties(report_py PROPERTIES LABELS unit TIMEOUT 120)
 endif()
+
+# The model tests compare libtorch with the Eigen engine on configurations of a
+# real search (built-in layouts, vanilla LaCAM).
+if(TARGET unit_model)
+  target_link_libraries(unit_model PRIVATE lagat_inference lagat_gen lagat_search)
+endif()

@@ -3,21 +3,49 @@
 //         [--device cpu|cuda] [--threads T] [--resume]
 // With --index, DAgger rounds roll the current model out on training instances
 // and add the expert's trajectories from where it fails (DIR/dagger.h5).
-// Writes DIR/model.pt + model.json when all epochs are done, DIR/checkpoint.pt
-// and DIR/train.csv after every epoch.
+// Writes DIR/model.pt + model.h5 + model.json when all epochs are done,
+// DIR/checkpoint.pt and DIR/train.csv after every epoch.
+//   train export-h5 --model DIR/model.pt   writes DIR/model.h5 for an existing model
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstring>
 
-#include "lagat/model/policy.hpp"
+#include "lagat/model/torch_backend.hpp"
 #include "lagat/training/train_cli.hpp"
 #include "lagat/training/trainer.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/log.hpp"
 
+namespace {
+
+// `train export-h5`: model.h5 (the Eigen backend's weights) for a model saved
+// before train wrote it, or copied without it.
+int export_h5(int argc, char** argv) {
+  CLI::App app{
+      "train export-h5: write DIR/model.h5 (the weights solve's Eigen backend reads; h5py reads "
+      "it too) from DIR/model.pt and model.json"};
+  std::string model;
+  app.add_option("--model", model, "model.pt (model.json beside it)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    std::printf("wrote %s\n", lagat::export_model_weights(model).c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "train export-h5: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "export-h5") == 0) return export_h5(argc - 1, argv + 1);
   CLI::App app{
       "train: pre-train MAGAT* (cross-entropy on expert actions, AdamW, cosine lr, DAgger with "
       "--index) on a dataset packed by `dataset pack`; checkpoints every epoch, --resume continues "
-      "exactly"};
+      "exactly.\n`train export-h5 --model DIR/model.pt` writes model.h5 for an existing model."};
   lagat::TrainOptions o;
   lagat::TrainCliExtras x;
   lagat::add_training_options(app, o, x,

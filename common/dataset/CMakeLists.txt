@@ -1,13 +1,9 @@
 # lagat_dataset: the HDF5 trajectory store (pack, merge, inspect, crash-safe
 # append) and the training data loader. Torch-free.
-enable_language(C)  # FindHDF5 probes with a C compiler
-find_package(HDF5 REQUIRED COMPONENTS C)
 add_library(lagat_dataset
-  src/h5_file.cpp src/inspect.cpp src/loader.cpp src/pack.cpp src/store.cpp src/trajectory_data.cpp)
+  src/inspect.cpp src/loader.cpp src/pack.cpp src/store.cpp src/trajectory_data.cpp)
 target_include_directories(lagat_dataset PUBLIC include)
-target_include_directories(lagat_dataset PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(lagat_dataset PUBLIC lagat_obs TBB::tbb PRIVATE ${HDF5_C_LIBRARIES})
-target_compile_definitions(lagat_dataset PRIVATE ${HDF5_DEFINITIONS})
+target_link_libraries(lagat_dataset PUBLIC lagat_obs TBB::tbb PRIVATE lagat_h5)
 
 # Provenance written into every file: the source commit, refreshed at every build
 # (generated header, rewritten only when the commit changes), and the version.

@@ -1,13 +1,21 @@
-# lagat_model: MAGAT* in libtorch (the only common library that includes torch).
+# lagat_model_spec: what describes a MAGAT* model without torch (ModelConfig,
+# model.json's ModelMetadata, the parameter list); the Eigen inference engine
+# (common/inference) and the libtorch model both build on it.
+find_package(nlohmann_json 3 REQUIRED)
+add_library(lagat_model_spec src/model_config.cpp src/model_metadata.cpp)
+target_include_directories(lagat_model_spec PUBLIC include)
+target_link_libraries(lagat_model_spec PUBLIC lagat_obs lagat_util nlohmann_json::nlohmann_json)
+
+# lagat_model: MAGAT* in libtorch (the only common library that includes torch):
+# training, model.pt, and the torch inference backend (--backend torch, CUDA).
 # Uses the libtorch that find_package(Torch) finds: Debian's CPU build by default,
 # a CUDA one with -DTorch_DIR=<prefix>/share/cmake/Torch. Without torch the
-# library (and everything that needs it) is skipped so the rest still builds.
+# library (and train, finetune) is skipped; solve keeps LaGAT through Eigen.
 if(NOT LAGAT_WITH_TORCH)
-  message(STATUS "lagat_model: LAGAT_WITH_TORCH=OFF; skipping the model library (and train, finetune, LaGAT modes)")
+  message(STATUS "lagat_model: LAGAT_WITH_TORCH=OFF; skipping the libtorch model (and train, finetune)")
   return()
 endif()
 find_package(Torch QUIET)
-find_package(nlohmann_json 3 QUIET)
 if(NOT Torch_FOUND)
   message(STATUS "lagat_model: libtorch not found (set Torch_DIR); skipping the model library")
   return()
@@ -20,15 +28,10 @@ foreach(t ${LAGAT_TORCH_TARGETS})
     set_target_properties(${t} PROPERTIES IMPORTED_GLOBAL TRUE)
   endif()
 endforeach()
-if(NOT nlohmann_json_FOUND)
-  message(STATUS "lagat_model: nlohmann_json not found; skipping the model library")
-  return()
-endif()
 
-add_library(lagat_model
-  src/magat.cpp src/model_config.cpp src/model_io.cpp src/model_metadata.cpp src/policy.cpp)
+add_library(lagat_model src/magat.cpp src/model_io.cpp src/torch_backend.cpp)
 target_include_directories(lagat_model PUBLIC include)
-target_link_libraries(lagat_model PUBLIC lagat_obs lagat_util nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})
+target_link_libraries(lagat_model PUBLIC lagat_model_spec lagat_inference ${TORCH_LIBRARIES})
 # Torch's flags (e.g. the C++11 ABI define) must reach every user of the headers.
 separate_arguments(LAGAT_TORCH_FLAGS UNIX_COMMAND "${TORCH_CXX_FLAGS}")
 target_compile_options(lagat_model PUBLIC ${LAGAT_TORCH_FLAGS})
@@ -39,6 +42,6 @@ message(STATUS "lagat_model: libtorch ${Torch_VERSION} from ${Torch_DIR}")
 # Inference benchmark (bench/model_bench.cpp), built with the library it measures.
 if(EXISTS ${PROJECT_SOURCE_DIR}/bench/model_bench.cpp)
   add_executable(model_bench ${PROJECT_SOURCE_DIR}/bench/model_bench.cpp)
-  target_link_libraries(model_bench PRIVATE lagat_model CLI11::CLI11)
+  target_link_libraries(model_bench PRIVATE lagat_model lagat_gen lagat_search CLI11::CLI11)
   target_precompile_headers(model_bench REUSE_FROM lagat_model)
 endif()

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "h5_file.hpp"
+#include "lagat/h5/h5_file.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/solution.hpp"
 #include "lagat/util/error.hpp"

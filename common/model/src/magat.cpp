@@ -14,7 +14,8 @@ namespace lagat {
 namespace nn = torch::nn;
 
 GraphBatch GraphBatch::to(const torch::Device& device) const {
-  return {observations.to(device), edge_index.to(device), edge_features.to(device)};
+  return {observations.defined() ? observations.to(device) : observations, edge_index.to(device),
+          edge_features.to(device)};
 }
 
 void GraphBatch::check(const ObsSpec& obs) const {
@@ -48,9 +49,19 @@ void GraphBatch::check(const ObsSpec& obs) const {
 
 GraphBatch graph_batch_of(int n, const float* obs, const CommGraph& g, const ObsSpec& spec,
                           const torch::Device& device, bool channels_last) {
-  const int64_t e = static_cast<int64_t>(g.src.size());
   if (n < 0 || (n > 0 && obs == nullptr))
     throw Error("model input: no observations for " + std::to_string(n) + " agents");
+  GraphBatch b = graph_only_batch_of(n, g, torch::kCPU);
+  b.observations =
+      torch::from_blob(const_cast<float*>(obs), {n, ObsSpec::kChannels, spec.side(), spec.side()},
+                       torch::TensorOptions().dtype(torch::kFloat));
+  b = b.to(device);
+  if (channels_last) b.observations = b.observations.contiguous(at::MemoryFormat::ChannelsLast);
+  return b;
+}
+
+GraphBatch graph_only_batch_of(int n, const CommGraph& g, const torch::Device& device) {
+  const int64_t e = static_cast<int64_t>(g.src.size());
   if (g.dst.size() != g.src.size() || g.features.size() != static_cast<size_t>(e * kEdgeFeatures))
     throw Error("model input: the communication graph's src, dst and features disagree");
   for (size_t k = 0; k < g.src.size(); ++k)
@@ -60,14 +71,14 @@ GraphBatch graph_batch_of(int n, const float* obs, const CommGraph& g, const Obs
   const auto f32 = torch::TensorOptions().dtype(torch::kFloat);
   const auto i64 = torch::TensorOptions().dtype(torch::kLong);
   GraphBatch b;
-  b.observations = torch::from_blob(const_cast<float*>(obs),
-                                    {n, ObsSpec::kChannels, spec.side(), spec.side()}, f32);
   b.edge_index = torch::stack({torch::from_blob(const_cast<int64_t*>(g.src.data()), {e}, i64),
                                torch::from_blob(const_cast<int64_t*>(g.dst.data()), {e}, i64)});
   b.edge_features =
       torch::from_blob(const_cast<float*>(g.features.data()), {e, kEdgeFeatures}, f32);
-  b = b.to(device);
-  if (channels_last) b.observations = b.observations.contiguous(at::MemoryFormat::ChannelsLast);
+  if (device != torch::kCPU) {
+    b.edge_index = b.edge_index.to(device);
+    b.edge_features = b.edge_features.to(device);
+  }
   return b;
 }
 

@@ -29,6 +29,16 @@ ModelMetadata describe_model(Magat& model) {
   return m;
 }
 
+ModelWeights weights_of(Magat& model) {
+  ModelWeights w;
+  for (const auto& p : model->named_parameters()) {
+    const torch::Tensor t = p.value().detach().to(torch::kCPU, torch::kFloat).contiguous();
+    w.add(p.key(), t.sizes().vec(),
+          std::vector<float>(t.data_ptr<float>(), t.data_ptr<float>() + t.numel()));
+  }
+  return w;
+}
+
 void write_module_state(torch::nn::Module& module, torch::serialize::OutputArchive& archive) {
   for (const auto& p : module.named_parameters()) archive.write(p.key(), p.value().detach().cpu());
   for (const auto& b : module.named_buffers())
@@ -61,6 +71,7 @@ void save_model(Magat& model, const std::string& weights_path, const ModelMetada
   torch::serialize::OutputArchive archive;
   write_module_state(*model, archive);
   write_file_atomically(weights_path, [&](std::ostream& out) { archive.save_to(out); });
+  write_model_weights(weights_path_for(weights_path), m, weights_of(model));
   write_model_metadata(metadata_path_for(weights_path), m);
 }
 

@@ -15,6 +15,51 @@ std::vector<std::string> default_action_order() {
   return names;
 }
 
+std::vector<ParameterShape> magat_parameter_shapes(const ModelConfig& c, const ObsSpec& obs) {
+  c.validate(obs);
+  std::vector<ParameterShape> out;
+  auto linear = [&out](const std::string& name, int64_t in, int64_t n_out, bool bias) {
+    out.push_back({name + ".weight", {n_out, in}});
+    if (bias) out.push_back({name + ".bias", {n_out}});
+  };
+  int64_t in = ObsSpec::kChannels;
+  for (size_t k = 0; k < c.conv_channels.size(); ++k) {
+    const std::string name = "encoder.convs." + std::to_string(k);
+    out.push_back({name + ".weight", {c.conv_channels[k], in, 3, 3}});
+    out.push_back({name + ".bias", {c.conv_channels[k]}});
+    in = c.conv_channels[k];
+  }
+  const int64_t side = c.encoder_output_side(obs.side());
+  linear("encoder.project", in * side * side, c.node_features, true);
+  linear("edge_mlp.hidden", kEdgeFeatures, c.edge_hidden, true);
+  linear("edge_mlp.out", c.edge_hidden, c.edge_features, true);
+  for (int k = 0; k < c.gat_layers; ++k) {
+    const std::string name = "gat." + std::to_string(k);
+    linear(name + ".W_R", c.node_features, c.node_features, true);
+    linear(name + ".W_n", c.node_features, c.node_features, false);
+    linear(name + ".W_e", c.edge_features, c.node_features, false);
+    linear(name + ".theta_n", c.node_features, c.node_features, false);
+    linear(name + ".theta_e", c.edge_features, c.node_features, false);
+  }
+  in = c.node_features;
+  for (size_t k = 0; k < c.decoder_hidden.size(); ++k) {
+    linear("decoder.layers." + std::to_string(k), in, c.decoder_hidden[k], true);
+    in = c.decoder_hidden[k];
+  }
+  linear("decoder.layers." + std::to_string(c.decoder_hidden.size()), in, kNumActions, true);
+  return out;
+}
+
+int64_t parameter_count(const std::vector<ParameterShape>& shapes) {
+  int64_t n = 0;
+  for (const auto& p : shapes) {
+    int64_t size = 1;
+    for (int64_t d : p.shape) size *= d;
+    n += size;
+  }
+  return n;
+}
+
 json to_json(const ModelConfig& c) {
   return json{{"conv_channels", c.conv_channels},   {"pool_after", c.pool_after},
               {"node_features", c.node_features},   {"edge_hidden", c.edge_hidden},

@@ -1,5 +1,7 @@
-// MAGAT* model tests: the attention layer against DESIGN §6's equations written
-// out as loops, gradients, overfitting, save/load, spec checks, equivariance.
+// MAGAT* model tests: the attention layer against docs/model.md's equations written
+// out as loops, gradients, overfitting, save/load, spec checks, equivariance; the
+// Eigen backend against libtorch (random weights, the shipped model, real
+// configurations of a search).
 #include <gtest/gtest.h>
 #include <torch/cuda.h>
 #include <torch/nn.h>
@@ -11,11 +13,16 @@
 #include <numeric>
 #include <random>
 
+#include "lagat/gen/agents.hpp"
+#include "lagat/gen/layouts.hpp"
+#include "lagat/inference/eigen_magat.hpp"
+#include "lagat/inference/policy.hpp"
 #include "lagat/mapf/dist_table.hpp"
 #include "lagat/model/magat.hpp"
 #include "lagat/model/model_io.hpp"
-#include "lagat/model/policy.hpp"
+#include "lagat/model/torch_backend.hpp"
 #include "lagat/obs/observation.hpp"
+#include "lagat/search/planner.hpp"
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "test_util.hpp"
@@ -265,7 +272,8 @@ TEST(ModelIo, SaveLoadGivesIdenticalLogits) {
   torch::NoGradGuard no_grad;
   EXPECT_TRUE(torch::equal(loaded.model->forward(b), before));
 
-  Policy policy(path, ModelExpectation{});
+  EXPECT_TRUE(std::filesystem::exists(dir.path() + "/sub/model.h5"));
+  const Policy policy = load_torch_policy(path, ModelExpectation{});
   const PolicyInput in = to_policy_input(b);
   const auto logits = policy.logits(in.num_agents, in.observations.data(), in.graph);
   const auto probs = probabilities(policy, in);
@@ -278,10 +286,15 @@ TEST(ModelIo, SaveLoadGivesIdenticalLogits) {
     }
   PolicyOptions nhwc;
   nhwc.channels_last = true;
-  Policy fast(path, ModelExpectation{}, nhwc);
+  const Policy fast = load_torch_policy(path, ModelExpectation{}, nhwc);
   const auto logits_nhwc = fast.logits(in.num_agents, in.observations.data(), in.graph);
+  const Policy eigen(path, ModelExpectation{});
+  const auto logits_eigen = eigen.logits(in.num_agents, in.observations.data(), in.graph);
   for (int i = 0; i < 32; ++i)
-    for (int a = 0; a < kNumActions; ++a) EXPECT_NEAR(logits_nhwc[i][a], logits[i][a], 1e-4);
+    for (int a = 0; a < kNumActions; ++a) {
+      EXPECT_NEAR(logits_nhwc[i][a], logits[i][a], 1e-4);
+      EXPECT_NEAR(logits_eigen[i][a], logits[i][a], 1e-4 * std::max(1.f, std::abs(logits[i][a])));
+    }
 }
 
 TEST(ModelIo, MismatchedModelFilesAreRejected) {
@@ -307,6 +320,7 @@ TEST(ModelIo, MismatchedModelFilesAreRejected) {
   other_arch.architecture.node_features = 128;
   expect_error(other_arch, "architecture");
   EXPECT_THROW(Policy(path, other_obs), Error);
+  EXPECT_THROW(load_torch_policy(path, other_obs), Error);
 
   // model.json whose architecture does not describe model.pt.
   nlohmann::json j = nlohmann::json::parse(read_file(json_path));
@@ -340,26 +354,31 @@ TEST(Policy, ChecksItsInputAndHandlesEdgeCases) {
   Magat model = make_model();
   const std::string path = dir.path() + "/model.pt";
   save_model(model, path, {});
-  Policy policy(path, ModelExpectation{});
-  EXPECT_EQ(policy.device(), "cpu");
-  EXPECT_TRUE(probabilities(policy, PolicyInput{}).empty());
-  PolicyInput in = to_policy_input(random_graph(6, 4));
-  ASSERT_FALSE(in.graph.src.empty());
-  const auto probs = probabilities(policy, in);
-  for (const auto& row : probs) EXPECT_NEAR(row[0] + row[1] + row[2] + row[3] + row[4], 1.0, 1e-5);
-  PolicyInput bad = in;
-  bad.graph.features.pop_back();
-  EXPECT_THROW(probabilities(policy, bad), Error);
-  bad = in;
-  bad.graph.src[0] = 6;
-  EXPECT_THROW(probabilities(policy, bad), Error);
+  const Policy torch_policy = load_torch_policy(path, ModelExpectation{});
+  EXPECT_EQ(torch_policy.backend(), "torch-cpu");
+  const Policy eigen_policy(path, ModelExpectation{});
+  EXPECT_EQ(eigen_policy.backend(), "eigen");
+  for (const Policy* policy : {&torch_policy, &eigen_policy}) {
+    EXPECT_TRUE(probabilities(*policy, PolicyInput{}).empty());
+    PolicyInput in = to_policy_input(random_graph(6, 4));
+    ASSERT_FALSE(in.graph.src.empty());
+    const auto probs = probabilities(*policy, in);
+    for (const auto& row : probs)
+      EXPECT_NEAR(row[0] + row[1] + row[2] + row[3] + row[4], 1.0, 1e-5);
+    PolicyInput bad = in;
+    bad.graph.features.pop_back();
+    EXPECT_THROW(probabilities(*policy, bad), Error);
+    bad = in;
+    bad.graph.src[0] = 6;
+    EXPECT_THROW(probabilities(*policy, bad), Error);
+  }
   PolicyOptions cuda;
   cuda.device = "cuda";
   if (!torch::cuda::is_available()) {
-    EXPECT_THROW(Policy(path, ModelExpectation{}, cuda), Error);
+    EXPECT_THROW(load_torch_policy(path, ModelExpectation{}, cuda), Error);
   }
   cuda.device = "tpu9";
-  EXPECT_THROW(Policy(path, ModelExpectation{}, cuda), Error);
+  EXPECT_THROW(load_torch_policy(path, ModelExpectation{}, cuda), Error);
 }
 
 // The real featuriser's output goes straight in: ObservationBuilder + CommGraph.
@@ -369,7 +388,8 @@ TEST(Policy, TakesTheObservationBuildersOutput) {
   model->eval();
   const std::string path = dir.path() + "/model.pt";
   save_model(model, path, {});
-  Policy policy(path, ModelExpectation{});
+  const Policy policy = load_torch_policy(path, ModelExpectation{});
+  const Policy eigen(path, ModelExpectation{});
 
   auto grid = std::make_shared<const Grid>(parse_movingai_map(
       "type octile\nheight 4\nwidth 6\nmap\n......\n.@@...\n......\n...@..\n", "t.map"));
@@ -383,6 +403,7 @@ TEST(Policy, TakesTheObservationBuildersOutput) {
   const CommGraph g = build_comm_graph(*grid, q, builder.spec().comm_radius);
   ASSERT_GT(g.num_edges(), 0u);
   const auto probs = policy.action_probabilities(4, obs.data(), g);
+  const auto probs_eigen = eigen.action_probabilities(4, obs.data(), g);
 
   const int64_t e = static_cast<int64_t>(g.num_edges());
   GraphBatch b{
@@ -392,8 +413,10 @@ TEST(Policy, TakesTheObservationBuildersOutput) {
   torch::NoGradGuard no_grad;
   const torch::Tensor expected = torch::softmax(model->forward(b), 1);
   for (int i = 0; i < 4; ++i)
-    for (int a = 0; a < kNumActions; ++a)
+    for (int a = 0; a < kNumActions; ++a) {
       EXPECT_NEAR(probs[i][a], expected[i][a].item<float>(), 1e-6);
+      EXPECT_NEAR(probs_eigen[i][a], expected[i][a].item<float>(), 1e-5);
+    }
 }
 
 // The encoder cache is exact: a search's sequence of configurations scored with
@@ -404,10 +427,12 @@ TEST(Policy, EncoderCacheGivesTheSameProbabilities) {
   Magat model = make_model();
   const std::string path = dir.path() + "/model.pt";
   save_model(model, path, {});
-  for (bool channels_last : {false, true}) {
+  for (const char* backend : {"torch", "torch-nhwc", "eigen"}) {
     PolicyOptions options;
-    options.channels_last = channels_last;
-    Policy policy(path, ModelExpectation{}, options);
+    options.channels_last = std::string(backend) == "torch-nhwc";
+    const Policy policy = std::string(backend) == "eigen"
+                              ? Policy(path, ModelExpectation{}, options)
+                              : load_torch_policy(path, ModelExpectation{}, options);
     auto grid = std::make_shared<const Grid>(parse_movingai_map(
         "type octile\nheight 4\nwidth 30\nmap\n" + std::string(30, '.') + "\n" +
             std::string(30, '.') + "\n" + std::string(30, '.') + "\n" + std::string(30, '.') + "\n",
@@ -428,7 +453,8 @@ TEST(Policy, EncoderCacheGivesTheSameProbabilities) {
       ASSERT_EQ(cached.size(), plain.size());
       for (size_t i = 0; i < plain.size(); ++i)
         for (int a = 0; a < kNumActions; ++a)
-          EXPECT_NEAR(cached[i][a], plain[i][a], 1e-6) << "step " << step << " agent " << i;
+          EXPECT_NEAR(cached[i][a], plain[i][a], 1e-6)
+              << backend << " step " << step << " agent " << i;
     }
     // Step 0 encodes all 3; later steps re-encode agents 0 and 2 (agent 0 moves,
     // agent 2 sees it move) but take agent 1 from the cache.
@@ -443,6 +469,131 @@ TEST(Policy, EncoderCacheGivesTheSameProbabilities) {
     EXPECT_EQ(cache.hits(), 6);
     EXPECT_EQ(again.size(), 3u);
   }
+}
+
+// ---- the Eigen backend against libtorch ----
+
+TEST(ModelSpec, ParameterShapesAreTheTorchModules) {
+  ModelConfig small;
+  small.conv_channels = {8, 16};
+  small.pool_after = 0;
+  small.gat_layers = 1;
+  small.decoder_hidden = {};
+  for (const ModelConfig& c : {ModelConfig{}, small}) {
+    Magat model = make_model(c);
+    const ModelMetadata torch_side = describe_model(model);
+    const std::vector<ParameterShape> spec = magat_parameter_shapes(c, ObsSpec{});
+    ASSERT_EQ(spec.size(), torch_side.parameters.size()) << c.describe();
+    for (size_t k = 0; k < spec.size(); ++k) {
+      EXPECT_EQ(spec[k].name, torch_side.parameters[k].name);
+      EXPECT_EQ(spec[k].shape, torch_side.parameters[k].shape) << spec[k].name;
+    }
+    EXPECT_EQ(parameter_count(spec), count_parameters(*model));
+  }
+}
+
+// Configurations a real search visits: LaCAM (PIBT with swap) on dense-warehouse (the
+// built-in layout), n agents, the configurations at 5 times along its solution.
+// LaCAM with lacam3's PIBT swap, first solution only: quick on dense maps.
+SearchConfig first_solution_search() {
+  SearchConfig c = SearchConfig::vanilla();
+  c.swap = true;
+  return c;
+}
+
+struct SearchConfigs {
+  std::shared_ptr<const Grid> grid;
+  std::vector<PolicyInput> inputs;
+};
+
+SearchConfigs search_configurations(int n, uint64_t seed) {
+  SearchConfigs out;
+  out.grid = gen::resolve_map("dense-warehouse").grid;
+  gen::Rng rng(seed);
+  const Instance ins = gen::place_agents(out.grid, n, gen::Placement::kDistinct, rng);
+  const SearchResult r = solve_lacam(ins, first_solution_search(), seed, Deadline(20000));
+  EXPECT_TRUE(r.solved()) << n << " agents";
+  DistTable dist(out.grid, ins.goals);
+  ObservationBuilder builder(out.grid);
+  const size_t steps = r.solution.empty() ? 1 : r.solution.size();
+  for (size_t k = 0; k < 5; ++k) {
+    const Config& q = r.solution.empty() ? ins.starts : r.solution[k * (steps - 1) / 4];
+    PolicyInput in;
+    in.num_agents = n;
+    builder.build(q, dist, &in.observations);
+    in.graph = build_comm_graph(*out.grid, q, builder.spec().comm_radius);
+    out.inputs.push_back(std::move(in));
+  }
+  return out;
+}
+
+struct Agreement {
+  int rows = 0, same_argmax = 0;
+  double worst = 0;  // max |eigen - torch| / max(1, |torch|)
+};
+
+void compare(const Policy& torch_policy, const Policy& eigen, const PolicyInput& in, Agreement* a) {
+  const auto t = torch_policy.logits(in.num_agents, in.observations.data(), in.graph);
+  const auto e = eigen.logits(in.num_agents, in.observations.data(), in.graph);
+  ASSERT_EQ(t.size(), e.size());
+  for (size_t i = 0; i < t.size(); ++i) {
+    for (int k = 0; k < kNumActions; ++k)
+      a->worst = std::max(
+          a->worst, std::abs(double(e[i][k]) - t[i][k]) / std::max(1.0, std::abs(double(t[i][k]))));
+    ++a->rows;
+    a->same_argmax += std::max_element(t[i].begin(), t[i].end()) - t[i].begin() ==
+                      std::max_element(e[i].begin(), e[i].end()) - e[i].begin();
+  }
+}
+
+void expect_agreement(const std::string& model_path) {
+  const Policy torch_policy = load_torch_policy(model_path, ModelExpectation{});
+  const Policy eigen(model_path, ModelExpectation{});
+  Agreement a;
+  for (int n : {1, 8, 64, 128})
+    for (const PolicyInput& in : search_configurations(n, 100 + n).inputs)
+      compare(torch_policy, eigen, in, &a);
+  // Random placements on an open map: border agents, agents without neighbours.
+  for (uint64_t seed : {1, 2, 3})
+    compare(torch_policy, eigen, to_policy_input(random_graph(40, seed, 40, 40)), &a);
+  std::printf(
+      "eigen vs torch: %d agent rows, worst relative logit difference %.2g, same argmax on %d\n",
+      a.rows, a.worst, a.same_argmax);
+  EXPECT_LE(a.worst, 1e-4) << model_path;
+  EXPECT_GE(a.same_argmax, a.rows * 0.999) << a.same_argmax << " of " << a.rows;
+  EXPECT_GT(a.rows, 1000);
+}
+
+TEST(EigenBackend, EqualsTorchOnRandomWeights) {
+  test::ScratchDir dir;
+  Magat model = make_model({}, 11);
+  const std::string path = dir.path() + "/model.pt";
+  save_model(model, path, {});
+  expect_agreement(path);
+}
+
+TEST(EigenBackend, EqualsTorchOnTheShippedModel) {
+  const std::string model =
+      (std::filesystem::path(__FILE__).parent_path() / "../../../models/magat-quick/model.pt")
+          .string();
+  if (!std::filesystem::exists(weights_path_for(model))) GTEST_SKIP() << "no shipped model.h5";
+  expect_agreement(model);
+}
+
+// export_model_weights (train export-h5) writes the model.h5 save_model would.
+TEST(EigenBackend, ExportWritesTheSameWeights) {
+  test::ScratchDir dir;
+  Magat model = make_model({}, 5);
+  const std::string path = dir.path() + "/model.pt";
+  save_model(model, path, {});
+  const ModelMetadata m = read_model_metadata(dir.path() + "/model.json");
+  const ModelWeights saved = read_model_weights(dir.path() + "/model.h5", m);
+  std::filesystem::remove(dir.path() + "/model.h5");
+  EXPECT_THROW(Policy(path, ModelExpectation{}), Error);
+  EXPECT_EQ(export_model_weights(path), dir.path() + "/model.h5");
+  const ModelWeights exported = read_model_weights(dir.path() + "/model.h5", m);
+  for (const auto& [name, t] : saved.tensors())
+    EXPECT_EQ(exported.tensors().at(name).values, t.values) << name;
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 #pragma once
-// MAGAT* (DESIGN §6) as libtorch modules: a CNN encoder over each agent's
+// MAGAT* (docs/model.md) as libtorch modules: a CNN encoder over each agent's
 // field of view, an edge MLP φ over (dx, dy, |dx|+|dy|), stacked graph-attention
 // layers with edge features, and an MLP decoder to 5 action logits.
 // A batch may hold several configurations: their agents are concatenated and
@@ -35,6 +35,9 @@ struct GraphBatch {
 GraphBatch graph_batch_of(int num_agents, const float* observations, const CommGraph& graph,
                           const ObsSpec& obs, const torch::Device& device,
                           bool channels_last = false);
+// The communication graph alone (observations undefined), checked as above: the
+// input of MagatImpl::forward_encoded.
+GraphBatch graph_only_batch_of(int num_agents, const CommGraph& graph, const torch::Device& device);
 
 // Conv layers (3x3; padded before the pool, unpadded after it), optional 2x2
 // max-pool, flatten, linear -> node_features; ReLU after each.

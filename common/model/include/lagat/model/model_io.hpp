@@ -1,8 +1,10 @@
 #pragma once
-// A saved model is two files: model.pt (the weights, a torch archive) and
-// model.json beside it (ModelMetadata). Both are written atomically.
+// A saved model is three files: model.pt (the weights, a torch archive),
+// model.h5 (the same weights for the Eigen backend and any HDF5 reader) and
+// model.json beside them (ModelMetadata). Each is written atomically.
 #include <string>
 
+#include "lagat/inference/model_weights.hpp"
 #include "lagat/model/magat.hpp"
 #include "lagat/model/model_metadata.hpp"
 
@@ -11,7 +13,10 @@ namespace lagat {
 // Metadata describing `model` (architecture, spec, parameter shapes and count).
 ModelMetadata describe_model(Magat& model);
 
-// Writes `weights_path` (e.g. DIR/model.pt) and its model.json. The metadata's
+// Every parameter of `model` by name, as float arrays on the host.
+ModelWeights weights_of(Magat& model);
+
+// Writes `weights_path` (e.g. DIR/model.pt), its model.h5 and its model.json. The metadata's
 // architecture/observation/parameter fields are filled from `model`; created_by,
 // training_data and metrics are taken from `info`.
 void save_model(Magat& model, const std::string& weights_path, const ModelMetadata& info);

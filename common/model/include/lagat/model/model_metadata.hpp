@@ -21,6 +21,12 @@ struct ParameterShape {
 
 std::vector<std::string> default_action_order();  // stay, up, down, left, right
 
+// Every tensor of MAGAT* with architecture `c` on observations `obs`, named and
+// ordered as the libtorch module registers them (what model.pt, model.h5 and
+// model.json's "parameters" hold), without building the module.
+std::vector<ParameterShape> magat_parameter_shapes(const ModelConfig& c, const ObsSpec& obs);
+int64_t parameter_count(const std::vector<ParameterShape>& shapes);
+
 struct ModelMetadata {
   int format_version = kModelFormatVersion;
   std::string created_by;  // e.g. "lagat train 0.1.0"

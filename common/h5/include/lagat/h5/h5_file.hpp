@@ -1,6 +1,7 @@
 #pragma once
-// Thin RAII over the HDF5 C API for the store: 1-D chunked extendible datasets,
-// scalar/array attributes. Each failure throws lagat::Error naming the file.
+// Thin RAII over the HDF5 C API: 1-D chunked extendible datasets (the
+// trajectory store), fixed N-D arrays (model.h5's weights), scalar/array
+// attributes. Each failure throws lagat::Error naming the file.
 // HDF5 (Debian's serial build) is not thread-safe: call from one thread only.
 #include <hdf5.h>
 
@@ -34,7 +35,7 @@ class Handle {
 };
 
 // Element types as stored in the file (little-endian, fixed size) and in memory.
-enum class Type { kU8, kI16, kI32, kI64, kF64, kString };
+enum class Type { kU8, kI16, kI32, kI64, kF32, kF64, kString };
 
 class File {
  public:
@@ -56,6 +57,15 @@ class File {
                  void* data) const;
   std::vector<std::string> read_strings(const std::string& name, hsize_t offset,
                                         hsize_t count) const;
+
+  // A fixed-size N-D dataset (contiguous, row-major) of `dims`, written whole.
+  void write_array(const std::string& name, Type type, const std::vector<hsize_t>& dims,
+                   const void* data);
+  bool has_dataset(const std::string& name) const;
+  std::vector<hsize_t> dims(const std::string& name) const;  // throws when missing
+  // Reads the whole dataset; throws when its element type is not `type`.
+  void read_array(const std::string& name, Type type, void* data) const;
+  std::vector<std::string> dataset_names() const;  // the root group's datasets, sorted
 
   void write_attr_i64s(const std::string& name, const std::vector<long long>& values);
   std::vector<long long> read_attr_i64s(const std::string& name) const;

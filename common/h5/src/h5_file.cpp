@@ -1,5 +1,6 @@
-#include "h5_file.hpp"
+#include "lagat/h5/h5_file.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <mutex>
 
@@ -32,6 +33,8 @@ hid_t file_type(Type t) {
       return H5T_STD_I32LE;
     case Type::kI64:
       return H5T_STD_I64LE;
+    case Type::kF32:
+      return H5T_IEEE_F32LE;
     case Type::kF64:
       return H5T_IEEE_F64LE;
     case Type::kString:
@@ -50,6 +53,8 @@ hid_t memory_type(Type t) {
       return H5T_NATIVE_INT32;
     case Type::kI64:
       return H5T_NATIVE_INT64;
+    case Type::kF32:
+      return H5T_NATIVE_FLOAT;
     case Type::kF64:
       return H5T_NATIVE_DOUBLE;
     case Type::kString:
@@ -202,6 +207,62 @@ std::vector<std::string> File::read_strings(const std::string& name, hsize_t off
     H5free_memory(ptrs[k]);
   }
   return out;
+}
+
+void File::write_array(const std::string& name, Type type, const std::vector<hsize_t>& dims,
+                       const void* data) {
+  if (type == Type::kString) fail("write_array takes numbers, not strings (" + name + ")");
+  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
+  Handle d(H5Dcreate2(id(), name.c_str(), file_type(type), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                      H5P_DEFAULT),
+           H5Dclose);
+  if (!d.valid()) fail("cannot create dataset " + name);
+  if (H5Dwrite(d.get(), memory_type(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    fail("cannot write " + name);
+}
+
+bool File::has_dataset(const std::string& name) const {
+  if (name.empty() || name.find('/') != std::string::npos ||
+      H5Lexists(id(), name.c_str(), H5P_DEFAULT) <= 0)
+    return false;
+  const Handle d(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose);  // fails on a group
+  return d.valid();
+}
+
+std::vector<hsize_t> File::dims(const std::string& name) const {
+  if (!has_dataset(name)) fail("missing dataset " + name);
+  Handle d(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  Handle space(H5Dget_space(d.get()), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) fail("cannot read the shape of " + name);
+  std::vector<hsize_t> out(static_cast<size_t>(rank));
+  H5Sget_simple_extent_dims(space.get(), out.data(), nullptr);
+  return out;
+}
+
+void File::read_array(const std::string& name, Type type, void* data) const {
+  if (!has_dataset(name)) fail("missing dataset " + name);
+  Handle d(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  Handle ft(H5Dget_type(d.get()), H5Tclose);
+  const hid_t mtype = memory_type(type);
+  if (type == Type::kString || H5Tget_class(ft.get()) != H5Tget_class(mtype) ||
+      H5Tget_size(ft.get()) != H5Tget_size(mtype))
+    fail(name + " has an unexpected element type");
+  if (H5Dread(d.get(), mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail("cannot read " + name);
+}
+
+std::vector<std::string> File::dataset_names() const {
+  std::vector<std::string> names;
+  auto visit = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+    static_cast<std::vector<std::string>*>(out)->push_back(name);
+    return 0;
+  };
+  if (H5Literate(id(), H5_INDEX_NAME, H5_ITER_INC, nullptr, visit, &names) < 0)
+    fail("cannot list the datasets");
+  names.erase(std::remove_if(names.begin(), names.end(),
+                             [this](const std::string& n) { return !has_dataset(n); }),
+              names.end());
+  return names;
 }
 
 void File::write_attr_i64s(const std::string& name, const std::vector<long long>& values) {

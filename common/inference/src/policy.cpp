@@ -1,0 +1,148 @@
+#include "lagat/inference/policy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "lagat/inference/eigen_magat.hpp"
+#include "lagat/inference/model_weights.hpp"
+#include "lagat/util/error.hpp"
+
+namespace lagat {
+
+namespace {
+
+class EigenBackend : public InferenceBackend {
+ public:
+  EigenBackend(const ModelMetadata& m, const ModelWeights& w, int threads)
+      : model_(m.architecture, m.observation, w) {
+    model_.set_threads(threads);
+  }
+  std::string name() const override { return "eigen"; }
+  int node_features() const override { return model_.node_features(); }
+  void encode(int n, const float* obs, float* features) const override {
+    model_.encode(n, obs, features);
+  }
+  void decode(int n, const float* features, const CommGraph& g, float* logits) const override {
+    model_.decode(n, features, g, logits);
+  }
+
+ private:
+  EigenMagat model_;
+};
+
+std::vector<ActionProbabilities> rows_of(const std::vector<float>& logits, bool softmax) {
+  std::vector<ActionProbabilities> out(logits.size() / kNumActions);
+  for (size_t i = 0; i < out.size(); ++i) {
+    const float* l = &logits[i * kNumActions];
+    std::copy(l, l + kNumActions, out[i].begin());
+    if (!softmax) continue;
+    const float top = *std::max_element(l, l + kNumActions);
+    float sum = 0;
+    for (float& p : out[i]) sum += (p = std::exp(p - top));
+    for (float& p : out[i]) p /= sum;
+  }
+  return out;
+}
+
+}  // namespace
+
+void InferenceBackend::forward(int n, const float* observations, const CommGraph& graph,
+                               float* logits) const {
+  std::vector<float> features(static_cast<size_t>(n) * node_features());
+  encode(n, observations, features.data());
+  decode(n, features.data(), graph, logits);
+}
+
+std::unique_ptr<InferenceBackend> make_eigen_backend(const ModelMetadata& metadata,
+                                                     const ModelWeights& weights, int threads) {
+  return std::make_unique<EigenBackend>(metadata, weights, threads);
+}
+
+ModelMetadata read_checked_metadata(const std::string& model_path,
+                                    const ModelExpectation& expected) {
+  const std::string json = std::filesystem::is_directory(model_path)
+                               ? (std::filesystem::path(model_path) / "model.json").string()
+                               : metadata_path_for(model_path);
+  ModelMetadata m = read_model_metadata(json);
+  check_model_metadata(m, expected, json);
+  const int64_t count = parameter_count(magat_parameter_shapes(m.architecture, m.observation));
+  if (count != m.parameter_count)
+    throw Error(json + ": parameter_count " + std::to_string(m.parameter_count) +
+                " does not match its architecture (" + std::to_string(count) + ")");
+  return m;
+}
+
+Policy::Policy(const std::string& model_path, const ModelExpectation& expected,
+               const PolicyOptions& options)
+    : metadata_(read_checked_metadata(model_path, expected)) {
+  backend_ = make_eigen_backend(
+      metadata_, read_model_weights(weights_path_for(model_path), metadata_), options.threads);
+}
+
+Policy::Policy(std::unique_ptr<InferenceBackend> backend, ModelMetadata metadata)
+    : backend_(std::move(backend)), metadata_(std::move(metadata)) {
+  if (!backend_) throw Error("policy: no inference backend");
+}
+
+Policy::~Policy() = default;
+Policy::Policy(Policy&&) noexcept = default;
+Policy& Policy::operator=(Policy&&) noexcept = default;
+
+std::vector<float> Policy::raw_logits(int n, const float* obs, const CommGraph& g,
+                                      EncoderCache* cache) const {
+  if (n < 0 || (n > 0 && obs == nullptr))
+    throw Error("model input: no observations for " + std::to_string(n) + " agents");
+  std::vector<float> logits(static_cast<size_t>(n) * kNumActions);
+  if (n == 0) return logits;
+  if (cache == nullptr) {
+    backend_->forward(n, obs, g, logits.data());
+    return logits;
+  }
+  const size_t per_agent = static_cast<size_t>(metadata_.observation.floats_per_agent());
+  const size_t features = static_cast<size_t>(metadata_.architecture.node_features);
+  cache->set_shape(per_agent, features);
+  std::vector<float> x(static_cast<size_t>(n) * features);
+  std::vector<int> missing;
+  for (int i = 0; i < n; ++i) {
+    // Copied now: a later insert() may reuse the slot a hit points into.
+    if (const float* hit = cache->find(obs + i * per_agent))
+      std::copy(hit, hit + features, &x[i * features]);
+    else
+      missing.push_back(i);
+  }
+  if (!missing.empty()) {
+    std::vector<float> batch(missing.size() * per_agent), encoded(missing.size() * features);
+    for (size_t k = 0; k < missing.size(); ++k)
+      std::copy_n(obs + missing[k] * per_agent, per_agent, &batch[k * per_agent]);
+    backend_->encode(static_cast<int>(missing.size()), batch.data(), encoded.data());
+    for (size_t k = 0; k < missing.size(); ++k) {
+      std::copy_n(&encoded[k * features], features, &x[missing[k] * features]);
+      cache->insert(obs + missing[k] * per_agent, &encoded[k * features]);
+    }
+  }
+  backend_->decode(n, x.data(), g, logits.data());
+  return logits;
+}
+
+std::vector<ActionProbabilities> Policy::action_probabilities(int n, const float* observations,
+                                                              const CommGraph& graph) const {
+  return rows_of(raw_logits(n, observations, graph, nullptr), /*softmax=*/true);
+}
+
+std::vector<ActionProbabilities> Policy::action_probabilities(int n, const float* observations,
+                                                              const CommGraph& graph,
+                                                              EncoderCache* cache) const {
+  return rows_of(raw_logits(n, observations, graph, cache), /*softmax=*/true);
+}
+
+std::vector<ActionProbabilities> Policy::logits(int n, const float* observations,
+                                                const CommGraph& graph) const {
+  return rows_of(raw_logits(n, observations, graph, nullptr), /*softmax=*/false);
+}
+
+const ModelMetadata& Policy::metadata() const { return metadata_; }
+const ObsSpec& Policy::observation_spec() const { return metadata_.observation; }
+std::string Policy::backend() const { return backend_->name(); }
+
+}  // namespace lagat
