@@ -320,12 +320,13 @@ int main(int argc, char** argv) {
                                                : "tune_allocator_for_torch()");
     std::printf(
         "ms per step: median (p90) of %d passes after %d warm-up. whole = Policy's call;\n"
-        "encoder = the CNN alone; graph = GAT layers + decoder alone (torch: regrouped edge\n"
-        "terms; checked against the textbook order)\n\n",
+        "encoder = the CNN alone (eigen: Winograd conv2 + pool, and all im2col); graph = GAT\n"
+        "layers + decoder alone (torch: regrouped edge terms, checked against the textbook "
+        "order)\n\n",
         reps, warmup);
-    std::printf("%6s %6s %7s %9s | %14s %14s %14s | %8s %8s | %8s %8s\n", "agents", "edges",
+    std::printf("%6s %6s %7s %9s | %14s %14s %14s | %8s %8s %8s | %8s %8s\n", "agents", "edges",
                 "threads", "featurise", "torch NCHW", "torch NHWC", "eigen", "enc tch", "enc eig",
-                "gph tch", "gph eig");
+                "(im2col)", "gph tch", "gph eig");
     for (int n : agents) {
       if (n > grid->num_vertices()) throw Error("more agents than free cells");
       const Scenario s = make_scenario(grid, n, reps, rng, from_search);
@@ -341,11 +342,14 @@ int main(int argc, char** argv) {
         const GraphTimes gt =
             device == "cpu" ? time_graph_layers(raw.model, s, warmup, reps) : GraphTimes{};
         const EigenTimes et = time_eigen(engine, s, warmup, reps);
+        EigenMagat plain(meta.architecture, meta.observation, weights, /*winograd=*/false);
+        plain.set_threads(th);
+        const EigenTimes et_im2col = time_eigen(plain, s, warmup, reps);
         std::printf(
-            "%6d %6zu %7d %7.3fms | %6.2f (%5.2f) %6.2f (%5.2f) %6.2f (%5.2f) | %8.2f %8.2f | "
-            "%8.2f %8.2f\n",
+            "%6d %6zu %7d %7.3fms | %6.2f (%5.2f) %6.2f (%5.2f) %6.2f (%5.2f) | %8.2f %8.2f %8.2f "
+            "| %8.2f %8.2f\n",
             n, s.graph.num_edges(), th, s.featurise_ms, a.median, a.p90, b.median, b.p90, c.median,
-            c.p90, enc, et.encoder, gt.regrouped, et.graph);
+            c.p90, enc, et.encoder, et_im2col.encoder, gt.regrouped, et.graph);
       }
     }
     std::printf("\npaper (GPU): <= 5 ms per step for 128 agents\n");

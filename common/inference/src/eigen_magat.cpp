@@ -60,8 +60,76 @@ struct ConvLayer {
   bool pool_after = false;  // a 2x2 max-pool follows
   Mat w;                    // [9 * in_channels, out_channels], row (ky * 3 + kx) * in + c
   RowVec b;
+  // Winograd F(2x2, 3x3) filters U_ξ = G g Gᵀ, ξ = 0..15, each [in_channels,
+  // out_channels]; set for a padded convolution followed by the pool (its 2x2
+  // output tiles are the pool's windows), empty otherwise.
+  std::vector<Mat> winograd;
   int side_after() const { return pool_after ? out_side / 2 : out_side; }
 };
+
+// Winograd's minimal filtering F(2x2, 3x3) (Lavin & Gray 2016): a 4x4 input tile d
+// gives the 2x2 outputs Aᵀ[(G g Gᵀ) ⊙ (Bᵀ d B)]A with 16 multiplications per
+// channel pair instead of 36. Exact in real arithmetic; in float within ~1e-6.
+std::vector<Mat> winograd_filters(const WeightTensor& t, int in, int out) {
+  static const float G[4][3] = {{1, 0, 0}, {.5f, .5f, .5f}, {.5f, -.5f, .5f}, {0, 0, 1}};
+  std::vector<Mat> u(16, Mat(in, out));
+  for (int o = 0; o < out; ++o)
+    for (int c = 0; c < in; ++c) {
+      const float* g = &t.values[(static_cast<size_t>(o) * in + c) * 9];
+      float gg[4][3];  // G g
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j)
+          gg[i][j] = G[i][0] * g[j] + G[i][1] * g[3 + j] + G[i][2] * g[6 + j];
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          u[i * 4 + j](c, o) = gg[i][0] * G[j][0] + gg[i][1] * G[j][1] + gg[i][2] * G[j][2];
+    }
+  return u;
+}
+
+using ConstArr = Eigen::Map<const Eigen::ArrayXf>;
+using Arr = Eigen::Map<Eigen::ArrayXf>;
+
+// Bᵀ d B, vectorised over the `c` channels: d[i * 4 + j] points at input pixel
+// (i, j) of the tile (c floats; a zero block for padding); v receives the 16
+// transformed blocks of c floats at stride `stride`.
+void winograd_input(const float* const d[16], int c, float* t, float* v, size_t stride) {
+  const auto D = [&](int i, int j) { return ConstArr(d[i * 4 + j], c); };
+  const auto T = [&](int i, int j) { return Arr(t + (i * 4 + j) * c, c); };
+  for (int j = 0; j < 4; ++j) {  // t = Bᵀ d
+    T(0, j) = D(0, j) - D(2, j);
+    T(1, j) = D(1, j) + D(2, j);
+    T(2, j) = D(2, j) - D(1, j);
+    T(3, j) = D(1, j) - D(3, j);
+  }
+  const auto V = [&](int k) { return Arr(v + k * stride, c); };
+  for (int i = 0; i < 4; ++i) {  // v = t B
+    V(i * 4 + 0) = T(i, 0) - T(i, 2);
+    V(i * 4 + 1) = T(i, 1) + T(i, 2);
+    V(i * 4 + 2) = T(i, 2) - T(i, 1);
+    V(i * 4 + 3) = T(i, 1) - T(i, 3);
+  }
+}
+
+// The pooled output of one tile: relu(max(Aᵀ m A) + b), vectorised over the
+// `c` output channels; m[ξ] points at the tile's row of GEMM ξ.
+void winograd_output_pool(const float* const m[16], int c, const float* bias, float* scratch,
+                          float* out) {
+  const auto M = [&](int k) { return ConstArr(m[k], c); };
+  Arr a0[4] = {Arr(scratch, c), Arr(scratch + c, c), Arr(scratch + 2 * c, c),
+               Arr(scratch + 3 * c, c)};
+  Arr a1[4] = {Arr(scratch + 4 * c, c), Arr(scratch + 5 * c, c), Arr(scratch + 6 * c, c),
+               Arr(scratch + 7 * c, c)};
+  for (int j = 0; j < 4; ++j) {  // Aᵀ m
+    a0[j] = M(j) + M(4 + j) + M(8 + j);
+    a1[j] = M(4 + j) - M(8 + j) - M(12 + j);
+  }
+  Arr(out, c) = ((a0[0] + a0[1] + a0[2])
+                     .max(a0[1] - a0[2] - a0[3])
+                     .max((a1[0] + a1[1] + a1[2]).max(a1[1] - a1[2] - a1[3])) +
+                 ConstArr(bias, c))
+                    .max(0.f);
+}
 
 struct Workspace {
   std::vector<float> a, b, cols;
@@ -69,6 +137,7 @@ struct Workspace {
   std::vector<int> start, order;
   std::vector<const float*> edge_rows;
   std::vector<float> edge_extra;
+  std::vector<float> winograd;      // transform scratch
   const int64_t* src_of = nullptr;  // the graph being decoded
 };
 
@@ -143,12 +212,14 @@ struct EigenMagat::Impl {
   std::vector<GatLayer> gat;
   std::vector<Dense> decoder;
   int threads = 1;
+  bool winograd_enabled = true;
   std::unique_ptr<tbb::task_arena> arena;
 
   void load_encoder(const ModelWeights& w);
   void load_graph(const ModelWeights& w);
   void edge_embedding(const float* feature, float* out) const;
   void encode_chunk(int agents, const float* obs, float* features) const;
+  void winograd_conv_pool(const ConvLayer& l, int agents, const float* in, Workspace& ws) const;
   void graph_layer(const GatLayer& l, int n, Workspace& ws) const;
   void group_edges(int n, const CommGraph& g, Workspace& ws) const;
 };
@@ -175,6 +246,8 @@ void EigenMagat::Impl::load_encoder(const ModelWeights& w) {
             l.w((ky * 3 + kx) * in + c, o) = t.values[((o * in + c) * 3 + ky) * 3 + kx];
     l.b = Eigen::Map<const RowVec>(w.get(name + ".bias", {l.out_channels}).values.data(),
                                    l.out_channels);
+    if (l.padded && l.pool_after && winograd_enabled)
+      l.winograd = winograd_filters(t, in, l.out_channels);
     side = l.side_after();
     in = l.out_channels;
     convs.push_back(std::move(l));
@@ -243,6 +316,11 @@ void EigenMagat::Impl::encode_chunk(int agents, const float* observations, float
         act[(static_cast<size_t>(a) * cells + p) * ObsSpec::kChannels + c] =
             observations[(static_cast<size_t>(a) * ObsSpec::kChannels + c) * cells + p];
   for (const ConvLayer& l : convs) {
+    if (!l.winograd.empty()) {
+      winograd_conv_pool(l, agents, act, ws);
+      act = ws.a.data();
+      continue;
+    }
     const size_t rows = static_cast<size_t>(agents) * l.out_side * l.out_side;
     float* cols = sized(ws.cols, rows * 9 * l.in_channels);
     im2col(l, agents, act, cols);
@@ -260,6 +338,45 @@ void EigenMagat::Impl::encode_chunk(int agents, const float* observations, float
     act = ws.a.data();
   }
   apply(project, act, agents, features, /*relu=*/true);
+}
+
+// A padded 3x3 convolution and the 2x2 max-pool after it, by Winograd F(2x2, 3x3):
+// one output tile per pool window; `in` [agents][side][side][C_in] -> ws.a
+// [agents][side/2][side/2][C_out]. max(relu(y + b)) = relu(max(y) + b).
+void EigenMagat::Impl::winograd_conv_pool(const ConvLayer& l, int agents, const float* in,
+                                          Workspace& ws) const {
+  const int c = l.in_channels, oc = l.out_channels, s = l.in_side, t_side = l.out_side / 2;
+  const size_t tiles = static_cast<size_t>(agents) * t_side * t_side;
+  float* v = sized(ws.cols, 16 * tiles * c);
+  float* scratch = sized(ws.winograd, 17 * static_cast<size_t>(c));  // Bᵀ d, then zeros
+  float* zeros = scratch + 16 * c;
+  std::fill(zeros, zeros + c, 0.f);
+  const float* d[16];
+  for (int a = 0; a < agents; ++a)
+    for (int ty = 0; ty < t_side; ++ty)
+      for (int tx = 0; tx < t_side; ++tx) {
+        // Input rows 2ty-1 .. 2ty+2 and columns 2tx-1 .. 2tx+2 (padding 1).
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 4; ++j) {
+            const int y = 2 * ty - 1 + i, x = 2 * tx - 1 + j;
+            d[i * 4 + j] = y < 0 || y >= s || x < 0 || x >= s
+                               ? zeros
+                               : in + ((static_cast<size_t>(a) * s + y) * s + x) * c;
+          }
+        const size_t t = (static_cast<size_t>(a) * t_side + ty) * t_side + tx;
+        winograd_input(d, c, scratch, v + t * c, tiles * c);
+      }
+  float* m = sized(ws.b, 16 * tiles * oc);
+  for (int xi = 0; xi < 16; ++xi)
+    MatMap(m + xi * tiles * oc, tiles, oc).noalias() =
+        ConstMatMap(v + xi * tiles * c, tiles, c) * l.winograd[xi];
+  float* out = sized(ws.a, tiles * oc);
+  float* acc = sized(ws.winograd, 8 * static_cast<size_t>(oc));  // the input scratch is done
+  const float* rows[16];
+  for (size_t t = 0; t < tiles; ++t) {
+    for (int xi = 0; xi < 16; ++xi) rows[xi] = m + (xi * tiles + t) * oc;
+    winograd_output_pool(rows, oc, l.b.data(), acc, out + t * oc);
+  }
 }
 
 void EigenMagat::Impl::group_edges(int n, const CommGraph& g, Workspace& ws) const {
@@ -343,11 +460,13 @@ void EigenMagat::Impl::graph_layer(const GatLayer& l, int n, Workspace& ws) cons
   std::swap(ws.x, ws.next);
 }
 
-EigenMagat::EigenMagat(const ModelConfig& config, const ObsSpec& obs, const ModelWeights& weights)
+EigenMagat::EigenMagat(const ModelConfig& config, const ObsSpec& obs, const ModelWeights& weights,
+                       bool winograd)
     : impl_(std::make_unique<Impl>()) {
   config.validate(obs);
   impl_->config = config;
   impl_->obs = obs;
+  impl_->winograd_enabled = winograd;
   impl_->load_encoder(weights);
   impl_->load_graph(weights);
 }

@@ -74,15 +74,17 @@ TEST(EigenMagat, MatchesTheEquationsOnTheDefaultArchitecture) {
   const ModelMetadata m = metadata_for(ModelConfig{}, ObsSpec{});
   EXPECT_EQ(m.parameter_count, 763429);
   const ModelWeights w = random_model_weights(m, 3);
-  const EigenMagat model(m.architecture, m.observation, w);
   const test::ReferenceMagat ref(m.architecture, m.observation, w);
-  for (int n : {1, 8, 40}) {
-    const Scene s = random_scene(n, 10 + n);
-    if (n == 40) {
-      ASSERT_GT(s.graph.num_edges(), 200u);
+  for (bool winograd : {true, false}) {
+    const EigenMagat model(m.architecture, m.observation, w, winograd);
+    for (int n : {1, 8, 40}) {
+      const Scene s = random_scene(n, 10 + n);
+      if (n == 40) {
+        ASSERT_GT(s.graph.num_edges(), 200u);
+      }
+      expect_close(eigen_logits(model, s), ref.forward(n, s.obs.data(), s.graph), 1e-4,
+                   std::to_string(n) + " agents, winograd " + std::to_string(winograd));
     }
-    expect_close(eigen_logits(model, s), ref.forward(n, s.obs.data(), s.graph), 1e-4,
-                 std::to_string(n) + " agents");
   }
 }
 

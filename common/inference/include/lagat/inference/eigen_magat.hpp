@@ -3,7 +3,9 @@
 // libtorch (docs/model.md), for inference on the CPU without torch:
 // - the CNN as im2col + GEMM over agent-major NHWC activations (weights
 //   reordered once at load); a convolution followed by the 2x2 max-pool computes
-//   only the pixels the pool reads (11x11 -> the 10x10 it keeps);
+//   only the pixels the pool reads (11x11 -> the 10x10 it keeps), and a padded
+//   one followed by the pool runs as Winograd F(2x2, 3x3) with the pool fused
+//   (its 2x2 output tiles are the pool's windows: 2.25x fewer multiplications);
 // - the edge MLP φ as a table over the (2 R_comm + 1)^2 possible edge features
 //   (edge features are integer offsets), evaluated directly for any other value;
 // - the graph-attention layers over the destination-grouped edge list, each
@@ -23,8 +25,10 @@ namespace lagat {
 class EigenMagat {
  public:
   // lagat::Error when `weights` lacks a tensor of the architecture or has one
-  // of another shape.
-  EigenMagat(const ModelConfig& config, const ObsSpec& obs, const ModelWeights& weights);
+  // of another shape. `winograd` false: every convolution as im2col + GEMM (for
+  // comparison).
+  EigenMagat(const ModelConfig& config, const ObsSpec& obs, const ModelWeights& weights,
+             bool winograd = true);
   ~EigenMagat();
   EigenMagat(EigenMagat&&) noexcept;
   EigenMagat& operator=(EigenMagat&&) noexcept;
