@@ -44,3 +44,7 @@ endif()
 if(TARGET unit_model)
   target_link_libraries(unit_model PRIVATE lagat_inference lagat_gen lagat_search)
 endif()
+# LaGAT with a real MAGAT* (Eigen backend; torch-free) on built-in layouts.
+if(TARGET unit_guidance)
+  target_link_libraries(unit_guidance PRIVATE lagat_inference lagat_gen)
+endif()

@@ -83,6 +83,8 @@ SolveRun run_solver(const Instance& ins, const SolveOptions& o, const ActionMode
   }
   SolveStats stats = solve_stats(run.search, o.name(), seed);
   if (o.needs_model()) {
+    if (model != nullptr && !model->backend().empty())
+      stats.extra.emplace_back("model_backend", model->backend());
     stats.extra.emplace_back("model_calls", std::to_string(run.guidance.calls));
     stats.extra.emplace_back("model_featurise_ms", fmt(run.guidance.featurise_ms));
     stats.extra.emplace_back("model_inference_ms", fmt(run.guidance.inference_ms));

@@ -5,6 +5,7 @@
 // training code wrap lagat::Policy with PolicyActionModel below.
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "lagat/obs/action.hpp"
@@ -20,6 +21,8 @@ class ActionModel {
  public:
   virtual ~ActionModel() = default;
   virtual const ObsSpec& observation_spec() const = 0;
+  // What runs the model ("eigen", "torch-cpu", ...), for result.txt; "" when not told.
+  virtual std::string backend() const { return ""; }
   // `observations`: num_agents x spec.floats_per_agent() (ObservationBuilder::build),
   // `graph`: build_comm_graph of the same configuration. Higher = preferred.
   virtual std::vector<ActionScores> action_probabilities(int num_agents, const float* observations,
@@ -43,6 +46,7 @@ class PolicyActionModel : public ActionModel {
  public:
   explicit PolicyActionModel(std::shared_ptr<const PolicyT> policy) : policy_(std::move(policy)) {}
   const ObsSpec& observation_spec() const override { return policy_->observation_spec(); }
+  std::string backend() const override { return policy_->backend(); }
   std::vector<ActionScores> action_probabilities(int num_agents, const float* observations,
                                                  const CommGraph& graph) const override {
     return policy_->action_probabilities(num_agents, observations, graph);
