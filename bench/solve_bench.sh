@@ -7,6 +7,7 @@
 #   bench/solve_bench.sh [--per 4] [--time 30] [--agents 64,128] [--out /tmp/lagat-solve-bench]
 #       [--modes lagat,lacam-star,lacam] [--model models/magat-quick/model.pt] [--bin build/bin]
 #       [--maps dense-warehouse,dense-room,SHARED/maps/lagat/dense-maze.map]
+#       [--solve-args "--backend torch"]   extra solve flags (e.g. to compare inference backends)
 # Full run (the issue's): --per 4 --time 30 --agents 64,128 (6 rows x 3 solvers x 4 x 30 s ~ 36 min).
 # Prints one table (also OUT/bench.md); resumable (solve batch skips finished runs).
 set -euo pipefail
@@ -14,13 +15,13 @@ ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 SHARED="${LAGAT_SHARED_DIR:-$ROOT/../shared}"
 PER=4; TIME=30; AGENTS=64,128; OUT=/tmp/lagat-solve-bench; MODES=lagat,lacam-star,lacam
 MODEL="$ROOT/models/magat-quick/model.pt"; BIN="$ROOT/build/bin"
-MAPS="dense-warehouse,dense-room,$SHARED/maps/lagat/dense-maze.map"
+MAPS="dense-warehouse,dense-room,$SHARED/maps/lagat/dense-maze.map"; SOLVE_ARGS=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --per) PER="$2"; shift 2;; --time) TIME="$2"; shift 2;; --agents) AGENTS="$2"; shift 2;;
     --out) OUT="$2"; shift 2;; --modes) MODES="$2"; shift 2;; --model) MODEL="$2"; shift 2;;
-    --bin) BIN="$2"; shift 2;; --maps) MAPS="$2"; shift 2;;
-    -h|--help) sed -n 2,12p "$0"; exit 0;;
+    --bin) BIN="$2"; shift 2;; --maps) MAPS="$2"; shift 2;; --solve-args) SOLVE_ARGS="$2"; shift 2;;
+    -h|--help) sed -n 2,13p "$0"; exit 0;;
     *) echo "solve_bench.sh: unknown argument '$1'" >&2; exit 2;;
   esac
 done
@@ -32,7 +33,7 @@ for m in "${MAP_LIST[@]}"; do
   name="$(basename "$m" .map)"
   "$BIN/gen_instances" eval --map "$m" --agents "$AGENTS" --per "$PER" --out "$OUT/instances/$name" --no-progress -v 0
   "$BIN/solve" --index "$OUT/instances/$name/index.csv" --out "$OUT/runs/$name" --mode "$MODES" \
-    --model "$MODEL" -t "$TIME" --no-progress -v 0
+    --model "$MODEL" -t "$TIME" --no-progress -v 0 $SOLVE_ARGS
   csvs+=("$OUT/runs/$name/results.csv")
 done
 "$PY" - "$TIME" "${csvs[@]}" <<'PYEOF' | tee "$OUT/bench.md"

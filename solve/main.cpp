@@ -249,6 +249,8 @@ int main(int argc, char** argv) {
   try {
     if (*check) return run_check(cmap, cscen, cn, cresult);
     lagat::init_logging(f.verbose);
+    // A GPU is libtorch's: --device cuda without --backend picks it.
+    if (f.device != "cpu" && app.count("--backend") == 0) f.backend = "torch";
     if (f.threads == 0)
       f.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 #ifdef LAGAT_HAVE_TORCH

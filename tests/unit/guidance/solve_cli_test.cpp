@@ -7,8 +7,9 @@
 #include <sstream>
 
 #include "guidance_cases.hpp"
-#include "test_util.hpp"
+#include "lagat/util/atomic_file.hpp"
 #include "lagat/util/csv.hpp"
+#include "test_util.hpp"
 
 namespace lagat {
 namespace {
@@ -41,7 +42,8 @@ class SolveCli : public ::testing::Test {
   }
   test::ScratchDir dir;
   std::string map = dir.file("m.map", kMap);
-  std::string scen_a = dir.file("a.scen", scen_text({{0, 0, 7, 6}, {7, 0, 0, 7}, {3, 4, 5, 0}, {0, 7, 7, 0}}));
+  std::string scen_a =
+      dir.file("a.scen", scen_text({{0, 0, 7, 6}, {7, 0, 0, 7}, {3, 4, 5, 0}, {0, 7, 7, 0}}));
   std::string scen_b = dir.file("b.scen", scen_text({{1, 0, 6, 6}, {6, 0, 1, 6}, {0, 3, 7, 3}}));
   std::string run(const std::string& args, int* rc) {
     std::string out;
@@ -54,7 +56,8 @@ TEST_F(SolveCli, OneInstanceEachSearchMode) {
   for (const char* mode : {"lacam", "lacam-star"}) {
     const std::string result = dir.path() + "/" + mode + ".txt";
     int rc = 0;
-    std::string out = run("-m " + map + " -i " + scen_a + " -N 4 -t 0.5 -o " + result + " --mode " + mode, &rc);
+    std::string out =
+        run("-m " + map + " -i " + scen_a + " -N 4 -t 0.5 -o " + result + " --mode " + mode, &rc);
     ASSERT_EQ(rc, 0) << out;
     out = run("check -m " + map + " -i " + scen_a + " -N 4 " + result, &rc);
     EXPECT_EQ(rc, 0) << out;
@@ -71,7 +74,8 @@ TEST_F(SolveCli, BadInputFailsWithAMessage) {
   std::string out = run("-m " + map + " -i " + scen_a + " -N 4 --mode lacam4", &rc);
   EXPECT_EQ(rc, 2);
   EXPECT_NE(out.find("unknown mode 'lacam4'"), std::string::npos) << out;
-  out = run("-m " + map + " -i " + scen_a + " -N 4 --mode lagat --model " + dir.path() + "/none.pt", &rc);
+  out = run("-m " + map + " -i " + scen_a + " -N 4 --mode lagat --model " + dir.path() + "/none.pt",
+            &rc);
   EXPECT_EQ(rc, 2);
   EXPECT_NE(out.find("none.pt"), std::string::npos) << out;
   out = run("-m no-such-layout -i " + scen_a + " -N 4 --mode lacam", &rc);
@@ -88,7 +92,9 @@ TEST_F(SolveCli, BatchWritesResultsAndResumes) {
                                      "i1,m.map,b.scen,3,2,eval\n");
   const std::string out_dir = dir.path() + "/out";
   int rc = 0;
-  std::string out = run("--index " + index + " --out " + out_dir + " --mode lacam,lacam-star -t 0.3 --no-progress", &rc);
+  std::string out = run(
+      "--index " + index + " --out " + out_dir + " --mode lacam,lacam-star -t 0.3 --no-progress",
+      &rc);
   ASSERT_EQ(rc, 0) << out;
   const CsvTable t = read_csv(out_dir + "/results.csv");
   ASSERT_EQ(t.rows.size(), 4u);
@@ -96,12 +102,15 @@ TEST_F(SolveCli, BatchWritesResultsAndResumes) {
     EXPECT_EQ(t.at(r, "solved"), "1");
     EXPECT_GE(std::stoi(t.at(r, "soc")), std::stoi(t.at(r, "soc_lb")));
     EXPECT_GE(std::stod(t.at(r, "first_ms")), 0);
-    const std::string file = out_dir + "/results/" + t.at(r, "solver") + "/" + t.at(r, "id") + ".txt";
+    const std::string file =
+        out_dir + "/results/" + t.at(r, "solver") + "/" + t.at(r, "id") + ".txt";
     EXPECT_TRUE(std::filesystem::exists(file)) << file;
   }
   EXPECT_EQ(t.at(0, "solver"), "lacam");
   EXPECT_EQ(t.at(1, "solver"), "lacam-star");
-  out = run("--index " + index + " --out " + out_dir + " --mode lacam,lacam-star -t 0.3 --no-progress", &rc);
+  out = run(
+      "--index " + index + " --out " + out_dir + " --mode lacam,lacam-star -t 0.3 --no-progress",
+      &rc);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_NE(out.find("4 skipped"), std::string::npos) << out;
   // A corrupted result is solved again.
@@ -113,22 +122,59 @@ TEST_F(SolveCli, BatchWritesResultsAndResumes) {
 
 TEST_F(SolveCli, ShippedModelModes) {
   const std::string model =
-      (std::filesystem::path(__FILE__).parent_path() / "../../../models/magat-quick/model.pt").string();
+      (std::filesystem::path(__FILE__).parent_path() / "../../../models/magat-quick/model.pt")
+          .string();
   if (!std::filesystem::exists(model)) GTEST_SKIP() << "no shipped model";
   for (const char* mode : {"lagat", "cspibt"}) {
     const std::string result = dir.path() + "/" + mode + ".txt";
     int rc = 0;
     // LaGAT is complete, so it must solve; the limit only has to be generous enough not to
     // make this a timing test on a loaded machine (the weak shipped model needs ~0.8 s idle).
-    std::string out = run("-m " + map + " -i " + scen_a + " -N 4 -t 20 -o " + result + " --mode " + mode +
-                              " --model " + model,
+    std::string out = run("-m " + map + " -i " + scen_a + " -N 4 -t 20 -o " + result + " --mode " +
+                              mode + " --model " + model,
                           &rc);
-    if (out.find("built without libtorch") != std::string::npos) GTEST_SKIP() << "solve built without libtorch";
     if (std::string(mode) == "cspibt" && rc == 3) continue;  // the policy alone may fail
     ASSERT_EQ(rc, 0) << out;
+    EXPECT_NE(out.find("(eigen backend)"), std::string::npos) << out;
+    EXPECT_NE(read_file(result).find("model_backend=eigen"), std::string::npos);
     out = run("check -m " + map + " -i " + scen_a + " -N 4 " + result, &rc);
     EXPECT_EQ(rc, 0) << out;
   }
+}
+
+// --backend torch runs libtorch where the build has it and says so where it does not;
+// the Eigen backend needs model.h5 and says how to write it.
+TEST_F(SolveCli, InferenceBackends) {
+  const std::string model =
+      (std::filesystem::path(__FILE__).parent_path() / "../../../models/magat-quick/model.pt")
+          .string();
+  if (!std::filesystem::exists(model)) GTEST_SKIP() << "no shipped model";
+  const std::string result = dir.path() + "/torch.txt";
+  int rc = 0;
+  std::string out = run("-m " + map + " -i " + scen_a + " -N 4 -t 2 -o " + result +
+                            " --mode lagat --backend torch --model " + model,
+                        &rc);
+  if (out.find("built without libtorch") != std::string::npos) {
+    EXPECT_EQ(rc, 2) << out;
+  } else {
+    ASSERT_EQ(rc, 0) << out;
+    EXPECT_NE(read_file(result).find("model_backend=torch-cpu"), std::string::npos);
+  }
+  out =
+      run("-m " + map + " -i " + scen_a + " -N 4 -t 1 --mode lagat --backend onnx --model " + model,
+          &rc);
+  EXPECT_NE(rc, 0) << out;
+  // A model directory without model.h5 (as train wrote it before model.h5 existed).
+  std::filesystem::create_directories(dir.path() + "/old");
+  for (const char* f : {"model.pt", "model.json"})
+    std::filesystem::copy_file(std::filesystem::path(model).parent_path() / f,
+                               dir.path() + "/old/" + f);
+  out = run("-m " + map + " -i " + scen_a + " -N 4 -t 1 --mode lagat --model " + dir.path() +
+                "/old/model.pt",
+            &rc);
+  EXPECT_EQ(rc, 2) << out;
+  EXPECT_NE(out.find("model.h5: not found"), std::string::npos) << out;
+  EXPECT_NE(out.find("train export-h5"), std::string::npos) << out;
 }
 
 }  // namespace
