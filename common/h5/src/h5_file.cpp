@@ -23,45 +23,34 @@ Handle string_type() {
   return t;
 }
 
-hid_t file_type(Type t) {
+// An element type as stored in the file (little-endian, fixed size) and in
+// memory; strings have neither (a variable-length type is made per use).
+struct TypePair {
+  hid_t file = -1, memory = -1;
+};
+
+TypePair types_of(Type t) {
   switch (t) {
     case Type::kU8:
-      return H5T_STD_U8LE;
+      return {H5T_STD_U8LE, H5T_NATIVE_UINT8};
     case Type::kI16:
-      return H5T_STD_I16LE;
+      return {H5T_STD_I16LE, H5T_NATIVE_INT16};
     case Type::kI32:
-      return H5T_STD_I32LE;
+      return {H5T_STD_I32LE, H5T_NATIVE_INT32};
     case Type::kI64:
-      return H5T_STD_I64LE;
+      return {H5T_STD_I64LE, H5T_NATIVE_INT64};
     case Type::kF32:
-      return H5T_IEEE_F32LE;
+      return {H5T_IEEE_F32LE, H5T_NATIVE_FLOAT};
     case Type::kF64:
-      return H5T_IEEE_F64LE;
+      return {H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE};
     case Type::kString:
       break;
   }
-  return -1;
+  return {};
 }
 
-hid_t memory_type(Type t) {
-  switch (t) {
-    case Type::kU8:
-      return H5T_NATIVE_UINT8;
-    case Type::kI16:
-      return H5T_NATIVE_INT16;
-    case Type::kI32:
-      return H5T_NATIVE_INT32;
-    case Type::kI64:
-      return H5T_NATIVE_INT64;
-    case Type::kF32:
-      return H5T_NATIVE_FLOAT;
-    case Type::kF64:
-      return H5T_NATIVE_DOUBLE;
-    case Type::kString:
-      break;
-  }
-  return -1;
-}
+hid_t file_type(Type t) { return types_of(t).file; }
+hid_t memory_type(Type t) { return types_of(t).memory; }
 
 }  // namespace
 

@@ -207,8 +207,9 @@ struct EigenMagat::Impl {
   std::vector<ConvLayer> convs;
   Dense project;  // rows reordered from torch's [c][y][x] flatten to our [y][x][c]
   Dense edge_hidden, edge_out;
-  Mat edge_table;  // [(2 R_comm + 1)^2, De]: φ(dx, dy, |dx| + |dy|), row (dy + R) * (2R + 1) + dx +
-                   // R
+  // φ(dx, dy, |dx| + |dy|) for every offset within R: [(2R + 1)^2, De], row (dy + R)(2R + 1) + dx +
+  // R.
+  Mat edge_table;
   std::vector<GatLayer> gat;
   std::vector<Dense> decoder;
   int threads = 1;
@@ -529,7 +530,8 @@ void EigenMagat::decode(int n, const float* features, const CommGraph& graph, fl
 void EigenMagat::forward(int n, const float* observations, const CommGraph& graph,
                          float* logits) const {
   if (n <= 0) return;
-  std::vector<float> features(static_cast<size_t>(n) * impl_->config.node_features);
+  thread_local std::vector<float> features;
+  features.resize(static_cast<size_t>(n) * impl_->config.node_features);
   encode(n, observations, features.data());
   decode(n, features.data(), graph, logits);
 }

@@ -49,7 +49,8 @@ std::vector<ActionProbabilities> rows_of(const std::vector<float>& logits, bool 
 
 void InferenceBackend::forward(int n, const float* observations, const CommGraph& graph,
                                float* logits) const {
-  std::vector<float> features(static_cast<size_t>(n) * node_features());
+  thread_local std::vector<float> features;
+  features.resize(static_cast<size_t>(n) * node_features());
   encode(n, observations, features.data());
   decode(n, features.data(), graph, logits);
 }
@@ -102,8 +103,12 @@ std::vector<float> Policy::raw_logits(int n, const float* obs, const CommGraph& 
   const size_t per_agent = static_cast<size_t>(metadata_.observation.floats_per_agent());
   const size_t features = static_cast<size_t>(metadata_.architecture.node_features);
   cache->set_shape(per_agent, features);
-  std::vector<float> x(static_cast<size_t>(n) * features);
-  std::vector<int> missing;
+  // Per-thread buffers: a call allocates nothing once warm (multi-MB blocks would
+  // go through glibc's mmap and fault their pages in on every call).
+  thread_local std::vector<float> x, batch, encoded;
+  thread_local std::vector<int> missing;
+  x.resize(static_cast<size_t>(n) * features);
+  missing.clear();
   for (int i = 0; i < n; ++i) {
     // Copied now: a later insert() may reuse the slot a hit points into.
     if (const float* hit = cache->find(obs + i * per_agent))
@@ -112,7 +117,8 @@ std::vector<float> Policy::raw_logits(int n, const float* obs, const CommGraph& 
       missing.push_back(i);
   }
   if (!missing.empty()) {
-    std::vector<float> batch(missing.size() * per_agent), encoded(missing.size() * features);
+    batch.resize(missing.size() * per_agent);
+    encoded.resize(missing.size() * features);
     for (size_t k = 0; k < missing.size(); ++k)
       std::copy_n(obs + missing[k] * per_agent, per_agent, &batch[k * per_agent]);
     backend_->encode(static_cast<int>(missing.size()), batch.data(), encoded.data());

@@ -18,16 +18,6 @@ namespace lagat {
 
 namespace {
 
-torch::Device parse_device(const std::string& name) {
-  if (name.rfind("cuda", 0) == 0 && !torch::cuda::is_available())
-    throw Error("device \"" + name + "\": this libtorch has no usable CUDA device");
-  try {
-    return torch::Device(name);
-  } catch (const c10::Error&) {
-    throw Error("device \"" + name + "\": not a device name (use cpu or cuda[:k])");
-  }
-}
-
 void copy_out(const torch::Tensor& t, float* out) {
   const torch::Tensor host = t.to(torch::kCPU, torch::kFloat).contiguous();
   std::copy_n(host.data_ptr<float>(), host.numel(), out);
@@ -79,6 +69,16 @@ class TorchBackend : public InferenceBackend {
 };
 
 }  // namespace
+
+torch::Device parse_device(const std::string& name) {
+  if (name.rfind("cuda", 0) == 0 && !torch::cuda::is_available())
+    throw Error("device \"" + name + "\": this libtorch has no usable CUDA device");
+  try {
+    return torch::Device(name);
+  } catch (const c10::Error&) {
+    throw Error("device \"" + name + "\": not a device name (use cpu or cuda[:k])");
+  }
+}
 
 Policy load_torch_policy(const std::string& model_path, const ModelExpectation& expected,
                          const PolicyOptions& options) {

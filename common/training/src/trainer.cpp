@@ -14,6 +14,7 @@
 
 #include "lagat/dataset/loader.hpp"
 #include "lagat/dataset/store.hpp"
+#include "lagat/inference/policy.hpp"
 #include "lagat/model/model_io.hpp"
 #include "lagat/training/checkpoint.hpp"
 #include "lagat/training/dagger.hpp"
@@ -52,16 +53,6 @@ Split split_episodes(const TrajectoryData& data, double fraction, uint64_t seed)
   for (size_t k = 0; k < order.size(); ++k)
     (k < held ? val : train)->episodes.push_back(data.episodes[order[k]]);
   return {train, val->episodes.empty() ? nullptr : val};
-}
-
-torch::Device parse_device(const std::string& name) {
-  if (name.rfind("cuda", 0) == 0 && !torch::cuda::is_available())
-    throw Error("--device " + name + ": this libtorch has no usable CUDA device");
-  try {
-    return torch::Device(name);
-  } catch (const c10::Error&) {
-    throw Error("--device " + name + ": not a device (use cpu or cuda[:k])");
-  }
 }
 
 // The loader's buffers as tensors on `device` (from_blob: no copy on the CPU).
@@ -243,6 +234,24 @@ TrajectoryData read_dagger_episodes(const std::string& path, long long belong) {
   return d;
 }
 
+// A DAgger round with the current weights. On the CPU the rollouts run them in
+// the Eigen engine (the logits libtorch gives, to ~1e-6: docs/model.md), one
+// rollout per core; on a GPU the module itself, one rollout at a time.
+DaggerReport dagger_round(Magat& model, const torch::Device& device,
+                          const std::vector<DaggerInstance>& pool, const DaggerOptions& options,
+                          std::mt19937_64& rng, TrajectoryData* added) {
+  if (device.is_cpu()) {
+    const ModelMetadata m = describe_model(model);
+    const PolicyActionModel<Policy> current(
+        std::make_shared<const Policy>(make_eigen_backend(m, weights_of(model)), m));
+    return run_dagger_round(current, pool, options, rng, added);
+  }
+  DaggerOptions one = options;
+  one.jobs = 1;
+  const MagatActionModel current(model, device);
+  return run_dagger_round(current, pool, one, rng, added);
+}
+
 }  // namespace
 
 TrainSummary train_policy(const TrainOptions& o) {
@@ -386,9 +395,8 @@ TrainSummary train_policy(const TrainOptions& o) {
     }
     if (dagger.enabled() && epoch % dagger.every == 0 && epoch < total_epochs) {
       model->eval();
-      const MagatActionModel current(model, device);
       TrajectoryData add;
-      const DaggerReport d = run_dagger_round(current, dagger_instances, dagger, state.rng, &add);
+      const DaggerReport d = dagger_round(model, device, dagger_instances, dagger, state.rng, &add);
       model->train();
       if (!add.episodes.empty()) {
         ensure_directory(o.out_dir);
@@ -404,9 +412,10 @@ TrainSummary train_policy(const TrainOptions& o) {
       r.dagger_added = d.added;
       spdlog::info(
           "DAgger after epoch {}: {} of {} rollouts failed, {} expert episodes added ({} "
-          "agent-steps; expert unsolved {}, errors {}) in {:.1f} s; {} DAgger episodes in {}",
+          "agent-steps; expert unsolved {}, errors {}) in {:.1f} s (rollouts {:.1f} s); {} DAgger "
+          "episodes in {}",
           epoch, d.failed, d.sampled, d.added, d.added_agent_steps, d.expert_unsolved, d.errors,
-          d.seconds, state.dagger_episodes, dagger_path);
+          d.seconds, d.rollout_seconds, state.dagger_episodes, dagger_path);
     }
     state.epoch = epoch;
     state.history.push_back(r);

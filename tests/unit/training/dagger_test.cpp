@@ -155,6 +155,26 @@ TEST_F(DaggerTest, SamplingFollowsTheRng) {
   EXPECT_EQ(ids(4).size(), pool.size());
 }
 
+// Rollouts on several threads give the round one thread gives: the same failures,
+// the same episodes in the sampled order.
+TEST_F(DaggerTest, ParallelRolloutsGiveTheSameRound) {
+  options_.instances = 12;
+  auto episodes = [&](int jobs, DaggerReport* r) {
+    options_.jobs = jobs;
+    TrajectoryData added;
+    *r = round(StayModel(), &added);
+    std::vector<std::pair<std::string, Config>> out;
+    for (const Episode& e : added.episodes) out.emplace_back(e.instance_id, e.config(0));
+    return out;
+  };
+  DaggerReport one, three;
+  const auto sequential = episodes(1, &one), parallel = episodes(3, &three);
+  EXPECT_EQ(parallel, sequential);
+  EXPECT_EQ(three.failed, one.failed);
+  EXPECT_EQ(three.added, 12);
+  EXPECT_LE(three.rollout_seconds, three.seconds);
+}
+
 class DaggerTrainingTest : public DaggerTest {
  protected:
   void SetUp() override {

@@ -27,6 +27,10 @@ struct GraphBatch {
   void check(const ObsSpec& obs) const;
 };
 
+// "cpu", "cuda", "cuda:1" as a torch device; lagat::Error naming the device when
+// it is not one or this libtorch has no CUDA (train, finetune, the torch backend).
+torch::Device parse_device(const std::string& name);
+
 // One configuration as the observation builder and build_comm_graph produce it
 // (num_agents x obs.floats_per_agent() floats), as a batch on `device`. On the
 // CPU the tensors wrap the caller's arrays (valid while those live). Throws

@@ -21,6 +21,7 @@ struct DaggerOptions {
   int instances = 500;     // training instances sampled per round
   double step_factor = 2;  // rollout step limit = ceil(step_factor * expert makespan)
   std::vector<double> expert_timeouts_s{1, 5, 15, 60};  // staged limits from the last config
+  int jobs = 0;  // rollouts at once (0: one per hardware thread); the expert runs one at a time
   bool progress = true;
 
   bool enabled() const { return !index_path.empty() && every > 0 && instances > 0; }
@@ -55,12 +56,14 @@ struct DaggerReport {
   int expert_unsolved = 0;  // failures the expert did not solve within the last limit
   int errors = 0;           // instances that could not be loaded (logged, skipped)
   long long added_agent_steps = 0;
-  double seconds = 0;
+  double rollout_seconds = 0;  // the rollouts alone (parallel over DaggerOptions::jobs)
+  double seconds = 0;          // the whole round
 };
 
 // One round: samples min(options.instances, pool.size()) instances without
-// replacement from `rng`, rolls `model` out on each and appends the expert's
-// episodes (maps deduplicated by name and cells) to *added.
+// replacement from `rng`, rolls `model` out on each (options.jobs rollouts at
+// once: `model` must be thread-safe) and appends the expert's episodes (maps
+// deduplicated by name and cells) to *added, in the sampled order.
 DaggerReport run_dagger_round(const ActionModel& model, const std::vector<DaggerInstance>& pool,
                               const DaggerOptions& options, std::mt19937_64& rng,
                               TrajectoryData* added);
