@@ -53,8 +53,8 @@ TEST(MagatGuidance, RandomWeightsRunThroughTheSearch) {
 }
 
 TEST(MagatGuidance, ShippedModelGuidesTheSearch) {
-  if (!std::filesystem::exists(weights_path_for(shipped_model())))
-    GTEST_SKIP() << "no shipped model";
+  // model.pt present but model.h5 missing is a packaging error: the test fails then.
+  if (!std::filesystem::exists(shipped_model())) GTEST_SKIP() << "no shipped model";
   const Policy policy(shipped_model(), ModelExpectation{});
   gen::Rng rng(6);
   expect_guided_runs(policy,

@@ -236,7 +236,8 @@ TEST(Policy, ShippedModelThroughTheEigenBackend) {
   const std::string model =
       (std::filesystem::path(__FILE__).parent_path() / "../../../models/magat-quick/model.pt")
           .string();
-  if (!std::filesystem::exists(weights_path_for(model))) GTEST_SKIP() << "no shipped model.h5";
+  // The shipped model is model.pt + model.h5 + model.json: a missing model.h5 fails here.
+  if (!std::filesystem::exists(model)) GTEST_SKIP() << "no shipped model";
   const Policy policy(model, ModelExpectation{});
   EXPECT_EQ(policy.backend(), "eigen");
   const Scene s = random_scene(30, 7);

@@ -576,7 +576,8 @@ TEST(EigenBackend, EqualsTorchOnTheShippedModel) {
   const std::string model =
       (std::filesystem::path(__FILE__).parent_path() / "../../../models/magat-quick/model.pt")
           .string();
-  if (!std::filesystem::exists(weights_path_for(model))) GTEST_SKIP() << "no shipped model.h5";
+  // The shipped model is model.pt + model.h5 + model.json: a missing model.h5 fails here.
+  if (!std::filesystem::exists(model)) GTEST_SKIP() << "no shipped model";
   expect_agreement(model);
 }
 
