@@ -56,9 +56,11 @@ TEST(MagatGuidance, ShippedModelGuidesTheSearch) {
   // model.pt present but model.h5 missing is a packaging error: the test fails then.
   if (!std::filesystem::exists(shipped_model())) GTEST_SKIP() << "no shipped model";
   const Policy policy(shipped_model(), ModelExpectation{});
+  // 16 agents: a first solution in ~0.16 s in Release, so 5 s leaves room for the
+  // sanitizer build on a loaded machine (32 agents took ~0.4 s and once missed 5 s there).
   gen::Rng rng(6);
   expect_guided_runs(policy,
-                     gen::place_agents(gen::resolve_map("dense-warehouse").grid, 32,
+                     gen::place_agents(gen::resolve_map("dense-warehouse").grid, 16,
                                        gen::Placement::kDistinct, rng),
                      5000, true);
 }
