@@ -71,9 +71,7 @@ const WeightTensor& ModelWeights::get(const std::string& name,
 }
 
 std::string weights_path_for(const std::string& model_path) {
-  const fs::path p(model_path);
-  if (fs::is_directory(p)) return (p / "model.h5").string();
-  return fs::path(p).replace_extension(".h5").string();
+  return model_file_for(model_path, ".h5");
 }
 
 void write_model_weights(const std::string& path, const ModelMetadata& m, const ModelWeights& w) {

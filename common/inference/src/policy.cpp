@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 
 #include "lagat/inference/eigen_magat.hpp"
 #include "lagat/inference/model_weights.hpp"
@@ -58,20 +57,6 @@ void InferenceBackend::forward(int n, const float* observations, const CommGraph
 std::unique_ptr<InferenceBackend> make_eigen_backend(const ModelMetadata& metadata,
                                                      const ModelWeights& weights, int threads) {
   return std::make_unique<EigenBackend>(metadata, weights, threads);
-}
-
-ModelMetadata read_checked_metadata(const std::string& model_path,
-                                    const ModelExpectation& expected) {
-  const std::string json = std::filesystem::is_directory(model_path)
-                               ? (std::filesystem::path(model_path) / "model.json").string()
-                               : metadata_path_for(model_path);
-  ModelMetadata m = read_model_metadata(json);
-  check_model_metadata(m, expected, json);
-  const int64_t count = parameter_count(magat_parameter_shapes(m.architecture, m.observation));
-  if (count != m.parameter_count)
-    throw Error(json + ": parameter_count " + std::to_string(m.parameter_count) +
-                " does not match its architecture (" + std::to_string(count) + ")");
-  return m;
 }
 
 Policy::Policy(const std::string& model_path, const ModelExpectation& expected,

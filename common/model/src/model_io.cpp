@@ -77,15 +77,10 @@ void save_model(Magat& model, const std::string& weights_path, const ModelMetada
 
 LoadedModel load_model(const std::string& weights_path, const ModelExpectation& expected,
                        const torch::Device& device) {
-  const std::string json_path = metadata_path_for(weights_path);
   LoadedModel loaded;
-  loaded.metadata = read_model_metadata(json_path);
-  check_model_metadata(loaded.metadata, expected, json_path);
+  // The checks the Eigen backend makes too: spec, format, parameter_count.
+  loaded.metadata = read_checked_metadata(weights_path, expected);
   loaded.model = Magat(loaded.metadata.architecture, loaded.metadata.observation);
-  const int64_t count = count_parameters(*loaded.model);
-  if (count != loaded.metadata.parameter_count)
-    throw Error(json_path + ": parameter_count " + std::to_string(loaded.metadata.parameter_count) +
-                " does not match its architecture (" + std::to_string(count) + ")");
   const std::string bytes = read_file(weights_path);
   torch::serialize::InputArchive archive;
   try {

@@ -156,8 +156,14 @@ ModelMetadata model_metadata_from_json(const json& j, const std::string& source)
   return m;
 }
 
+std::string model_file_for(const std::string& model_path, const std::string& extension) {
+  const std::filesystem::path p(model_path);
+  if (std::filesystem::is_directory(p)) return (p / ("model" + extension)).string();
+  return std::filesystem::path(p).replace_extension(extension).string();
+}
+
 std::string metadata_path_for(const std::string& weights_path) {
-  return std::filesystem::path(weights_path).replace_extension(".json").string();
+  return model_file_for(weights_path, ".json");
 }
 
 ModelMetadata read_model_metadata(const std::string& json_path) {
@@ -190,6 +196,18 @@ void check_model_metadata(const ModelMetadata& m, const ModelExpectation& expect
     throw Error(source + ": the model's architecture (" + m.architecture.describe() +
                 ") differs from the expected one (" + expected.architecture.describe() + ")");
   m.architecture.validate(m.observation);
+}
+
+ModelMetadata read_checked_metadata(const std::string& model_path,
+                                    const ModelExpectation& expected) {
+  const std::string json = metadata_path_for(model_path);
+  ModelMetadata m = read_model_metadata(json);
+  check_model_metadata(m, expected, json);
+  const int64_t count = parameter_count(magat_parameter_shapes(m.architecture, m.observation));
+  if (count != m.parameter_count)
+    throw Error(json + ": parameter_count " + std::to_string(m.parameter_count) +
+                " does not match its architecture (" + std::to_string(count) + ")");
+  return m;
 }
 
 }  // namespace lagat

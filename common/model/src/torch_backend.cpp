@@ -5,7 +5,6 @@
 #include <torch/cuda.h>
 
 #include <algorithm>
-#include <filesystem>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
@@ -85,10 +84,7 @@ Policy load_torch_policy(const std::string& model_path, const ModelExpectation& 
                          const PolicyOptions& options) {
   const torch::Device device = parse_device(options.device);
   // DIR means DIR/model.pt, as the Eigen backend reads DIR/model.h5.
-  const std::string pt = std::filesystem::is_directory(model_path)
-                             ? (std::filesystem::path(model_path) / "model.pt").string()
-                             : model_path;
-  LoadedModel loaded = load_model(pt, expected, device);
+  LoadedModel loaded = load_model(model_file_for(model_path, ".pt"), expected, device);
   ModelMetadata metadata = loaded.metadata;
   return Policy(std::make_unique<TorchBackend>(std::move(loaded), device, options.channels_last),
                 std::move(metadata));

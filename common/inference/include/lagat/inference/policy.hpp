@@ -86,9 +86,4 @@ class Policy {
 std::unique_ptr<InferenceBackend> make_eigen_backend(const ModelMetadata& metadata,
                                                      const ModelWeights& weights, int threads = 1);
 
-// model.json of the model at `model_path` (DIR/model.pt, DIR/model.h5 or DIR),
-// checked against `expected`.
-ModelMetadata read_checked_metadata(const std::string& model_path,
-                                    const ModelExpectation& expected);
-
 }  // namespace lagat

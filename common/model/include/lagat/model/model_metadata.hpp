@@ -47,7 +47,11 @@ ModelConfig model_config_from_json(const nlohmann::json& j, const std::string& s
 ObsSpec obs_spec_from_json(const nlohmann::json& j, const std::string& source);
 ModelMetadata model_metadata_from_json(const nlohmann::json& j, const std::string& source);
 
-// model.json beside model.pt: "DIR/model.pt" -> "DIR/model.json".
+// A model's files by extension, for a model given as DIR/model.pt, DIR/model.h5,
+// DIR/model.json or DIR: ("DIR/model.pt", ".json") -> "DIR/model.json",
+// ("DIR", ".h5") -> "DIR/model.h5".
+std::string model_file_for(const std::string& model_path, const std::string& extension);
+// model.json beside model.pt: "DIR/model.pt" -> "DIR/model.json" (DIR -> DIR/model.json).
 std::string metadata_path_for(const std::string& weights_path);
 ModelMetadata read_model_metadata(const std::string& json_path);  // throws ParseError/Error
 void write_model_metadata(const std::string& json_path, const ModelMetadata& m);  // atomic
@@ -64,5 +68,11 @@ struct ModelExpectation {
 // asked) a different architecture.
 void check_model_metadata(const ModelMetadata& m, const ModelExpectation& expected,
                           const std::string& source);
+
+// model.json of the model at `model_path` (DIR/model.pt, DIR/model.h5 or DIR),
+// checked against `expected` and its parameter_count against its architecture:
+// what every backend checks before it reads weights.
+ModelMetadata read_checked_metadata(const std::string& model_path,
+                                    const ModelExpectation& expected);
 
 }  // namespace lagat
