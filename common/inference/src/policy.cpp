@@ -30,20 +30,6 @@ class EigenBackend : public InferenceBackend {
   EigenMagat model_;
 };
 
-std::vector<ActionProbabilities> rows_of(const std::vector<float>& logits, bool softmax) {
-  std::vector<ActionProbabilities> out(logits.size() / kNumActions);
-  for (size_t i = 0; i < out.size(); ++i) {
-    const float* l = &logits[i * kNumActions];
-    std::copy(l, l + kNumActions, out[i].begin());
-    if (!softmax) continue;
-    const float top = *std::max_element(l, l + kNumActions);
-    float sum = 0;
-    for (float& p : out[i]) sum += (p = std::exp(p - top));
-    for (float& p : out[i]) p /= sum;
-  }
-  return out;
-}
-
 }  // namespace
 
 void InferenceBackend::forward(int n, const float* observations, const CommGraph& graph,
@@ -52,6 +38,20 @@ void InferenceBackend::forward(int n, const float* observations, const CommGraph
   features.resize(static_cast<size_t>(n) * node_features());
   encode(n, observations, features.data());
   decode(n, features.data(), graph, logits);
+}
+
+std::vector<ActionProbabilities> action_rows(const float* logits, int n, bool softmax) {
+  std::vector<ActionProbabilities> out(static_cast<size_t>(std::max(0, n)));
+  for (size_t i = 0; i < out.size(); ++i) {
+    const float* l = logits + i * kNumActions;
+    std::copy(l, l + kNumActions, out[i].begin());
+    if (!softmax) continue;
+    const float top = *std::max_element(l, l + kNumActions);
+    float sum = 0;
+    for (float& p : out[i]) sum += (p = std::exp(p - top));
+    for (float& p : out[i]) p /= sum;
+  }
+  return out;
 }
 
 std::unique_ptr<InferenceBackend> make_eigen_backend(const ModelMetadata& metadata,
@@ -118,18 +118,18 @@ std::vector<float> Policy::raw_logits(int n, const float* obs, const CommGraph& 
 
 std::vector<ActionProbabilities> Policy::action_probabilities(int n, const float* observations,
                                                               const CommGraph& graph) const {
-  return rows_of(raw_logits(n, observations, graph, nullptr), /*softmax=*/true);
+  return action_rows(raw_logits(n, observations, graph, nullptr).data(), n, /*softmax=*/true);
 }
 
 std::vector<ActionProbabilities> Policy::action_probabilities(int n, const float* observations,
                                                               const CommGraph& graph,
                                                               EncoderCache* cache) const {
-  return rows_of(raw_logits(n, observations, graph, cache), /*softmax=*/true);
+  return action_rows(raw_logits(n, observations, graph, cache).data(), n, /*softmax=*/true);
 }
 
 std::vector<ActionProbabilities> Policy::logits(int n, const float* observations,
                                                 const CommGraph& graph) const {
-  return rows_of(raw_logits(n, observations, graph, nullptr), /*softmax=*/false);
+  return action_rows(raw_logits(n, observations, graph, nullptr).data(), n, /*softmax=*/false);
 }
 
 const ModelMetadata& Policy::metadata() const { return metadata_; }

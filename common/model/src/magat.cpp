@@ -233,13 +233,8 @@ torch::Tensor MagatImpl::forward_encoded(torch::Tensor x, const GraphBatch& batc
 
 std::vector<std::array<float, kNumActions>> action_rows(const torch::Tensor& logits, bool softmax) {
   torch::InferenceMode guard;
-  const torch::Tensor t =
-      (softmax ? torch::softmax(logits, 1) : logits).to(torch::kCPU, torch::kFloat).contiguous();
-  std::vector<std::array<float, kNumActions>> out(static_cast<size_t>(t.size(0)));
-  const float* p = t.data_ptr<float>();
-  for (size_t i = 0; i < out.size(); ++i)
-    std::copy(p + i * kNumActions, p + (i + 1) * kNumActions, out[i].begin());
-  return out;
+  const torch::Tensor t = logits.to(torch::kCPU, torch::kFloat).contiguous();
+  return action_rows(t.data_ptr<float>(), static_cast<int>(t.size(0)), softmax);
 }
 
 int64_t count_parameters(const torch::nn::Module& module) {

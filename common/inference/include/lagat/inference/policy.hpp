@@ -82,6 +82,11 @@ class Policy {
   ModelMetadata metadata_;
 };
 
+// One row per agent of n x kNumActions logits: the softmax of each row
+// (`softmax`, max-shifted) or the logits themselves. Every reading of the model's
+// output goes through it (Policy; the trainer's rollouts through magat.hpp).
+std::vector<ActionProbabilities> action_rows(const float* logits, int n, bool softmax);
+
 // The Eigen backend for weights already in memory (tests, benchmarks).
 std::unique_ptr<InferenceBackend> make_eigen_backend(const ModelMetadata& metadata,
                                                      const ModelWeights& weights, int threads = 1);

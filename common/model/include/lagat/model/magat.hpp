@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "lagat/inference/policy.hpp"
 #include "lagat/model/model_config.hpp"
 #include "lagat/obs/comm_graph.hpp"
 
@@ -124,9 +125,9 @@ class MagatImpl : public torch::nn::Module {
 };
 TORCH_MODULE(Magat);
 
-// One row per agent of a [N, 5] logits tensor, on the host: the softmax of
-// each row (`softmax`) or the logits themselves. Shared by Policy (solve) and the
-// trainer's MagatActionModel (DAgger), so both read the model the same way.
+// One row per agent of a [N, 5] logits tensor, on the host, through the
+// torch-free action_rows(const float*, ...) that Policy uses: the trainer's
+// MagatActionModel (DAgger) reads the model as solve does.
 std::vector<std::array<float, kNumActions>> action_rows(const torch::Tensor& logits, bool softmax);
 
 int64_t count_parameters(const torch::nn::Module& module);
