@@ -7,6 +7,21 @@ foreach(d ${LAGAT_COMMON_DIRS})
     list(APPEND LAGAT_COMMON_ORDER ${d})
   endif()
 endforeach()
+
+# Eigen's kernels are chosen at compile time: without -march the GEMMs run SSE2
+# (3.5x slower here than AVX-512). Only the kernel translation units get the flag
+# (the Eigen inference engine, the fused training attention; Eigen is used nowhere
+# else), so LAGAT_NATIVE=OFF gives binaries for any x86-64.
+option(LAGAT_NATIVE "Compile the Eigen kernels for this machine's CPU (-march=native)" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native LAGAT_HAS_MARCH_NATIVE)
+# GCC 12 warns inside its own avx512fintrin.h (_mm512_undefined_ps reads as an
+# uninitialised value, GCC bug 105593): a false positive, muted for these files only.
+set(LAGAT_KERNEL_FLAGS -Wno-maybe-uninitialized)
+if(LAGAT_NATIVE AND LAGAT_HAS_MARCH_NATIVE)
+  list(APPEND LAGAT_KERNEL_FLAGS -march=native)
+endif()
+
 foreach(d ${LAGAT_COMMON_ORDER})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})

@@ -29,9 +29,15 @@ foreach(t ${LAGAT_TORCH_TARGETS})
   endif()
 endforeach()
 
-add_library(lagat_model src/magat.cpp src/model_io.cpp src/torch_backend.cpp)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+add_library(lagat_model src/magat.cpp src/edge_attention.cpp src/model_io.cpp src/torch_backend.cpp)
 target_include_directories(lagat_model PUBLIC include)
-target_link_libraries(lagat_model PUBLIC lagat_model_spec lagat_inference ${TORCH_LIBRARIES})
+target_link_libraries(lagat_model PUBLIC lagat_model_spec lagat_inference ${TORCH_LIBRARIES}
+                      PRIVATE Eigen3::Eigen)
+# The fused attention kernel is Eigen code: compiled for this CPU, without the
+# precompiled torch header (built without -march, it would not match).
+set_source_files_properties(src/edge_attention.cpp PROPERTIES COMPILE_OPTIONS "${LAGAT_KERNEL_FLAGS}"
+                            SKIP_PRECOMPILE_HEADERS ON)
 # Torch's flags (e.g. the C++11 ABI define) must reach every user of the headers.
 separate_arguments(LAGAT_TORCH_FLAGS UNIX_COMMAND "${TORCH_CXX_FLAGS}")
 target_compile_options(lagat_model PUBLIC ${LAGAT_TORCH_FLAGS})

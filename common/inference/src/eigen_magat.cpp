@@ -267,14 +267,10 @@ void EigenMagat::Impl::load_graph(const ModelWeights& w) {
   const int f = config.node_features, de = config.edge_features;
   edge_hidden = dense_from(w, "edge_mlp.hidden", kEdgeFeatures, config.edge_hidden, true);
   edge_out = dense_from(w, "edge_mlp.out", config.edge_hidden, de, true);
-  const int r = obs.comm_radius, width = 2 * r + 1;
-  edge_table.resize(width * width, de);
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx) {
-      const float feature[kEdgeFeatures] = {static_cast<float>(dx), static_cast<float>(dy),
-                                            static_cast<float>(std::abs(dx) + std::abs(dy))};
-      edge_embedding(feature, edge_table.row((dy + r) * width + dx + r).data());
-    }
+  const std::vector<float> inputs = edge_table_features(obs.comm_radius);
+  edge_table.resize(edge_table_rows(obs.comm_radius), de);
+  for (int row = 0; row < edge_table.rows(); ++row)
+    edge_embedding(&inputs[static_cast<size_t>(row) * kEdgeFeatures], edge_table.row(row).data());
   for (int k = 0; k < config.gat_layers; ++k) {
     const std::string name = "gat." + std::to_string(k);
     const Dense theta_n = dense_from(w, name + ".theta_n", f, f, false);
@@ -396,16 +392,13 @@ void EigenMagat::Impl::group_edges(int n, const CommGraph& g, Workspace& ws) con
   std::vector<int> fill(ws.start.begin(), ws.start.end() - 1);
   for (size_t k = 0; k < e; ++k) ws.order[fill[g.dst[k]]++] = static_cast<int>(k);
   // Each edge's φ row: from the table for integer offsets within R_comm, else computed.
-  const int r = obs.comm_radius, width = 2 * r + 1, de = config.edge_features;
+  const int de = config.edge_features;
   ws.edge_rows.resize(e);
   std::vector<size_t> extra;
   for (size_t k = 0; k < e; ++k) {
-    const float* f = &g.features[k * kEdgeFeatures];
-    const float dx = std::nearbyint(f[0]), dy = std::nearbyint(f[1]);
-    if (dx == f[0] && dy == f[1] && std::abs(dx) <= r && std::abs(dy) <= r &&
-        f[2] == std::abs(dx) + std::abs(dy))
-      ws.edge_rows[k] =
-          edge_table.row((static_cast<int>(dy) + r) * width + static_cast<int>(dx) + r).data();
+    const int row = edge_table_row(&g.features[k * kEdgeFeatures], obs.comm_radius);
+    if (row >= 0)
+      ws.edge_rows[k] = edge_table.row(row).data();
     else
       extra.push_back(k);
   }

@@ -82,6 +82,14 @@ GraphBatch graph_only_batch_of(int n, const CommGraph& g, const torch::Device& d
   return b;
 }
 
+namespace {
+// A linear layer in `type` arithmetic (a no-op cast for float32): x W^T + b.
+torch::Tensor linear_in(const torch::Tensor& x, const nn::LinearImpl& l, torch::Dtype type) {
+  return torch::linear(x.to(type), l.weight.to(type),
+                       l.bias.defined() ? l.bias.to(type) : torch::Tensor());
+}
+}  // namespace
+
 // ---- CNN encoder ----
 
 CnnEncoderImpl::CnnEncoderImpl(const ModelConfig& config, const ObsSpec& obs)
@@ -93,20 +101,23 @@ CnnEncoderImpl::CnnEncoderImpl(const ModelConfig& config, const ObsSpec& obs)
     const bool padded = pool_after_ == 0 || static_cast<int>(k) < pool_after_;
     convs_->push_back(
         nn::Conv2d(nn::Conv2dOptions(in, config.conv_channels[k], 3).padding(padded ? 1 : 0)));
+    padding_.push_back(padded ? 1 : 0);
     in = config.conv_channels[k];
   }
   const int side = config.encoder_output_side(obs.side());
   project_ = register_module("project", nn::Linear(in * side * side, config.node_features));
 }
 
-torch::Tensor CnnEncoderImpl::forward(torch::Tensor x) {
+torch::Tensor CnnEncoderImpl::forward(torch::Tensor x, torch::Dtype type) {
+  if (type != torch::kFloat) x = x.to(type).contiguous(at::MemoryFormat::ChannelsLast);
+  auto pool = [&] { x = torch::max_pool2d(x, 2); };
   for (size_t k = 0; k < convs_->size(); ++k) {
-    if (pool_after_ > 0 && static_cast<int>(k) == pool_after_) x = torch::max_pool2d(x, 2);
-    x = torch::relu(convs_[k]->as<nn::Conv2d>()->forward(x));
+    if (pool_after_ > 0 && static_cast<int>(k) == pool_after_) pool();
+    const nn::Conv2dImpl& conv = *convs_[k]->as<nn::Conv2d>();
+    x = torch::relu(torch::conv2d(x, conv.weight.to(type), conv.bias.to(type), 1, padding_[k]));
   }
-  if (pool_after_ > 0 && pool_after_ == static_cast<int>(convs_->size()))
-    x = torch::max_pool2d(x, 2);
-  return torch::relu(project_(x.flatten(1)));
+  if (pool_after_ > 0 && pool_after_ == static_cast<int>(convs_->size())) pool();
+  return torch::relu(linear_in(x.flatten(1), *project_, type)).to(torch::kFloat);
 }
 
 // ---- edge MLP φ ----
@@ -183,6 +194,19 @@ torch::Tensor GraphAttentionImpl::forward(torch::Tensor x, torch::Tensor edge_in
   return torch::relu(W_R(x) + node_part + W_e(edge_part));
 }
 
+torch::Tensor GraphAttentionImpl::forward(torch::Tensor x, const torch::Tensor& table,
+                                          const EdgeGroups& groups, torch::Dtype type) {
+  // The four products of x as one GEMM: [W_R | W_n | Θ_n | Θ_eᵀ] x.
+  const int64_t f = x.size(1), de = table.size(1);
+  const torch::Tensor w =
+      torch::cat({W_R->weight, W_n->weight, theta_n->weight, theta_e->weight.t()}).to(type);
+  const torch::Tensor p = torch::linear(x.to(type), w).to(torch::kFloat);
+  const auto [node_part, edge_part] = edge_attention(x, p.narrow(1, 2 * f, f), p.narrow(1, f, f),
+                                                     p.narrow(1, 3 * f, de), table, groups, slope_);
+  return torch::relu(p.narrow(1, 0, f) + W_R->bias + node_part +
+                     linear_in(edge_part, *W_e, type).to(torch::kFloat));
+}
+
 // ---- decoder ----
 
 ActionDecoderImpl::ActionDecoderImpl(const ModelConfig& config) {
@@ -195,12 +219,12 @@ ActionDecoderImpl::ActionDecoderImpl(const ModelConfig& config) {
   layers_->push_back(nn::Linear(in, kNumActions));
 }
 
-torch::Tensor ActionDecoderImpl::forward(torch::Tensor x) {
+torch::Tensor ActionDecoderImpl::forward(torch::Tensor x, torch::Dtype type) {
   for (size_t k = 0; k < layers_->size(); ++k) {
-    x = layers_[k]->as<nn::Linear>()->forward(x);
+    x = linear_in(x, *layers_[k]->as<nn::Linear>(), type);
     if (k + 1 < layers_->size()) x = torch::relu(x);
   }
-  return x;
+  return x.to(torch::kFloat);
 }
 
 // ---- MAGAT* ----
@@ -221,10 +245,54 @@ torch::Tensor MagatImpl::forward(const GraphBatch& batch) {
 }
 
 torch::Tensor MagatImpl::encode(const torch::Tensor& observations) {
-  return encoder_(observations);
+  return encoder_->forward(observations, compute_type_);
 }
 
+void MagatImpl::set_compute_type(torch::Dtype type) {
+  if (type != torch::kFloat && type != torch::kBFloat16)
+    throw Error("MAGAT*: the compute type must be float32 or bfloat16");
+  compute_type_ = type;
+}
+
+namespace {
+
+// φ's rows for a CPU batch: the (2 R_comm + 1)^2 offsets of the table, then one
+// row per edge whose features are not such an offset; codes[e] is edge e's row.
+struct EdgeRows {
+  torch::Tensor inputs;  // float [C, 3]
+  torch::Tensor codes;   // int64 [E]
+};
+
+EdgeRows edge_rows(const torch::Tensor& edge_features, int comm_radius) {
+  const torch::Tensor f = edge_features.contiguous();
+  const int64_t e = f.size(0);
+  std::vector<float> inputs = edge_table_features(comm_radius);
+  torch::Tensor codes = torch::empty({e}, torch::kLong);
+  int64_t* c = codes.data_ptr<int64_t>();
+  const float* p = f.data_ptr<float>();
+  for (int64_t k = 0; k < e; ++k) {
+    c[k] = edge_table_row(p + k * kEdgeFeatures, comm_radius);
+    if (c[k] >= 0) continue;
+    c[k] = static_cast<int64_t>(inputs.size() / kEdgeFeatures);
+    inputs.insert(inputs.end(), p + k * kEdgeFeatures, p + (k + 1) * kEdgeFeatures);
+  }
+  const int64_t rows = static_cast<int64_t>(inputs.size() / kEdgeFeatures);
+  return {torch::from_blob(inputs.data(), {rows, kEdgeFeatures}, torch::kFloat).clone(), codes};
+}
+
+}  // namespace
+
 torch::Tensor MagatImpl::forward_encoded(torch::Tensor x, const GraphBatch& batch) {
+  if (x.device().is_cpu()) {
+    // φ once per distinct offset and the fused attention (edge_attention.hpp).
+    const EdgeRows rows = edge_rows(batch.edge_features, obs_.comm_radius);
+    const torch::Tensor table = edge_encoder_(rows.inputs);
+    const EdgeGroups groups =
+        group_edges(batch.edge_index[0], batch.edge_index[1], rows.codes, x.size(0), table.size(0));
+    for (size_t k = 0; k < gat_->size(); ++k)
+      x = gat_[k]->as<GraphAttention>()->forward(x, table, groups, compute_type_);
+    return decoder_->forward(x, compute_type_);
+  }
   const torch::Tensor w = edge_encoder_(batch.edge_features);
   for (size_t k = 0; k < gat_->size(); ++k)
     x = gat_[k]->as<GraphAttention>()->forward(x, batch.edge_index, w);

@@ -1,10 +1,32 @@
 #include "lagat/model/model_config.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "lagat/util/error.hpp"
 
 namespace lagat {
+
+int edge_table_rows(int comm_radius) { return (2 * comm_radius + 1) * (2 * comm_radius + 1); }
+
+int edge_table_row(const float* f, int r) {
+  const float dx = std::nearbyint(f[0]), dy = std::nearbyint(f[1]);
+  if (dx != f[0] || dy != f[1] || std::abs(dx) > r || std::abs(dy) > r ||
+      f[2] != std::abs(dx) + std::abs(dy))
+    return -1;
+  return (static_cast<int>(dy) + r) * (2 * r + 1) + static_cast<int>(dx) + r;
+}
+
+std::vector<float> edge_table_features(int r) {
+  std::vector<float> t;
+  t.reserve(static_cast<size_t>(edge_table_rows(r)) * kEdgeFeatures);
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx)
+      t.insert(t.end(), {static_cast<float>(dx), static_cast<float>(dy),
+                         static_cast<float>(std::abs(dx) + std::abs(dy))});
+  return t;
+}
 
 bool same_obs_spec(const ObsSpec& a, const ObsSpec& b) {
   return a.fov_radius == b.fov_radius && a.comm_radius == b.comm_radius;

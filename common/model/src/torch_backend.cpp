@@ -80,6 +80,30 @@ torch::Device parse_device(const std::string& name) {
   }
 }
 
+torch::Dtype parse_precision(const std::string& name, const torch::Device& device) {
+  if (name == "fp32") return torch::kFloat;
+  if (name != "bf16" && name != "auto")
+    throw Error("precision \"" + name + "\": use auto, bf16 or fp32");
+#if defined(__x86_64__) && defined(__GNUC__)
+  const bool bf16_dot = __builtin_cpu_supports("avx512bf16");
+  const bool avx512 = __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
+                      __builtin_cpu_supports("avx512dq");
+#else
+  const bool bf16_dot = false, avx512 = false;
+#endif
+  if (name == "auto") return device.is_cpu() && bf16_dot ? torch::kBFloat16 : torch::kFloat;
+  if (!device.is_cpu())
+    throw Error("precision bf16: the bf16 training path is CPU-only (use fp32 on " + device.str() +
+                ")");
+  if (!avx512)
+    throw Error(
+        "precision bf16: this CPU lacks AVX-512 BW/VL/DQ, which oneDNN's bf16 kernels "
+        "need (use fp32)");
+  return torch::kBFloat16;
+}
+
+std::string precision_name(torch::Dtype type) { return type == torch::kBFloat16 ? "bf16" : "fp32"; }
+
 Policy load_torch_policy(const std::string& model_path, const ModelExpectation& expected,
                          const PolicyOptions& options) {
   const torch::Device device = parse_device(options.device);
@@ -114,8 +138,11 @@ int torch_threads() { return at::get_num_threads(); }
 
 void tune_allocator_for_torch() {
 #ifdef __GLIBC__
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum; fixed (no longer adaptive)
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);   // never give the heap top back mid-run
+  // No mmap at all: a training batch's activations are 30-100 MB each, above
+  // glibc's largest mmap threshold (32 MB), and were mmap'ed fresh (and faulted
+  // in page by page) on every allocation (docs/model.md "Training speed").
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);  // never give the heap top back mid-run
 #endif
 }
 

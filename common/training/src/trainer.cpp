@@ -89,10 +89,13 @@ struct EpochTotals {
   }
 };
 
+// Validation runs the model in fp32, as solve does, whatever the training precision.
 EpochTotals evaluate(Magat& model, Loader& loader, const ObsSpec& obs, const torch::Device& dev) {
   EpochTotals totals;
   torch::InferenceMode guard;
   model->eval();
+  const torch::Dtype training_type = model->compute_type();
+  model->set_compute_type(torch::kFloat);
   Batch b;
   loader.start_epoch(0);
   while (loader.next(&b)) {
@@ -104,6 +107,7 @@ EpochTotals evaluate(Magat& model, Loader& loader, const ObsSpec& obs, const tor
         F::cross_entropy(logits, t.labels, F::CrossEntropyFuncOptions().reduction(torch::kSum)),
         logits, t.labels);
   }
+  model->set_compute_type(training_type);
   model->train();
   return totals;
 }
@@ -129,8 +133,9 @@ void copy_initial_weights(const TrainOptions& o, Magat& model) {
 }
 
 // Settings a resumed run must share with the run that wrote the checkpoint.
-json resume_settings(const TrainOptions& o, const std::string& data_path) {
+json resume_settings(const TrainOptions& o, const std::string& data_path, torch::Dtype type) {
   json s = {{"data", fs::absolute(data_path).lexically_normal().string()},
+            {"precision", precision_name(type)},
             {"architecture", to_json(o.architecture)},
             {"observation", to_json(o.obs)},
             {"batch_size", o.batch_size},
@@ -166,7 +171,7 @@ void check_resume_settings(const json& saved, const json& now, const std::string
 
 // The finished model's model.json fields.
 ModelMetadata final_metadata(const TrainOptions& o, const TrajectoryData& data, const Split& split,
-                             const TrainingState& state) {
+                             const TrainingState& state, torch::Dtype type) {
   const std::vector<EpochRecord>& history = state.history;
   const DaggerOptions d = o.dagger_options();
   json dagger = "not used (no --index)";
@@ -199,6 +204,7 @@ ModelMetadata final_metadata(const TrainOptions& o, const TrajectoryData& data, 
   info.metrics = {{"profile", o.profile},
                   {"epochs", last.epoch},
                   {"batch_size", o.batch_size},
+                  {"precision", precision_name(type) + " products, fp32 weights and validation"},
                   {"lr", {{"schedule", "cosine per step"}, {"max", o.lr_max}, {"min", o.lr_min}}},
                   {"optimizer", {{"name", "AdamW"}, {"weight_decay", o.weight_decay}}},
                   {"seed", o.seed},
@@ -293,11 +299,13 @@ TrainSummary train_policy(const TrainOptions& o) {
   init_parameters(*model, o.seed);
   if (!o.init_weights.empty()) copy_initial_weights(o, model);
   model->to(device);
+  const torch::Dtype compute_type = parse_precision(o.precision, device);
+  model->set_compute_type(compute_type);
   torch::optim::AdamW optimizer(model->parameters(),
                                 torch::optim::AdamWOptions(o.lr_max).weight_decay(o.weight_decay));
   TrainingState state;
   state.rng.seed(o.seed);
-  state.settings = resume_settings(o, o.data_path);
+  state.settings = resume_settings(o, o.data_path, compute_type);
 
   if (fs::exists(ckpt_path)) {
     if (!o.resume && fs::exists(model_path) &&
@@ -312,7 +320,7 @@ TrainSummary train_policy(const TrainOptions& o) {
     if (!o.resume)
       throw Error(ckpt_path + " exists: pass --resume to continue it, or choose a new --out");
     state = load_checkpoint(ckpt_path, model, optimizer, device);
-    check_resume_settings(state.settings, resume_settings(o, o.data_path), ckpt_path);
+    check_resume_settings(state.settings, resume_settings(o, o.data_path, compute_type), ckpt_path);
     spdlog::info("resuming {} after epoch {} (step {})", ckpt_path, state.epoch, state.step);
   } else if (o.resume) {
     spdlog::info("no checkpoint in {}: starting from scratch", o.out_dir);
@@ -338,10 +346,10 @@ TrainSummary train_policy(const TrainOptions& o) {
   int64_t steps_per_epoch = train_loader->batches_per_epoch();
   spdlog::info(
       "training MAGAT* ({} parameters) on {}: {} train / {} validation episodes, {} "
-      "batches of {} configurations per epoch, epochs {}..{}, device {}",
+      "batches of {} configurations per epoch, epochs {}..{}, device {}, {} products",
       count_parameters(*model), o.data_path, train_data->episodes.size(),
       split.validation ? split.validation->episodes.size() : 0, steps_per_epoch, o.batch_size,
-      state.epoch + 1, total_epochs, device.str());
+      state.epoch + 1, total_epochs, device.str(), precision_name(compute_type));
   model->train();
   Batch batch;
   while (state.epoch < total_epochs &&
@@ -433,7 +441,7 @@ TrainSummary train_policy(const TrainOptions& o) {
   summary.epochs_done = state.epoch;
   summary.history = state.history;
   if (state.epoch >= total_epochs) {
-    save_model(model, model_path, final_metadata(o, data, split, state));
+    save_model(model, model_path, final_metadata(o, data, split, state, compute_type));
     summary.model_path = model_path;
     spdlog::info("wrote {} and {}", model_path, metadata_path_for(model_path));
   } else {

@@ -581,6 +581,50 @@ TEST(EigenBackend, EqualsTorchOnTheShippedModel) {
   expect_agreement(model);
 }
 
+// Training's bf16 products (MagatImpl::set_compute_type) against float32 on the
+// shipped model and real search configurations: the tolerance docs/model.md
+// states (the weights and the attention stay float32; each product rounds its
+// inputs to 8 significant bits).
+TEST(Magat, Bf16ProductsStayCloseToFloat32) {
+  try {
+    parse_precision("bf16", torch::kCPU);
+  } catch (const Error& e) {
+    GTEST_SKIP() << e.what();
+  }
+  const std::string path =
+      (std::filesystem::path(__FILE__).parent_path() / "../../../models/magat-quick/model.pt")
+          .string();
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no shipped model";
+  LoadedModel m = load_model(path, ModelExpectation{});
+  torch::InferenceMode guard;
+  m.model->eval();
+  int rows = 0, same = 0;
+  double worst = 0, mean = 0;
+  for (int n : {8, 64, 128})
+    for (const PolicyInput& in : search_configurations(n, 200 + n).inputs) {
+      const GraphBatch b = graph_batch_of(in.num_agents, in.observations.data(), in.graph,
+                                          m.metadata.observation, torch::kCPU);
+      m.model->set_compute_type(torch::kFloat);
+      const torch::Tensor fp32 = m.model->forward(b);
+      m.model->set_compute_type(torch::kBFloat16);
+      const torch::Tensor bf16 = m.model->forward(b);
+      ASSERT_EQ(bf16.scalar_type(), torch::kFloat);
+      const torch::Tensor diff = (bf16 - fp32).abs() / fp32.abs().clamp_min(1.0);
+      worst = std::max(worst, diff.max().item<double>());
+      mean += diff.sum().item<double>();
+      rows += static_cast<int>(fp32.size(0));
+      same += fp32.argmax(1).eq(bf16.argmax(1)).sum().item<int>();
+    }
+  mean /= rows * kNumActions;
+  std::printf(
+      "bf16 vs fp32: %d agent rows, relative logit difference mean %.2g worst %.2g, "
+      "same argmax on %d\n",
+      rows, mean, worst, same);
+  EXPECT_LE(worst, 0.1);
+  EXPECT_LE(mean, 0.01);
+  EXPECT_GE(same, rows * 0.97) << same << " of " << rows;
+}
+
 // export_model_weights (train export-h5) writes the model.h5 save_model would.
 TEST(EigenBackend, ExportWritesTheSameWeights) {
   test::ScratchDir dir;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lagat/inference/policy.hpp"
+#include "lagat/model/edge_attention.hpp"
 #include "lagat/model/model_config.hpp"
 #include "lagat/obs/comm_graph.hpp"
 
@@ -32,6 +33,15 @@ struct GraphBatch {
 // it is not one or this libtorch has no CUDA (train, finetune, the torch backend).
 torch::Device parse_device(const std::string& name);
 
+// The compute type (MagatImpl::set_compute_type) for a precision name on
+// `device`: "fp32"; "bf16" (the CPU only; lagat::Error on a CPU without the
+// AVX-512 subsets oneDNN's bf16 kernels need); "auto": bf16 on a CPU with
+// AVX-512 bf16 instructions (avx512_bf16 or AMX in /proc/cpuinfo terms), fp32
+// elsewhere (an older CPU would emulate bf16 slower than fp32; a GPU trains fp32).
+torch::Dtype parse_precision(const std::string& name, const torch::Device& device);
+// "bf16" or "fp32".
+std::string precision_name(torch::Dtype type);
+
 // One configuration as the observation builder and build_comm_graph produce it
 // (num_agents x obs.floats_per_agent() floats), as a batch on `device`. On the
 // CPU the tensors wrap the caller's arrays (valid while those live). Throws
@@ -49,12 +59,15 @@ GraphBatch graph_only_batch_of(int num_agents, const CommGraph& graph, const tor
 class CnnEncoderImpl : public torch::nn::Module {
  public:
   CnnEncoderImpl(const ModelConfig& config, const ObsSpec& obs);
-  torch::Tensor forward(torch::Tensor observations);  // [N,C,fov,fov] -> [N,F]
+  // [N,C,fov,fov] -> float [N,F]; `type` as in MagatImpl::set_compute_type (bf16:
+  // channels-last activations).
+  torch::Tensor forward(torch::Tensor observations, torch::Dtype type = torch::kFloat);
 
  private:
   torch::nn::ModuleList convs_;
   torch::nn::Linear project_{nullptr};
   int pool_after_;
+  std::vector<int64_t> padding_;  // per conv layer
 };
 TORCH_MODULE(CnnEncoder);
 
@@ -76,8 +89,15 @@ TORCH_MODULE(EdgeEncoder);
 class GraphAttentionImpl : public torch::nn::Module {
  public:
   GraphAttentionImpl(int node_features, int edge_features, float leaky_relu_slope);
-  // x [N,F], edge_index [2,E], w [E,De] -> [N,F]
+  // x [N,F], edge_index [2,E], w [E,De] -> [N,F], in torch ops (CUDA; the
+  // reference for the fused path).
   torch::Tensor forward(torch::Tensor x, torch::Tensor edge_index, torch::Tensor w);
+  // The same on the CPU through the fused edge_attention: w_e = table[c_e],
+  // table [C,De], the edges as `groups` (edge_attention.hpp); the products of x
+  // (one GEMM) and of the aggregated edge features in `type`, the attention in
+  // float32.
+  torch::Tensor forward(torch::Tensor x, const torch::Tensor& table, const EdgeGroups& groups,
+                        torch::Dtype type);
   // α_ij per edge, [E] (for tests and inspection).
   torch::Tensor attention(torch::Tensor x, torch::Tensor edge_index, torch::Tensor w);
 
@@ -95,7 +115,7 @@ torch::Tensor edge_softmax(const torch::Tensor& scores, const torch::Tensor& dst
 class ActionDecoderImpl : public torch::nn::Module {
  public:
   explicit ActionDecoderImpl(const ModelConfig& config);
-  torch::Tensor forward(torch::Tensor x);
+  torch::Tensor forward(torch::Tensor x, torch::Dtype type = torch::kFloat);  // float logits
 
  private:
   torch::nn::ModuleList layers_;
@@ -112,6 +132,14 @@ class MagatImpl : public torch::nn::Module {
   // forward_encoded: x and the batch's graph (its observations unused) -> logits.
   torch::Tensor encode(const torch::Tensor& observations);
   torch::Tensor forward_encoded(torch::Tensor x, const GraphBatch& batch);
+  // The arithmetic type of the model's matrix products (convolutions, linear
+  // layers): float32 (default, as solve runs it) or bfloat16 (training on a CPU
+  // with AVX-512 bf16: oneDNN's kernels, 4-6x float32's GEMM rate here). The
+  // weights, their gradients and the optimiser state stay float32 (a bf16 copy
+  // of each weight per pass), as do φ, the attention softmax and the aggregation
+  // (edge_attention), every layer's output and the logits. CPU only.
+  void set_compute_type(torch::Dtype type);
+  torch::Dtype compute_type() const { return compute_type_; }
   const ModelConfig& config() const { return config_; }
   const ObsSpec& observation_spec() const { return obs_; }
 
@@ -122,6 +150,7 @@ class MagatImpl : public torch::nn::Module {
   EdgeEncoder edge_encoder_{nullptr};
   torch::nn::ModuleList gat_;
   ActionDecoder decoder_{nullptr};
+  torch::Dtype compute_type_ = torch::kFloat;
 };
 TORCH_MODULE(Magat);
 

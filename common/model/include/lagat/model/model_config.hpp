@@ -13,6 +13,17 @@ namespace lagat {
 
 constexpr int kEdgeFeatures = CommGraph::kEdgeFeatures;  // (dx, dy, |dx|+|dy|)
 
+// φ's input takes few values: an edge j -> i joins agents within R_comm, so
+// (dx, dy) are integers in [-R_comm, R_comm] and the third feature is |dx|+|dy|.
+// Both MAGAT* implementations evaluate φ once per such offset: row
+// (dy + R) * (2R + 1) + (dx + R) of a (2R + 1)^2-row table. edge_table_row
+// gives that row for one edge's 3 features, or -1 when they are not such an
+// offset (the caller computes φ for that edge itself).
+int edge_table_rows(int comm_radius);
+int edge_table_row(const float* features, int comm_radius);
+// The table's inputs: edge_table_rows(r) x 3 floats, row by row.
+std::vector<float> edge_table_features(int comm_radius);
+
 bool same_obs_spec(const ObsSpec& a, const ObsSpec& b);
 std::string describe(const ObsSpec& s);  // "R_obs=5 R_comm=7"
 

@@ -25,9 +25,10 @@ int torch_threads();
 // glibc's malloc returns large freed blocks to the kernel (mmap above a moving
 // threshold, heap trimming), and torch frees and re-allocates its multi-MB
 // activations on every forward pass: the page faults made one forward pass 3-10x
-// slower at random batch sizes (docs/model.md). This keeps blocks up to 32 MB in
-// the heap and never trims it. Process-wide (mallopt); call from main() of every
-// stage that runs the torch model. No-op outside glibc.
+// slower at random batch sizes, a training step 1.5-3.6x (docs/model.md). This
+// keeps every block in the heap (no mmap) and never trims it. Process-wide
+// (mallopt); call from main() of every stage that runs the torch model. No-op
+// outside glibc.
 void tune_allocator_for_torch();
 // at::get_parallel_info(): threads, OpenMP, MKL/oneDNN, for logs and docs.
 std::string torch_parallel_info();

@@ -15,7 +15,7 @@ struct TrainCliExtras {
 };
 
 // --data, --index, --out, --batch-size, --lr, --lr-min, --weight-decay, --val-fraction,
-// --device, --threads, --resume, --stop-after, --seed, the DAgger switches,
+// --device, --precision, --threads, --resume, --stop-after, --seed, the DAgger switches,
 // --no-progress and --verbose. The caller adds --init / --profile / --epochs.
 inline void add_training_options(CLI::App& app, TrainOptions& o, TrainCliExtras& x,
                                  const std::string& index_help) {
@@ -35,6 +35,11 @@ inline void add_training_options(CLI::App& app, TrainOptions& o, TrainCliExtras&
       ->check(CLI::Range(0.0, 0.9))
       ->capture_default_str();
   app.add_option("--device", o.device, "cpu, cuda or cuda:K")->capture_default_str();
+  app.add_option("--precision", o.precision,
+                 "model products in bf16 (fp32 weights, attention and validation) or fp32; auto: "
+                 "bf16 on a CPU with AVX-512 bf16, else fp32")
+      ->check(CLI::IsMember({"auto", "bf16", "fp32"}))
+      ->capture_default_str();
   app.add_option("--threads", x.threads, "torch intra-op threads (0: all cores)")
       ->capture_default_str();
   app.add_flag("--resume", o.resume, "continue from DIR/checkpoint.pt");

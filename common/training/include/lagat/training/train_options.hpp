@@ -37,6 +37,10 @@ struct TrainOptions {
   double validation_fraction = 0.05;  // episodes held out for validation accuracy
   uint64_t seed = 0;                  // initial weights, split, shuffling
   std::string device = "cpu";
+  // The arithmetic of the model's products (MagatImpl::set_compute_type): "auto"
+  // (bf16 on a CPU with AVX-512 bf16 instructions, else fp32), "bf16" or "fp32".
+  // Validation always runs in fp32, as solve does.
+  std::string precision = "auto";
   bool resume = false;  // continue from out_dir/checkpoint.pt
   int stop_after = 0;   // run at most this many epochs in this invocation (0: all)
   bool progress = true;
