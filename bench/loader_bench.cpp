@@ -1,7 +1,6 @@
 // loader_bench: agent-observations per second of the training loader (and of the
 // bare ObservationBuilder), at 1 and 2 threads. Data: a file (--data) or
-// synthetic episodes on random maps like the pre-training ones (random walks:
-// the loader never validates, and featurisation cost does not depend on it).
+// synthetic episodes (lagat/dataset/synthetic.hpp).
 #include <tbb/global_control.h>
 
 #include <CLI/CLI.hpp>
@@ -13,42 +12,11 @@
 
 #include "lagat/dataset/loader.hpp"
 #include "lagat/dataset/store.hpp"
+#include "lagat/dataset/synthetic.hpp"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-lagat::TrajectoryData synthetic(int episodes, int agents, int size, int steps, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  lagat::TrajectoryData d;
-  for (int e = 0; e < episodes; ++e) {
-    lagat::StoredMap m;
-    m.name = "bench-" + std::to_string(e) + ".map";
-    m.width = m.height = size;
-    m.blocked.resize(size * size);
-    for (auto& c : m.blocked) c = rng() % 100 < 20 ? 1 : 0;
-    auto g = m.to_grid();
-    std::vector<lagat::VertexId> vs(g->num_vertices());
-    for (int v = 0; v < g->num_vertices(); ++v) vs[v] = v;
-    std::shuffle(vs.begin(), vs.end(), rng);
-    lagat::Episode ep;
-    ep.instance_id = "bench-" + std::to_string(e);
-    ep.map_id = static_cast<int>(d.maps.size());
-    for (int i = 0; i < agents; ++i) ep.goals.push_back(static_cast<int16_t>(vs[agents + i]));
-    lagat::Config q(vs.begin(), vs.begin() + agents);
-    for (int t = 0; t <= steps; ++t) {
-      for (auto v : q) ep.positions.push_back(static_cast<int16_t>(v));
-      for (auto& v : q) {
-        const auto& nb = g->neighbors(v);
-        const size_t k = rng() % (nb.size() + 1);
-        if (k < nb.size()) v = nb[k];
-      }
-    }
-    d.maps.push_back(std::move(m));
-    d.episodes.push_back(std::move(ep));
-  }
-  return d;
-}
 
 // Wall and process CPU time: on a shared machine the wall figure drops with the
 // load while agent-obs per CPU-second does not (it scales with dedicated cores).
@@ -87,7 +55,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   auto data = std::make_shared<const lagat::TrajectoryData>(
-      data_path.empty() ? synthetic(episodes, agents, size, steps, seed)
+      data_path.empty() ? lagat::synthetic_trajectories(episodes, agents, size, steps, seed)
                         : lagat::read_store(data_path));
   std::printf("data: %zu episodes, %lld configurations, %lld agent-steps%s\n",
               data->episodes.size(), data->num_configurations(), data->num_agent_steps(),

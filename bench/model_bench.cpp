@@ -7,6 +7,11 @@
 // the real ObservationBuilder and communication graph (R_comm 7). Columns: the
 // whole call, the CNN encoder alone, the graph layers + decoder alone.
 // The paper's figure: <= 5 ms per step for 128 agents on a GPU.
+// --train [--train-data FILE.h5...]: training throughput instead (agent-samples/s
+// of train's loader + step) for the path before the 2026-12-16 training-speed
+// work (fp32, graph layers in torch ops, glibc's mmap for big blocks) and after
+// (fused attention; fp32 and bf16 products), side by side on the same batches.
+#include <malloc.h>
 #include <torch/nn.h>
 #include <torch/optim/adamw.h>
 #include <unistd.h>
@@ -21,6 +26,9 @@
 #include <string>
 #include <vector>
 
+#include "lagat/dataset/loader.hpp"
+#include "lagat/dataset/store.hpp"
+#include "lagat/dataset/synthetic.hpp"
 #include "lagat/gen/agents.hpp"
 #include "lagat/gen/layouts.hpp"
 #include "lagat/inference/eigen_magat.hpp"
@@ -32,6 +40,7 @@
 #include "lagat/obs/comm_graph.hpp"
 #include "lagat/obs/observation.hpp"
 #include "lagat/search/planner.hpp"
+#include "lagat/training/train_step.hpp"
 #include "lagat/util/error.hpp"
 
 namespace {
@@ -213,38 +222,112 @@ EigenTimes time_eigen(const EigenMagat& m, const Scenario& s, int warmup, int re
   return {summarise(te).median, summarise(tg).median};
 }
 
-// One training step's throughput: a batch of `configs` pre-training-like
-// configurations (19x19 maps, `agents` agents each) through forward, backward and
-// AdamW, as the train stage runs it (featurisation excluded: see loader_bench).
-double train_samples_per_second(int configs, int agents, int warmup, int reps, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<float> obs;
-  CommGraph graph;
-  for (int c = 0; c < configs; ++c) {
-    const auto grid = random_map(19, 19, 0.2, rng);
-    const Scenario s = make_scenario(grid, agents, 1, rng);
-    obs.insert(obs.end(), s.obs.begin(), s.obs.end());
-    append_comm_graph(*grid, s.q, 7, static_cast<int64_t>(c) * agents, &graph);
-  }
-  const int64_t n = static_cast<int64_t>(configs) * agents, e = graph.num_edges();
-  const int side = ObsSpec{}.side();
-  GraphBatch b{torch::from_blob(obs.data(), {n, ObsSpec::kChannels, side, side}),
-               torch::stack({torch::tensor(graph.src, torch::kLong),
-                             torch::tensor(graph.dst, torch::kLong)}),
-               torch::from_blob(graph.features.data(), {e, 3})};
-  const torch::Tensor labels = torch::randint(0, kNumActions, {n}, torch::kLong);
+// --train: agent-samples/s of training as `train` runs it (a loader batch, then
+// training_step: forward, backward, AdamW), on the same batches for each path.
+struct TrainPath {
+  const char* name;
+  bool fused;
+  torch::Dtype type;
+  bool mmap;  // glibc may mmap blocks above 32 MB (the allocator before 2026-12-16)
+};
+
+const TrainPath kTrainPaths[] = {
+    {"before: fp32, torch-ops attention, mmap", false, torch::kFloat, true},
+    {"fp32, fused attention", true, torch::kFloat, false},
+    {"bf16 products, fused attention", true, torch::kBFloat16, false},
+};
+
+struct TrainTimes {
+  double samples_per_s = 0, loader_ms = 0, forward_ms = 0, backward_ms = 0, optimizer_ms = 0;
+  double edges_per_agent = 0;
+};
+
+TrainTimes time_training(std::shared_ptr<const TrajectoryData> data, const TrainPath& path,
+                         int warmup, int steps, uint64_t seed) {
+#ifdef __GLIBC__
+  // before: tune_allocator_for_torch() of 2026-12-15 (mmap above 32 MB; 65536 is
+  // glibc's default M_MMAP_MAX); after: no mmap.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_MMAP_MAX, path.mmap ? 65536 : 0);
+#endif
+  LoaderOptions lo;
+  lo.seed = seed;
+  Loader loader(std::move(data), lo);
   Magat model(ModelConfig{}, ObsSpec{});
   init_parameters(*model, seed);
+  model->set_fused_attention(path.fused);
+  model->set_compute_type(path.type);
   torch::optim::AdamW opt(model->parameters(), torch::optim::AdamWOptions(1e-3));
-  std::vector<double> t;
-  for (int r = 0; r < warmup + reps; ++r) {
-    const auto t0 = Clock::now();
-    opt.zero_grad();
-    torch::nn::functional::cross_entropy(model->forward(b), labels).backward();
-    opt.step();
-    if (r >= warmup) t.push_back(ms_since(t0));
+  loader.start_epoch(1);
+  Batch batch;
+  TrainTimes t;
+  long long samples = 0, edges = 0;
+  Clock::time_point start;
+  for (int k = 0; k < warmup + steps; ++k) {
+    if (k == warmup) start = Clock::now();
+    auto t0 = Clock::now();
+    if (!loader.next(&batch)) {
+      loader.start_epoch(2 + k);
+      loader.next(&batch);
+    }
+    const double load = ms_since(t0);
+    const StepResult r = training_step(model, opt, batch, ObsSpec{}, torch::kCPU);
+    if (k < warmup) continue;
+    t.loader_ms += load / steps;
+    t.forward_ms += r.forward_ms / steps;
+    t.backward_ms += r.backward_ms / steps;
+    t.optimizer_ms += r.optimizer_ms / steps;
+    samples += batch.num_nodes;
+    edges += batch.num_edges;
   }
-  return n / (summarise(t).median / 1000.0);
+  t.samples_per_s = samples / (ms_since(start) / 1000.0);
+  t.edges_per_agent = static_cast<double>(edges) / samples;
+#ifdef __GLIBC__
+  mallopt(M_MMAP_MAX, 0);
+#endif
+  return t;
+}
+
+// The last two components of a path ("p2000/data.h5"), at most 34 characters.
+std::string short_name(const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::string two = p.has_parent_path() && p.parent_path().has_filename()
+                              ? (p.parent_path().filename() / p.filename()).string()
+                              : path;
+  return two.substr(0, 34);
+}
+
+void train_table(const std::vector<std::string>& files, const std::vector<int>& threads, int steps,
+                 uint64_t seed) {
+  std::vector<std::pair<std::string, std::shared_ptr<const TrajectoryData>>> sets;
+  for (const std::string& f : files)
+    sets.emplace_back(f, std::make_shared<TrajectoryData>(read_store(f)));
+  if (files.empty())  // pre-training-like: 19x19 maps, 24 agents
+    sets.emplace_back(
+        "synthetic 19x19, 24 agents",
+        std::make_shared<TrajectoryData>(synthetic_trajectories(100, 24, 19, 40, seed)));
+  std::printf(
+      "training, as `train` runs it: loader batch (64 configurations) + forward + backward + "
+      "AdamW;\n%d timed steps after 2 warm-up, the same batches for every path; ms per step\n\n",
+      steps);
+  std::printf("%-34s %6s %-40s %7s %12s | %7s %8s %8s %7s\n", "data", "edges", "path", "threads",
+              "samples/s", "loader", "forward", "backward", "adamw");
+  for (const auto& [name, data] : sets)
+    for (int th : threads) {
+      set_torch_threads(th);
+      for (const TrainPath& p : kTrainPaths) {
+        if (p.type == torch::kBFloat16) try {
+            parse_precision("bf16", torch::kCPU);
+          } catch (const Error& e) {
+            std::printf("%-34s %6s %-40s (skipped: %s)\n", "", "", p.name, e.what());
+            continue;
+          }
+        const TrainTimes t = time_training(data, p, 2, steps, seed);
+        std::printf("%-34s %6.1f %-40s %7d %12.0f | %7.1f %8.1f %8.1f %7.1f\n",
+                    short_name(name).c_str(), t.edges_per_agent, p.name, th, t.samples_per_s,
+                    t.loader_ms, t.forward_ms, t.backward_ms, t.optimizer_ms);
+      }
+    }
 }
 
 }  // namespace
@@ -257,6 +340,8 @@ int main(int argc, char** argv) {
   uint64_t seed = 0;
   std::string model_path, device = "cpu";
   bool train = false, random_configs = false;
+  std::vector<std::string> train_data;
+  int train_steps = 20;
   app.add_option("--agents", agents, "agent counts")->delimiter(',');
   app.add_option("--threads", threads, "thread counts (torch intra-op; Eigen agent chunks)")
       ->delimiter(',');
@@ -278,11 +363,23 @@ int main(int argc, char** argv) {
   bool default_malloc = false;
   app.add_flag("--default-malloc", default_malloc,
                "leave glibc's malloc as it is (no tune_allocator_for_torch): the before figure");
-  app.add_flag("--train", train, "also time training steps (64 configurations x 24 agents)");
+  app.add_flag("--train", train,
+               "time training instead of inference: agent-samples/s of train's steps, before the "
+               "training-speed work and after");
+  app.add_option("--train-data", train_data,
+                 "with --train: HDF5 datasets (dataset pack) to take batches from (default: "
+                 "synthetic pre-training-like episodes)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--train-steps", train_steps, "with --train: timed steps per row")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (!default_malloc) tune_allocator_for_torch();
+    if (train) {
+      train_table(train_data, threads, train_steps, seed);
+      return 0;
+    }
     std::mt19937_64 rng(seed);
     const auto grid = map_path.empty() ? random_map(width, height, obstacles, rng)
                                        : gen::resolve_map(map_path).grid;
@@ -353,15 +450,6 @@ int main(int argc, char** argv) {
       }
     }
     std::printf("\npaper (GPU): <= 5 ms per step for 128 agents\n");
-    if (train) {
-      std::printf(
-          "\ntraining (forward + backward + AdamW), batch 64 configurations x 24 agents:\n");
-      for (int th : threads) {
-        set_torch_threads(th);
-        std::printf("  %d thread(s): %8.0f agent-samples/s\n", th,
-                    train_samples_per_second(64, 24, 2, std::max(3, reps / 10), seed));
-      }
-    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "model_bench: %s\n", e.what());
     return 1;

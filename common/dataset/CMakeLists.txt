@@ -1,7 +1,8 @@
 # lagat_dataset: the HDF5 trajectory store (pack, merge, inspect, crash-safe
 # append) and the training data loader. Torch-free.
 add_library(lagat_dataset
-  src/inspect.cpp src/loader.cpp src/pack.cpp src/store.cpp src/trajectory_data.cpp)
+  src/inspect.cpp src/loader.cpp src/pack.cpp src/store.cpp src/synthetic.cpp
+  src/trajectory_data.cpp)
 target_include_directories(lagat_dataset PUBLIC include)
 target_link_libraries(lagat_dataset PUBLIC lagat_obs TBB::tbb PRIVATE lagat_h5)
 

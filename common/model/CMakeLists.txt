@@ -48,6 +48,8 @@ message(STATUS "lagat_model: libtorch ${Torch_VERSION} from ${Torch_DIR}")
 # Inference benchmark (bench/model_bench.cpp), built with the library it measures.
 if(EXISTS ${PROJECT_SOURCE_DIR}/bench/model_bench.cpp)
   add_executable(model_bench ${PROJECT_SOURCE_DIR}/bench/model_bench.cpp)
-  target_link_libraries(model_bench PRIVATE lagat_model lagat_gen lagat_search CLI11::CLI11)
+  # --train times the trainer's step (lagat_training, defined later in common/).
+  target_link_libraries(model_bench PRIVATE lagat_model lagat_training lagat_dataset lagat_gen
+                        lagat_search CLI11::CLI11)
   target_precompile_headers(model_bench REUSE_FROM lagat_model)
 endif()

@@ -5,7 +5,8 @@ if(NOT TARGET lagat_model OR NOT TARGET lagat_dataset OR NOT TARGET lagat_guidan
   return()
 endif()
 add_library(lagat_training
-  src/checkpoint.cpp src/dagger.cpp src/train_log.cpp src/train_options.cpp src/trainer.cpp)
+  src/checkpoint.cpp src/dagger.cpp src/train_log.cpp src/train_options.cpp src/train_step.cpp
+  src/trainer.cpp)
 target_include_directories(lagat_training PUBLIC include)
 target_link_libraries(lagat_training PUBLIC lagat_model lagat_dataset lagat_guidance lagat_gen lagat_search)
 

@@ -283,7 +283,7 @@ EdgeRows edge_rows(const torch::Tensor& edge_features, int comm_radius) {
 }  // namespace
 
 torch::Tensor MagatImpl::forward_encoded(torch::Tensor x, const GraphBatch& batch) {
-  if (x.device().is_cpu()) {
+  if (x.device().is_cpu() && fused_attention_) {
     // φ once per distinct offset and the fused attention (edge_attention.hpp).
     const EdgeRows rows = edge_rows(batch.edge_features, obs_.comm_radius);
     const torch::Tensor table = edge_encoder_(rows.inputs);

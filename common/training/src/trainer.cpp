@@ -19,6 +19,7 @@
 #include "lagat/training/checkpoint.hpp"
 #include "lagat/training/dagger.hpp"
 #include "lagat/training/magat_action_model.hpp"
+#include "lagat/training/train_step.hpp"
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/progress.hpp"
@@ -53,28 +54,6 @@ Split split_episodes(const TrajectoryData& data, double fraction, uint64_t seed)
   for (size_t k = 0; k < order.size(); ++k)
     (k < held ? val : train)->episodes.push_back(data.episodes[order[k]]);
   return {train, val->episodes.empty() ? nullptr : val};
-}
-
-// The loader's buffers as tensors on `device` (from_blob: no copy on the CPU).
-struct BatchTensors {
-  GraphBatch graph;
-  torch::Tensor labels;
-};
-
-BatchTensors to_tensors(Batch& b, const ObsSpec& obs, const torch::Device& device) {
-  const auto f32 = torch::TensorOptions().dtype(torch::kFloat);
-  const auto i64 = torch::TensorOptions().dtype(torch::kLong);
-  const int64_t n = b.num_nodes, e = b.num_edges;
-  BatchTensors t;
-  t.graph.observations = torch::from_blob(b.node_features.data(),
-                                          {n, ObsSpec::kChannels, obs.side(), obs.side()}, f32);
-  t.graph.edge_index = torch::stack({torch::from_blob(b.edge_src.data(), {e}, i64),
-                                     torch::from_blob(b.edge_dst.data(), {e}, i64)});
-  t.graph.edge_features = torch::from_blob(b.edge_features.data(), {e, kEdgeFeatures}, f32);
-  t.labels = torch::from_blob(b.labels.data(), {n}, i64);
-  t.graph = t.graph.to(device);
-  t.labels = t.labels.to(device);
-  return t;
 }
 
 struct EpochTotals {
@@ -367,18 +346,11 @@ TrainSummary train_policy(const TrainOptions& o) {
     while (train_loader->next(&batch)) {
       const int64_t position = (epoch - 1) * steps_per_epoch + b++;
       if (batch.num_nodes == 0) continue;
-      const BatchTensors t = to_tensors(batch, o.obs, device);
       lr = cosine_lr(position, steps_per_epoch * total_epochs, o.lr_max, o.lr_min);
       set_lr(optimizer, lr);
-      optimizer.zero_grad();
-      const torch::Tensor logits = model->forward(t.graph);
-      namespace F = torch::nn::functional;
-      const torch::Tensor loss_sum =
-          F::cross_entropy(logits, t.labels, F::CrossEntropyFuncOptions().reduction(torch::kSum));
-      (loss_sum / static_cast<double>(batch.num_nodes)).backward();
-      optimizer.step();
+      const StepResult step = training_step(model, optimizer, batch, o.obs, device);
       ++state.step;
-      totals.add(loss_sum.detach(), logits.detach(), t.labels);
+      totals.add(step.loss_sum, step.logits, step.labels);
       const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
       char status[128];
       std::snprintf(status, sizeof status, "loss %.4f acc %.1f%% %.0f samples/s", totals.loss(),

@@ -140,6 +140,9 @@ class MagatImpl : public torch::nn::Module {
   // (edge_attention), every layer's output and the logits. CPU only.
   void set_compute_type(torch::Dtype type);
   torch::Dtype compute_type() const { return compute_type_; }
+  // false: the graph layers in torch ops on the CPU too, as on CUDA (the
+  // benchmark's "before" column; tests compare the two). Default true.
+  void set_fused_attention(bool fused) { fused_attention_ = fused; }
   const ModelConfig& config() const { return config_; }
   const ObsSpec& observation_spec() const { return obs_; }
 
@@ -151,6 +154,7 @@ class MagatImpl : public torch::nn::Module {
   torch::nn::ModuleList gat_;
   ActionDecoder decoder_{nullptr};
   torch::Dtype compute_type_ = torch::kFloat;
+  bool fused_attention_ = true;
 };
 TORCH_MODULE(Magat);
 
