@@ -244,11 +244,14 @@ struct TrainTimes {
 
 TrainTimes time_training(std::shared_ptr<const TrajectoryData> data, const TrainPath& path,
                          int warmup, int steps, uint64_t seed) {
+  // after: tune_allocator_for_torch() as train runs it; before: its 2026-12-15
+  // version (mmap above 32 MB; 65536 is glibc's default M_MMAP_MAX).
+  tune_allocator_for_torch();
 #ifdef __GLIBC__
-  // before: tune_allocator_for_torch() of 2026-12-15 (mmap above 32 MB; 65536 is
-  // glibc's default M_MMAP_MAX); after: no mmap.
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_MMAP_MAX, path.mmap ? 65536 : 0);
+  if (path.mmap) {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_MMAP_MAX, 65536);
+  }
 #endif
   LoaderOptions lo;
   lo.seed = seed;
@@ -282,9 +285,7 @@ TrainTimes time_training(std::shared_ptr<const TrajectoryData> data, const Train
   }
   t.samples_per_s = samples / (ms_since(start) / 1000.0);
   t.edges_per_agent = static_cast<double>(edges) / samples;
-#ifdef __GLIBC__
-  mallopt(M_MMAP_MAX, 0);
-#endif
+  tune_allocator_for_torch();
   return t;
 }
 

@@ -52,6 +52,15 @@ struct EdgeView {
         code(ints(g.pos_code)) {}
 };
 
+// The groups' tensors in declaration order, kept alive in the autograd context.
+std::vector<Tensor> tensors_of(const EdgeGroups& g) {
+  return {g.dst_start, g.pos_src, g.pos_dst,    g.pos_code,
+          g.src_start, g.by_src,  g.code_start, g.by_code};
+}
+EdgeGroups groups_of(const std::vector<Tensor>& t) {
+  return {t.at(0), t.at(1), t.at(2), t.at(3), t.at(4), t.at(5), t.at(6), t.at(7)};
+}
+
 constexpr int64_t kGrain = 32;  // destinations (or sources, codes) per parallel task
 
 class EdgeAttentionFunction : public torch::autograd::Function<EdgeAttentionFunction> {
@@ -94,14 +103,7 @@ class EdgeAttentionFunction : public torch::autograd::Function<EdgeAttentionFunc
     });
     ctx->save_for_backward({x, K, V, q, T, alpha, score});
     ctx->saved_data["slope"] = slope;
-    ctx->saved_data["dst_start"] = groups.dst_start;
-    ctx->saved_data["src_start"] = groups.src_start;
-    ctx->saved_data["by_src"] = groups.by_src;
-    ctx->saved_data["code_start"] = groups.code_start;
-    ctx->saved_data["by_code"] = groups.by_code;
-    ctx->saved_data["pos_src"] = groups.pos_src;
-    ctx->saved_data["pos_dst"] = groups.pos_dst;
-    ctx->saved_data["pos_code"] = groups.pos_code;
+    ctx->saved_data["groups"] = tensors_of(groups);
     return {node, edge};
   }
 
@@ -109,15 +111,7 @@ class EdgeAttentionFunction : public torch::autograd::Function<EdgeAttentionFunc
     const variable_list saved = ctx->get_saved_variables();
     const Tensor &x = saved[0], &K = saved[1], &V = saved[2], &q = saved[3], &T = saved[4];
     const Tensor &alpha = saved[5], &score = saved[6];
-    EdgeGroups groups;
-    groups.dst_start = ctx->saved_data["dst_start"].toTensor();
-    groups.src_start = ctx->saved_data["src_start"].toTensor();
-    groups.by_src = ctx->saved_data["by_src"].toTensor();
-    groups.code_start = ctx->saved_data["code_start"].toTensor();
-    groups.by_code = ctx->saved_data["by_code"].toTensor();
-    groups.pos_src = ctx->saved_data["pos_src"].toTensor();
-    groups.pos_dst = ctx->saved_data["pos_dst"].toTensor();
-    groups.pos_code = ctx->saved_data["pos_code"].toTensor();
+    const EdgeGroups groups = groups_of(ctx->saved_data["groups"].toTensorVector());
     const float leak = static_cast<float>(ctx->saved_data["slope"].toDouble());
     const int64_t n = x.size(0), f = x.size(1), de = q.size(1), c = T.size(0), e = alpha.size(0);
     const Tensor gn = grads[0].defined() ? grads[0].contiguous() : torch::zeros({n, f});
@@ -214,9 +208,9 @@ EdgeGroups group_edges(const Tensor& src_in, const Tensor& dst_in, const Tensor&
 std::pair<Tensor, Tensor> edge_attention(const Tensor& x, const Tensor& K, const Tensor& V,
                                          const Tensor& q, const Tensor& T, const EdgeGroups& groups,
                                          double leaky_relu_slope) {
-  const int64_t n = x.size(0), f = x.size(1);
   require(x.dim() == 2 && K.sizes() == x.sizes() && V.sizes() == x.sizes(),
           "x, K and V must be [N, F] alike");
+  const int64_t n = x.size(0);
   require(q.dim() == 2 && q.size(0) == n && T.dim() == 2 && T.size(1) == q.size(1),
           "q must be [N, De] and T [C, De]");
   require(groups.dst_start.numel() == n + 1 && groups.code_start.numel() == T.size(0) + 1,
@@ -224,7 +218,6 @@ std::pair<Tensor, Tensor> edge_attention(const Tensor& x, const Tensor& K, const
   for (const Tensor* t : {&x, &K, &V, &q, &T})
     require(t->device().is_cpu() && t->scalar_type() == torch::kFloat,
             "inputs must be float32 on the CPU");
-  (void)f;
   variable_list out = EdgeAttentionFunction::apply(x, K, V, q, T, groups, leaky_relu_slope);
   return {out[0], out[1]};
 }
