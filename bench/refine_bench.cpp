@@ -1,20 +1,18 @@
 // Throughput and effect of the LNS refiner (common/refine): for each agent
 // count, a prioritized-planning (SIPP) start, then refinement for a fixed
-// time, single-threaded (LnsSession, per neighbourhood) and with the
-// concurrent IterativeRefiner. Prints one table row per run.
+// time, single-threaded (LnsSession, per neighbourhood). Prints one table row
+// per run. (The concurrent helpers are the search's: bench/expert_bench.py.)
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "lagat/mapf/result_io.hpp"
 #include "lagat/mapf/solution.hpp"
 #include "lagat/refine/lns.hpp"
 #include "lagat/refine/prioritized.hpp"
-#include "lagat/refine/refiner.hpp"
 #include "lagat/util/error.hpp"
 
 namespace {
@@ -67,25 +65,6 @@ Row run_session(const Instance& ins, const DistTable& dist, const Solution& init
   return r;
 }
 
-Row run_concurrent(const Instance& ins, const DistTable& dist, const Solution& init,
-                   RefinerConfig cfg, double seconds, uint64_t seed) {
-  IterativeRefiner refiner(ins, dist, cfg, seed);
-  refiner.offer(init);
-  const Deadline deadline(seconds * 1000);
-  refiner.start(deadline);
-  while (refiner.running()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  Row r;
-  r.seconds = deadline.elapsed_ms() / 1000;
-  refiner.stop();
-  r.mode = std::to_string(cfg.num_refiners) + " threads " + to_string(cfg.neighborhood);
-  r.iterations = refiner.iterations();
-  const Solution out = refiner.best();
-  if (auto v = find_violation(ins, out)) throw Error("refined solution invalid: " + v->describe());
-  r.loss = sum_of_loss(out);
-  r.soc = sum_of_costs(out);
-  return r;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,8 +77,7 @@ int main(int argc, char** argv) {
   std::vector<int> agents{100, 200, 300};
   double seconds = 2;
   uint64_t seed = 0;
-  int group = RefinerConfig{}.max_group_size;
-  int threads = 2;
+  int group = 8;  // the table in docs/refine.md (the search's helpers use 30, lacam3's)
   std::vector<std::string> modes{"adaptive", "random"};
   std::string objective_name = "loss";
   std::vector<std::string> starts{
@@ -111,7 +89,6 @@ int main(int argc, char** argv) {
   app.add_option("-t,--seconds", seconds, "refinement time per run")->capture_default_str();
   app.add_option("-s,--seed", seed, "seed")->capture_default_str();
   app.add_option("--group", group, "max group size")->capture_default_str();
-  app.add_option("--threads", threads, "IterativeRefiner threads (0: skip)")->capture_default_str();
   app.add_option("--objective", objective_name,
                  "what refinement minimises: loss (sum_of_loss) or soc")
       ->check(CLI::IsMember({"loss", "soc"}))
@@ -140,11 +117,6 @@ int main(int argc, char** argv) {
         cfg.objective = objective;
         print_row(n, lb, pp_ms, initial, objective,
                   run_session(ins, dist, init, cfg, seconds, seed));
-        if (threads > 0) {
-          cfg.num_refiners = threads;
-          print_row(n, lb, pp_ms, initial, objective,
-                    run_concurrent(ins, dist, init, cfg, seconds, seed));
-        }
       }
     };
     for (int n : agents) {

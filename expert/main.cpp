@@ -6,11 +6,14 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/result_io.hpp"
-#include "lagat/search/expert_batch.hpp"
-#include "lagat/search/improver.hpp"
+#include "lagat/batch/expert_batch.hpp"
+#include "lagat/search/expert_run.hpp"
+#include "lagat/search/search_flags.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/log.hpp"
 #include "lagat/util/strings.hpp"
@@ -21,109 +24,100 @@ struct Flags {
   std::string map, scen, out = "result.txt", index, out_dir, timeouts = "1,5,15,60", shard;
   int agents = 0, seed = 0, verbose = 1, jobs = 1;
   double time_limit_s = 3;
-  bool no_all = false, no_star = false, no_swap = false, no_multi_thread = false,
-       no_scatter = false, no_refiner = false, no_recursive_adaptive = false,
-       random_insert_init_node = false, no_progress = false;
-  lagat::SearchConfig cfg;
+  bool no_progress = false;
+  lagat::SearchFlags search;
+  std::vector<std::pair<CLI::Option*, std::string>> search_options;  // option, SearchConfig field
 };
 
-void add_search_flags(CLI::App& app, Flags& f) {
-  auto& c = f.cfg;
-  app.add_flag("--no-all", f.no_all, "vanilla LaCAM: turn every option below off");
-  app.add_flag("--no-star", f.no_star, "stop at the first solution (no anytime LaCAM*)");
-  app.add_flag("--no-swap", f.no_swap, "no swap operation in PIBT");
-  app.add_flag("--no-multi-thread", f.no_multi_thread, "single thread (also disables refinement)");
-  app.add_option("--pibt-num", c.pibt_num,
-                 "PIBT samples per expansion (Monte-Carlo generation); 0: 10, or 1 when the agents "
-                 "fill at least --crowded-density of the free cells")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 1000));
-  app.add_option("--crowded-density", c.crowded_density,
-                 "--pibt-num 0: agents per free cell from which plain PIBT is used")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e9));
-  app.add_flag("--no-scatter", f.no_scatter, "no space-utilisation optimisation");
-  app.add_option("--scatter-margin", c.scatter_margin, "SUO path length margin")
-      ->capture_default_str();
-  app.add_flag("--no-refiner", f.no_refiner, "no LNS refinement / recursive LaCAM* helpers");
-  app.add_option("--refiner-num", c.refiner_num, "helper threads (0: spare hardware threads)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--refiner-group-size", c.refiner_group_size,
-                 "LNS: most agents replanned in one step")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  app.add_option("--refiner-sipp-max-nodes", c.refiner_sipp_max_nodes,
-                 "LNS: SIPP label budget per agent")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  app.add_option_function<std::string>(
-         "--objective", [&c](const std::string& s) { c.objective = lagat::parse_objective(s); },
-         "what picks the answer: soc (sum of costs; the helpers end with SoC refinement) or "
-         "loss (lacam3's sum_of_loss); the search itself always minimises loss")
-      ->check(CLI::IsMember({"soc", "loss"}))
-      ->default_str(lagat::to_string(c.objective));
-  app.add_option("--soc-polish-share", c.soc_polish_share,
-                 "with --objective soc: share of the time limit (at its end) the helpers spend on "
-                 "SoC refinement")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--recursive-rate", c.recursive_rate,
-                 "share of helper jobs that are recursive LaCAM*")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--recursive-pibt-num", c.recursive_pibt_num,
-                 "PIBT samples in recursive calls (0: --pibt-num)")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 1000));
-  app.add_flag(
-      "--no-recursive-adaptive", f.no_recursive_adaptive,
-      "keep the recursive share at --recursive-rate (no adaptation to what each job removes)");
-  app.add_option("--recursive-rate-max", c.recursive_rate_max, "adaptive recursive share: highest")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--recursive-time-limit", c.recursive_time_limit_ms, "ms per recursive call")
-      ->capture_default_str();
-  app.add_option("--recursive-time-share", c.recursive_time_share,
-                 "a recursive call gets at most this share of the time limit")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--random-insert-prob1", c.random_insert_prob1,
-                 "push the start node on re-discovery")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--random-insert-prob2", c.random_insert_prob2,
-                 "expand a random node after a solution")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_flag("--random-insert-init-node", f.random_insert_init_node,
-               "reinsert the start node instead");
-  app.add_option("--checkpoints-duration", c.checkpoints_duration_ms, "ms between cost checkpoints")
-      ->capture_default_str();
+// A numeric search option bound to SearchConfig field `field` (lagat/search/search_flags.hpp).
+template <class T>
+CLI::Option* add_search_option(CLI::App& app, Flags& f, const std::string& name, T& value,
+                               const std::string& field, const std::string& help) {
+  CLI::Option* o = app.add_option(name, value, help)->capture_default_str();
+  f.search_options.emplace_back(o, field);
+  return o;
 }
 
-lagat::SearchConfig search_config(const Flags& f) {
-  lagat::SearchConfig c = f.cfg;
-  if (f.no_all) {
-    const auto v = lagat::SearchConfig::vanilla();
-    c.star = v.star, c.swap = v.swap, c.multi_thread = v.multi_thread, c.scatter = v.scatter;
-    c.refiner = v.refiner, c.recursive_rate = v.recursive_rate, c.random_insert_prob1 = 0;
-    c.random_insert_prob2 = 0;
-  }
-  if (f.no_star) c.star = false;
-  if (f.no_swap) c.swap = false;
-  if (f.no_multi_thread) c.multi_thread = false;
-  if (f.no_scatter) c.scatter = false;
-  if (f.no_refiner) c.refiner = false;
-  if (f.no_recursive_adaptive) c.recursive_adaptive = false;
-  if (f.random_insert_init_node) c.random_insert_init_node = true;
-  return c;
+void add_search_flags(CLI::App& app, Flags& f) {
+  auto& s = f.search;
+  auto& c = s.values;
+  app.add_flag("--no-all", s.no_all,
+               "vanilla LaCAM: every option below off (options given still apply)");
+  app.add_flag("--no-star", s.no_star, "stop at the first solution (no anytime LaCAM*)");
+  app.add_flag("--no-swap", s.no_swap, "no swap operation in PIBT");
+  app.add_flag("--no-multi-thread", s.no_multi_thread, "single thread (also disables refinement)");
+  add_search_option(app, f, "--pibt-num", c.pibt_num, "pibt_num",
+                    "PIBT samples per expansion (Monte-Carlo generation); 0: 10, or 1 when the "
+                    "agents fill at least --crowded-density of the free cells")
+      ->check(CLI::Range(0, 1000));
+  add_search_option(app, f, "--crowded-density", c.crowded_density, "crowded_density",
+                    "--pibt-num 0: agents per free cell from which plain PIBT is used")
+      ->check(CLI::Range(0.0, 1e9));
+  app.add_flag("--no-scatter", s.no_scatter, "no space-utilisation optimisation");
+  add_search_option(app, f, "--scatter-margin", c.scatter_margin, "scatter_margin",
+                    "SUO path length margin");
+  app.add_flag("--no-refiner", s.no_refiner, "no LNS refinement / recursive LaCAM* helpers");
+  add_search_option(app, f, "--refiner-num", c.refiner_num, "refiner_num",
+                    "helper threads (0: spare hardware threads)")
+      ->check(CLI::NonNegativeNumber);
+  add_search_option(app, f, "--refiner-group-size", c.refiner_group_size, "refiner_group_size",
+                    "LNS: most agents replanned in one step")
+      ->check(CLI::PositiveNumber);
+  add_search_option(app, f, "--refiner-sipp-max-nodes", c.refiner_sipp_max_nodes,
+                    "refiner_sipp_max_nodes", "LNS: SIPP label budget per agent")
+      ->check(CLI::PositiveNumber);
+  auto* objective =
+      app.add_option_function<std::string>(
+             "--objective", [&c](const std::string& v) { c.objective = lagat::parse_objective(v); },
+             "what picks the answer: soc (sum of costs; the helpers end with SoC refinement) or "
+             "loss (lacam3's sum_of_loss); the search itself always minimises loss")
+          ->check(CLI::IsMember({"soc", "loss"}))
+          ->default_str(lagat::to_string(c.objective));
+  f.search_options.emplace_back(objective, "objective");
+  add_search_option(app, f, "--soc-polish-share", c.soc_polish_share, "soc_polish_share",
+                    "with --objective soc: share of the time limit (at its end) the helpers spend "
+                    "on SoC refinement")
+      ->check(CLI::Range(0.0, 1.0));
+  add_search_option(app, f, "--recursive-rate", c.recursive_rate, "recursive_rate",
+                    "share of helper jobs that are recursive LaCAM*")
+      ->check(CLI::Range(0.0, 1.0));
+  add_search_option(app, f, "--recursive-pibt-num", c.recursive_pibt_num, "recursive_pibt_num",
+                    "PIBT samples in recursive calls (0: --pibt-num)")
+      ->check(CLI::Range(0, 1000));
+  app.add_flag(
+      "--no-recursive-adaptive", s.no_recursive_adaptive,
+      "keep the recursive share at --recursive-rate (no adaptation to what each job removes)");
+  add_search_option(app, f, "--recursive-rate-max", c.recursive_rate_max, "recursive_rate_max",
+                    "adaptive recursive share: highest")
+      ->check(CLI::Range(0.0, 1.0));
+  add_search_option(app, f, "--recursive-time-limit", c.recursive_time_limit_ms,
+                    "recursive_time_limit_ms", "ms per recursive call");
+  add_search_option(app, f, "--recursive-time-share", c.recursive_time_share,
+                    "recursive_time_share",
+                    "a recursive call gets at most this share of the time limit")
+      ->check(CLI::Range(0.0, 1.0));
+  add_search_option(app, f, "--random-insert-prob1", c.random_insert_prob1, "random_insert_prob1",
+                    "push the start node on re-discovery")
+      ->check(CLI::Range(0.0, 1.0));
+  add_search_option(app, f, "--random-insert-prob2", c.random_insert_prob2, "random_insert_prob2",
+                    "expand a random node after a solution")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--random-insert-init-node", s.random_insert_init_node,
+               "reinsert the start node instead");
+  add_search_option(app, f, "--checkpoints-duration", c.checkpoints_duration_ms,
+                    "checkpoints_duration_ms", "ms between cost checkpoints");
+}
+
+lagat::SearchConfig search_config(Flags& f) {
+  for (const auto& [option, field] : f.search_options)
+    if (option->count() > 0) f.search.given.insert(field);
+  return lagat::to_search_config(f.search);
 }
 
 int solve_one(const Flags& f, const lagat::SearchConfig& cfg) {
   const lagat::Instance ins = lagat::load_instance(f.map, f.scen, f.agents);
-  spdlog::info("expert: {} agents on {}, limit {} s{}", ins.num_agents(), lagat::basename(f.map),
-               f.time_limit_s, lagat::refiner_available() ? "" : " (LNS refiner not built)");
+  spdlog::info("expert: {} agents on {}, limit {} s", ins.num_agents(), lagat::basename(f.map),
+               f.time_limit_s);
   const lagat::ExpertRun run = lagat::run_expert(ins, cfg, f.seed, f.time_limit_s * 1000.0);
   if (!run.problem.empty()) throw lagat::Error(run.problem);
   lagat::write_result(f.out, run.result);
@@ -142,7 +136,7 @@ int solve_one(const Flags& f, const lagat::SearchConfig& cfg) {
 }
 
 int solve_batch(const Flags& f, const lagat::SearchConfig& cfg) {
-  lagat::BatchOptions o;
+  lagat::ExpertBatchOptions o;
   o.index_path = f.index;
   o.out_dir = f.out_dir;
   o.jobs = f.jobs;
@@ -156,8 +150,7 @@ int solve_batch(const Flags& f, const lagat::SearchConfig& cfg) {
     o.timeouts_s.push_back(*v);
   }
   const lagat::BatchSummary s = lagat::run_expert_batch(o);
-  spdlog::info("expert: {} instances: {} solved, {} skipped (done before), {} unsolved, {} errors",
-               s.owned, s.solved, s.skipped, s.unsolved, s.errors);
+  spdlog::info("expert: {}", s.describe());
   return s.errors > 0 ? 1 : 0;
 }
 

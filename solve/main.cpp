@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <thread>
 
-#include "lagat/gen/index.hpp"
 #include "lagat/gen/layouts.hpp"
-#include "lagat/guidance/solve_batch.hpp"
+#include "lagat/batch/solve_batch.hpp"
 #include "lagat/guidance/solve_runner.hpp"
 #include "lagat/inference/policy.hpp"
 #include "lagat/mapf/instance.hpp"
+#include "lagat/mapf/instance_index.hpp"
 #include "lagat/mapf/result_io.hpp"
 #include "lagat/model/model_catalog.hpp"
 #include "lagat/util/error.hpp"
@@ -93,14 +93,13 @@ void pick_model(Flags* f, const lagat::Grid* grid) {
 
 // The one grid every instance of the index is on, or nullptr (several maps).
 std::shared_ptr<const lagat::Grid> single_grid_of_index(const std::string& index_path) {
-  const auto rows = lagat::gen::read_index(index_path);
-  const std::filesystem::path dir = std::filesystem::path(index_path).parent_path();
+  const lagat::InstanceIndex index = lagat::read_index(index_path);
   std::shared_ptr<const lagat::Grid> grid;
   std::string print, path;
-  for (const auto& r : rows) {
+  for (const auto& r : index.rows) {
     if (r.map == path) continue;
     path = r.map;
-    auto g = lagat::gen::resolve_map((dir / r.map).string()).grid;
+    auto g = lagat::gen::resolve_map(index.map_path(r)).grid;
     const std::string p = lagat::map_fingerprint(*g);
     if (grid != nullptr && p != print) return nullptr;
     grid = std::move(g);
@@ -204,9 +203,8 @@ int solve_batch(const Flags& flags, const std::vector<lagat::SolveOptions>& s) {
     spdlog::info("solve: model {} ({} backend)", f.model, policy->backend());
     o.make_model = [policy] { return action_model(policy); };
   }
-  const lagat::SolveBatchSummary r = lagat::run_solve_batch(o);
-  spdlog::info("solve: {} runs: {} solved, {} skipped (done before), {} unsolved, {} errors",
-               r.runs, r.solved, r.skipped, r.unsolved, r.errors);
+  const lagat::BatchSummary r = lagat::run_solve_batch(o);
+  spdlog::info("solve: {}", r.describe());
   return r.errors > 0 ? 1 : 0;
 }
 

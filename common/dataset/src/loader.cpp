@@ -2,7 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "lagat/obs/action.hpp"
+#include "lagat/mapf/action.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/seed.hpp"
 

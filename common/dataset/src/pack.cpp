@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "lagat/mapf/instance.hpp"
+#include "lagat/mapf/instance_index.hpp"
 #include "lagat/mapf/result_io.hpp"
 #include "lagat/mapf/solution.hpp"
 #include "lagat/util/csv.hpp"
@@ -93,22 +94,17 @@ Result pack_one(const Job& job) {
 }
 
 std::vector<Job> read_jobs(const PackSource& src) {
-  const CsvTable index = read_csv(src.index_csv);
-  for (const char* col : {"id", "map", "scen", "agents"}) index.column(col);
-  const fs::path base = fs::path(src.index_csv).parent_path();
+  const InstanceIndex index = read_index(src.index_csv);
   const auto expert = read_expert_csv(src.solutions_dir);
   const fs::path folder = solutions_folder(src.solutions_dir);
   std::vector<Job> jobs;
-  for (size_t r = 0; r < index.rows.size(); ++r) {
+  for (const IndexRow& row : index.rows) {
     Job j;
-    j.id = index.at(r, "id");
-    if (j.id.empty()) throw ParseError(src.index_csv, index.row_lines[r], "empty id");
-    j.kind = index.has_column("kind") ? index.at(r, "kind") : "";
-    j.map = (base / index.at(r, "map")).string();
-    j.scen = (base / index.at(r, "scen")).string();
-    j.agents = static_cast<int>(index.int_at(r, "agents"));
-    if (j.agents <= 0)
-      throw ParseError(src.index_csv, index.row_lines[r], "agents must be positive");
+    j.id = row.id;
+    j.kind = row.kind;
+    j.map = index.map_path(row);
+    j.scen = index.scen_path(row);
+    j.agents = row.agents;
     j.solution = folder / (j.id + ".txt");
     if (auto it = expert.find(j.id); it != expert.end()) j.expert = it->second;
     jobs.push_back(std::move(j));

@@ -93,7 +93,7 @@ RunSummary write_instances(const std::string& out_dir, const std::vector<Instanc
   sum.owned = static_cast<long long>(owned.size());
   sum.generated = generated.load();
   sum.skipped = sum.owned - sum.generated;
-  sum.index_path = out_dir + "/" + index_file_name(shard);
+  sum.index_path = out_dir + "/" + shard_file_name("index", shard);
   write_index(sum.index_path, std::move(rows));
   return sum;
 }

@@ -42,7 +42,7 @@ InstanceStats compute_stats(const std::string& dir_or_index) {
   const fs::path dir = index.parent_path();
   InstanceStats s;
   std::unordered_map<std::string, std::shared_ptr<const Grid>> grids;
-  for (const auto& row : read_index(index.string())) {
+  for (const auto& row : read_index(index.string()).rows) {
     ++s.instances;
     try {
       const std::string map_path = (dir / row.map).string();

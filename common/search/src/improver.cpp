@@ -7,20 +7,10 @@
 #include <random>
 
 #include "lagat/mapf/solution.hpp"
-#ifdef LAGAT_HAVE_REFINE
 #include "lagat/refine/lns.hpp"
 #include "lagat/refine/refiner.hpp"
-#endif
 
 namespace lagat {
-
-bool refiner_available() {
-#ifdef LAGAT_HAVE_REFINE
-  return true;
-#else
-  return false;
-#endif
-}
 
 Improver::Improver(const Instance& ins, const DistTable& dist, const SearchConfig& cfg,
                    uint64_t seed, RecursiveCall recursive)
@@ -72,138 +62,157 @@ double recursive_share(const SearchConfig& cfg, const HelperYield& y) {
   return std::clamp(rec / (rec + ref), cfg.recursive_rate, hi);
 }
 
-void Improver::run(int worker, Deadline deadline) {
-  std::mt19937_64 rng(seed_ * 0x9e3779b97f4a7c15ULL + 7919ULL * (worker + 1));
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const bool can_recurse = cfg_.depth < 1 && cfg_.recursive_rate > 0 && recursive_;
-  const bool can_refine = refiner_available();
-  if (!can_recurse && !can_refine) return;
-  Solution local;  // the best solution this helper knows (stale while `unposted`)
-  // The helper works on the loss (as lacam3's) until, with cfg_.objective = kSoc,
-  // the last soc_polish_share of the time: then it refines the SoC of the best
-  // solution by LNS only (recursive calls search on the loss).
-  Objective objective = Objective::kLoss;
-  const double polish_from_ms = cfg_.objective == Objective::kSoc && can_refine
-                                    ? deadline.limit_ms() * (1 - cfg_.soc_polish_share)
-                                    : Deadline::kNoLimit;
-  const double recursive_limit_ms =
-      std::min(cfg_.recursive_time_limit_ms, cfg_.recursive_time_share * deadline.limit_ms());
-  int local_cost = 0;         // in `objective`
-  uint64_t seen_version = 0;  // of best_
-  bool have_local = false;
-  bool unposted = false;  // `local` is better than what the search was told
-  double last_post_ms = deadline.elapsed_ms();
-  const double started_ms = last_post_ms;
-  double recursive_ms = 0;  // time spent in recursive calls
-  HelperYield yield;        // what each kind of job has removed so far
-#ifdef LAGAT_HAVE_REFINE
-  RefinerConfig rc;
-  rc.max_group_size = cfg_.refiner_group_size;
-  rc.sipp_max_nodes = cfg_.refiner_sipp_max_nodes;
-  std::unique_ptr<LnsSession> session;  // paths + collision table, kept across steps
-  const StopCondition stop{&deadline, &stop_};
-#endif
-  auto post_local = [&] {
-    post(local);
-    unposted = false;
-    last_post_ms = deadline.elapsed_ms();
-  };
-  while (!stop_ && !deadline.expired()) {
-    if (objective == Objective::kLoss && have_local && deadline.elapsed_ms() >= polish_from_ms) {
-#ifdef LAGAT_HAVE_REFINE
-      if (unposted) {
-        local = session->solution();
-        post_local();
-      }
-      rc.objective = Objective::kSoc;
-      session.reset();
-#endif
-      objective = Objective::kSoc;
-      local_cost = solution_cost(local, objective);
-      seen_version = 0;  // look at the search's best again, by SoC
+// One helper thread: the best solution it knows (`local`, ahead of what the search
+// was told while `unposted`), its LNS session and the split between the two kinds
+// of job. The helper works on the loss (as lacam3's) until, with cfg.objective =
+// kSoc, the last soc_polish_share of the time: then it refines the SoC of the best
+// solution by LNS only (recursive calls search on the loss).
+class Improver::Helper {
+ public:
+  Helper(Improver& owner, int worker, const Deadline& deadline)
+      : o_(owner),
+        worker_(worker),
+        deadline_(deadline),
+        rng_(owner.seed_ * 0x9e3779b97f4a7c15ULL + 7919ULL * (worker + 1)),
+        can_recurse_(owner.cfg_.depth < 1 && owner.cfg_.recursive_rate > 0 && owner.recursive_),
+        polish_from_ms_(owner.cfg_.objective == Objective::kSoc
+                            ? deadline.limit_ms() * (1 - owner.cfg_.soc_polish_share)
+                            : Deadline::kNoLimit),
+        recursive_limit_ms_(std::min(owner.cfg_.recursive_time_limit_ms,
+                                     owner.cfg_.recursive_time_share * deadline.limit_ms())),
+        stop_{&deadline, &owner.stop_} {
+    rc_.max_group_size = owner.cfg_.refiner_group_size;
+    rc_.sipp_max_nodes = owner.cfg_.refiner_sipp_max_nodes;
+    last_post_ms_ = started_ms_ = deadline.elapsed_ms();
+  }
+
+  void run() {
+    while (!o_.stop_ && !deadline_.expired()) {
+      if (objective_ == Objective::kLoss && have_local_ &&
+          deadline_.elapsed_ms() >= polish_from_ms_)
+        start_polish();
+      adopt_search_best();
+      if (recurse_now())
+        recursive_job();
+      else
+        refine_job();
     }
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      if (best_version_ != seen_version) {
-        seen_version = best_version_;
-        const int c = objective == Objective::kLoss ? best_loss_ : solution_cost(best_, objective);
-        if (!have_local || c < local_cost) {
-          have_local = true;
-          local = best_;
-          local_cost = c;
-          unposted = false;
-#ifdef LAGAT_HAVE_REFINE
-          if (session) session->reset(local);
-#endif
-        }
-      }
+    if (unposted_) post_local();
+    if (o_.cfg_.depth == 0)
+      spdlog::debug(
+          "helper {}: recursive {:.0f} loss in {:.0f} ms, refine {:.0f} in {:.0f} ms, share {:.2f}",
+          worker_, yield_.recursive_gain, yield_.recursive_ms, yield_.refine_gain,
+          yield_.refine_ms, recursive_share(o_.cfg_, yield_));
+  }
+
+ private:
+  // The SoC phase: hand over what the loss phase found, then LNS on the SoC.
+  void start_polish() {
+    if (unposted_) post_local();
+    rc_.objective = Objective::kSoc;
+    session_.reset();
+    objective_ = Objective::kSoc;
+    local_cost_ = solution_cost(local_, objective_);
+    seen_version_ = 0;  // look at the search's best again, by SoC
+  }
+
+  // Takes the search's best solution when it is better than the helper's own.
+  void adopt_search_best() {
+    std::lock_guard<std::mutex> lock(o_.mu_);
+    if (o_.best_version_ == seen_version_) return;
+    seen_version_ = o_.best_version_;
+    const int c =
+        objective_ == Objective::kLoss ? o_.best_loss_ : solution_cost(o_.best_, objective_);
+    if (have_local_ && c >= local_cost_) return;
+    have_local_ = true;
+    local_ = o_.best_;
+    local_cost_ = c;
+    unposted_ = false;
+    if (session_) session_->reset(local_);
+  }
+
+  // lacam3 draws "recursive call or refinement" per job, but a recursive call
+  // runs up to its full limit while an LNS step takes milliseconds: here
+  // recursive_rate is the share of this helper's time, drawn at random.
+  bool recurse_now() {
+    if (!can_recurse_ || objective_ != Objective::kLoss || local_.size() <= 3) return false;
+    const double busy_ms = deadline_.elapsed_ms() - started_ms_;
+    const double share = recursive_share(o_.cfg_, yield_);
+    return recursive_ms_ <= share * busy_ms && unit_(rng_) < share;
+  }
+
+  // A recursive LaCAM* from a random intermediate configuration of `local_`.
+  void recursive_job() {
+    const double t0 = deadline_.elapsed_ms();
+    if (unposted_) post_local();  // the search must know the start configuration
+    std::uniform_int_distribution<size_t> pick(1, local_.size() - 2);
+    const size_t at = pick(rng_);
+    Solution sol =
+        o_.recursive_(local_[at], deadline_.sub(recursive_limit_ms_), rng_(), &o_.stop_);
+    ++o_.recursive_calls_;
+    const double ms = deadline_.elapsed_ms() - t0;
+    recursive_ms_ += ms;
+    yield_.recursive_ms += ms;
+    if (sol.empty()) return;
+    // The plan the search can now build at least: our prefix, then the call's plan.
+    Solution joined(local_.begin(), local_.begin() + at);
+    joined.insert(joined.end(), sol.begin(), sol.end());
+    const int joined_loss = sum_of_loss(joined);  // recursive calls run in the loss phase only
+    o_.post(std::move(sol));
+    if (joined_loss < local_cost_) {  // go on from it at once (the search will merge it too)
+      yield_.recursive_gain += local_cost_ - joined_loss;
+      local_ = std::move(joined);
+      local_cost_ = joined_loss;
+      if (session_) session_->reset(local_);
     }
-    // lacam3 draws "recursive call or refinement" per job, but a recursive call
-    // runs up to its full limit while an LNS step takes milliseconds: here
-    // recursive_rate is the share of this helper's time, drawn at random.
-    const double busy_ms = deadline.elapsed_ms() - started_ms;
-    const double share = recursive_share(cfg_, yield);
-    const bool recurse = can_recurse && objective == Objective::kLoss && local.size() > 3 &&
-                         (!can_refine || (recursive_ms <= share * busy_ms && unit(rng) < share));
-    if (recurse) {
-      const double t0 = deadline.elapsed_ms();
-      if (unposted) {  // the search must know the start configuration
-#ifdef LAGAT_HAVE_REFINE
-        local = session->solution();
-#endif
-        post_local();
-      }
-      std::uniform_int_distribution<size_t> pick(1, local.size() - 2);
-      const size_t at = pick(rng);
-      Solution sol = recursive_(local[at], deadline.sub(recursive_limit_ms), rng(), &stop_);
-      ++recursive_calls_;
-      const double ms = deadline.elapsed_ms() - t0;
-      recursive_ms += ms;
-      yield.recursive_ms += ms;
-      if (sol.empty()) continue;
-      // The plan the search can now build at least: our prefix, then the call's plan.
-      Solution joined(local.begin(), local.begin() + at);
-      joined.insert(joined.end(), sol.begin(), sol.end());
-      const int joined_loss = sum_of_loss(joined);  // recursive calls run in the loss phase only
-      post(std::move(sol));
-      if (joined_loss < local_cost) {  // go on from it at once (the search will merge it too)
-        yield.recursive_gain += local_cost - joined_loss;
-        local = std::move(joined);
-        local_cost = joined_loss;
-#ifdef LAGAT_HAVE_REFINE
-        if (session) session->reset(local);
-#endif
-      }
-      continue;
-    }
-#ifdef LAGAT_HAVE_REFINE
-    // rc.objective is the phase's objective (a new session starts at the switch).
-    if (!session) session = std::make_unique<LnsSession>(ins_, dist_, local, rc);
-    const double t0 = deadline.elapsed_ms();
-    const LnsStepResult res = session->step(rng, stop);
-    ++refine_steps_;
-    yield.refine_ms += deadline.elapsed_ms() - t0;
-    if (res.accepted && res.cost_after < local_cost) {
-      yield.refine_gain += local_cost - res.cost_after;
-      local_cost = res.cost_after;
-      unposted = true;
+  }
+
+  // One LNS step (rc_.objective is the phase's: a new session starts at the switch).
+  void refine_job() {
+    if (!session_) session_ = std::make_unique<LnsSession>(o_.ins_, o_.dist_, local_, rc_);
+    const double t0 = deadline_.elapsed_ms();
+    const LnsStepResult res = session_->step(rng_, stop_);
+    ++o_.refine_steps_;
+    yield_.refine_ms += deadline_.elapsed_ms() - t0;
+    if (res.accepted && res.cost_after < local_cost_) {
+      yield_.refine_gain += local_cost_ - res.cost_after;
+      local_cost_ = res.cost_after;
+      unposted_ = true;
     }
     // Hand improvements over at most every 100 ms: merging costs the search time.
-    if (unposted && deadline.elapsed_ms() - last_post_ms >= 100) {
-      local = session->solution();
-      post_local();
-    }
-#endif
+    if (unposted_ && deadline_.elapsed_ms() - last_post_ms_ >= 100) post_local();
   }
-#ifdef LAGAT_HAVE_REFINE
-  if (unposted && session) local = session->solution();
-#endif
-  if (unposted) post(local);
-  if (cfg_.depth == 0)
-    spdlog::debug(
-        "helper {}: recursive {:.0f} loss in {:.0f} ms, refine {:.0f} in {:.0f} ms, share {:.2f}",
-        worker, yield.recursive_gain, yield.recursive_ms, yield.refine_gain, yield.refine_ms,
-        recursive_share(cfg_, yield));
-}
+
+  // Posts the helper's solution (the session's paths when it is ahead of `local_`).
+  void post_local() {
+    if (session_) local_ = session_->solution();
+    o_.post(local_);
+    unposted_ = false;
+    last_post_ms_ = deadline_.elapsed_ms();
+  }
+
+  Improver& o_;
+  const int worker_;
+  const Deadline& deadline_;
+  std::mt19937_64 rng_;
+  std::uniform_real_distribution<double> unit_{0.0, 1.0};
+  const bool can_recurse_;
+  const double polish_from_ms_;
+  const double recursive_limit_ms_;
+  const StopCondition stop_;
+  RefinerConfig rc_;
+  std::unique_ptr<LnsSession> session_;  // paths + collision table, kept across steps
+  Objective objective_ = Objective::kLoss;
+  Solution local_;
+  int local_cost_ = 0;         // in objective_
+  uint64_t seen_version_ = 0;  // of the owner's best_
+  bool have_local_ = false;
+  bool unposted_ = false;
+  double last_post_ms_ = 0, started_ms_ = 0;
+  double recursive_ms_ = 0;  // time spent in recursive calls
+  HelperYield yield_;        // what each kind of job has removed so far
+};
+
+void Improver::run(int worker, Deadline deadline) { Helper(*this, worker, deadline).run(); }
 
 }  // namespace lagat

@@ -10,13 +10,13 @@
 #include <thread>
 #include <unordered_map>
 
-#include "lagat/gen/index.hpp"
+#include "lagat/mapf/instance_index.hpp"
 #include "lagat/guidance/cspibt.hpp"
 #include "lagat/mapf/dist_table.hpp"
 #include "lagat/mapf/grid_cache.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/solution.hpp"
-#include "lagat/search/expert_batch.hpp"
+#include "lagat/search/expert_run.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/job_pool.hpp"
 #include "lagat/util/progress.hpp"
@@ -30,22 +30,27 @@ std::vector<DaggerInstance> dagger_pool(const std::string& index_path,
   std::unordered_map<std::string, int> makespan;
   for (const Episode& e : train.episodes)
     if (e.source == EpisodeSource::kExpert) makespan.emplace(e.instance_id, e.makespan());
-  const fs::path base = fs::path(index_path).parent_path();
+  const InstanceIndex index = read_index(index_path);
+  std::vector<const IndexRow*> rows;
+  for (const IndexRow& row : index.rows) rows.push_back(&row);
+  // By id, so the pool (and the rounds' samples) do not depend on the file's row order.
+  std::sort(rows.begin(), rows.end(),
+            [](const IndexRow* a, const IndexRow* b) { return a->id < b->id; });
   std::vector<DaggerInstance> pool;
-  for (const gen::IndexRow& row : gen::read_index(index_path)) {
-    auto it = makespan.find(row.id);
+  for (const IndexRow* row : rows) {
+    auto it = makespan.find(row->id);
     if (it == makespan.end()) continue;  // validation split, or no expert solution
     DaggerInstance d;
-    d.id = row.id;
-    d.kind = row.kind;
-    d.map_path = (base / row.map).lexically_normal().string();
-    d.scen_path = (base / row.scen).lexically_normal().string();
-    d.agents = row.agents;
-    d.seed = row.seed;
+    d.id = row->id;
+    d.kind = row->kind;
+    d.map_path = fs::path(index.map_path(*row)).lexically_normal().string();
+    d.scen_path = fs::path(index.scen_path(*row)).lexically_normal().string();
+    d.agents = row->agents;
+    d.seed = row->seed;
     d.expert_makespan = it->second;
     pool.push_back(std::move(d));
   }
-  return pool;  // read_index returns rows sorted by id
+  return pool;
 }
 
 namespace {

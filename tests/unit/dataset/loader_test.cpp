@@ -7,7 +7,7 @@
 #include <set>
 
 #include "dataset_fixtures.hpp"
-#include "lagat/obs/action.hpp"
+#include "lagat/mapf/action.hpp"
 #include "lagat/util/error.hpp"
 
 namespace lagat {

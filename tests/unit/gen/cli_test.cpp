@@ -46,7 +46,7 @@ TEST(Cli, ShardsTogetherEqualTheUnshardedRun) {
   ASSERT_EQ(gen("pretrain --count 25 --seed 3 --out " + full), 0);
   for (int i = 0; i < 3; ++i)
     ASSERT_EQ(gen("pretrain --count 25 --seed 3 --shard " + std::to_string(i) + "/3 --out " + sharded), 0);
-  const auto shard1 = read_index(sharded + "/index.shard-1-of-3.csv");
+  const auto shard1 = read_index(sharded + "/index.shard-1-of-3.csv").rows;
   ASSERT_EQ(shard1.size(), 8u);
   EXPECT_EQ(shard1[0].id, "pretrain-000001");
   EXPECT_EQ(shard1[1].id, "pretrain-000004");
@@ -78,7 +78,7 @@ TEST(Cli, MergeIndexRewritesPathsAcrossDirectories) {
                               &out),
             0)
       << out;
-  const auto rows = read_index(d.path() + "/index.csv");
+  const auto rows = read_index(d.path() + "/index.csv").rows;
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[1].map, "s1/maps/pretrain-000001.map");
   EXPECT_NO_THROW(load_instance(d.path() + "/" + rows[1].map, d.path() + "/" + rows[1].scen, rows[1].agents));
@@ -104,12 +104,12 @@ TEST(Cli, TargetAndEvalOnABuiltinLayout) {
   test::ScratchDir d;
   ASSERT_EQ(gen("target --map dense-warehouse --count 8 --agents 32,48,64,80 --out " + d.path() + "/t"), 0);
   ASSERT_EQ(gen("eval --map dense-warehouse --agents 32,128 --per 3 --out " + d.path() + "/e"), 0);
-  const auto t = read_index(d.path() + "/t/index.csv");
+  const auto t = read_index(d.path() + "/t/index.csv").rows;
   ASSERT_EQ(t.size(), 8u);
   EXPECT_EQ(t[3].agents, 80);
   EXPECT_EQ(t[3].kind, "target");
   EXPECT_EQ(t[3].map, "maps/dense-warehouse.map");
-  const auto e = read_index(d.path() + "/e/index.csv");
+  const auto e = read_index(d.path() + "/e/index.csv").rows;
   ASSERT_EQ(e.size(), 6u);
   EXPECT_EQ(e[5].id, "eval-dense-warehouse-128-002");
   for (const auto& r : e) {

@@ -9,6 +9,8 @@
 #include "guidance_cases.hpp"
 #include "lagat/mapf/grid.hpp"
 #include "lagat/model/model_metadata.hpp"
+#include "lagat/guidance/solve_mode.hpp"
+#include "lagat/search/search_flags.hpp"
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/csv.hpp"
 #include "test_util.hpp"
@@ -69,6 +71,37 @@ TEST_F(SolveCli, OneInstanceEachSearchMode) {
     EXPECT_NE(text.find("comp_time_initial_solution="), std::string::npos);
     EXPECT_NE(text.find("cost_initial_solution="), std::string::npos);
   }
+}
+
+// The plan after "solution=" in a result file.
+std::string solution_of(const std::string& path) {
+  std::ifstream f(path);
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("solution=");
+  return at == std::string::npos ? "" : text.substr(at);
+}
+
+// One mapping from lacam3's flags to the search: expert --no-all, solve --mode lacam and
+// SearchConfig::vanilla() are the same vanilla LaCAM (same plan for the same seed).
+TEST_F(SolveCli, ExpertNoAllIsSolveModeLacam) {
+  EXPECT_TRUE(search_config_for(SolveOptions{}) != SearchConfig::vanilla());
+  SolveOptions lacam;
+  lacam.kind = SolverKind::kLacam;
+  EXPECT_TRUE(search_config_for(lacam) == SearchConfig::vanilla());
+  const std::string expert_bin = test::bin_dir() + "/expert";
+  if (!std::filesystem::exists(expert_bin)) GTEST_SKIP() << "expert binary not built";
+  const std::string a = dir.path() + "/expert.txt", b = dir.path() + "/lacam.txt";
+  std::string out;
+  ASSERT_EQ(test::run_command(expert_bin + " --no-all -m " + map + " -i " + scen_a +
+                                  " -N 4 -t 2 -s 3 -o " + a,
+                              &out),
+            0)
+      << out;
+  int rc = 0;
+  out = run("-m " + map + " -i " + scen_a + " -N 4 -t 2 -s 3 --mode lacam -o " + b, &rc);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_FALSE(solution_of(a).empty());
+  EXPECT_EQ(solution_of(a), solution_of(b));
 }
 
 TEST_F(SolveCli, BadInputFailsWithAMessage) {

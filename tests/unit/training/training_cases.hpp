@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "lagat/dataset/trajectory_data.hpp"
-#include "lagat/gen/index.hpp"
+#include "lagat/mapf/instance_index.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/solution.hpp"
 #include "lagat/model/model_config.hpp"
@@ -62,7 +62,7 @@ inline TrajectoryData row_walkers(int episodes, uint64_t seed, int w = 12, int h
 // The episodes of `d` as instances on disk (the maps, one .scen per episode and
 // dir/index.csv, ids = the episodes' instance ids), as DAgger reads them.
 inline std::string write_instances(const TrajectoryData& d, const std::string& dir) {
-  std::vector<gen::IndexRow> rows;
+  std::vector<IndexRow> rows;
   for (const Episode& e : d.episodes) {
     const StoredMap& m = d.maps[e.map_id];
     Instance ins;
@@ -73,7 +73,7 @@ inline std::string write_instances(const TrajectoryData& d, const std::string& d
     write_file_atomically(dir + "/" + e.instance_id + ".scen", to_movingai_scen(ins, m.name));
     rows.push_back({e.instance_id, m.name, e.instance_id + ".scen", e.num_agents(), 7, e.kind});
   }
-  gen::write_index(dir + "/index.csv", rows);
+  write_index(dir + "/index.csv", rows);
   return dir + "/index.csv";
 }
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "lagat/obs/action.hpp"
+#include "lagat/mapf/action.hpp"
 #include "lagat/obs/comm_graph.hpp"
 #include "lagat/obs/encoder_cache.hpp"
 #include "lagat/obs/obs_spec.hpp"

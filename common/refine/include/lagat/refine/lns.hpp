@@ -1,8 +1,8 @@
 #pragma once
-// The state of one refiner: the current per-agent paths, their collision table
-// and the SIPP planner, so that consecutive LNS steps cost only the replanning
-// of the group. refine_once/refine_until/IterativeRefiner are built on it; use
-// it directly to run many steps on one solution without rebuilding anything.
+// LNS refinement, the one mechanism (the search's helpers, the tests and
+// bench/refine_bench all use it): the current per-agent paths, their collision
+// table and the SIPP planner, so that consecutive steps on one solution cost
+// only the replanning of the group.
 #include <random>
 #include <vector>
 
@@ -14,6 +14,7 @@
 #include "lagat/refine/paths.hpp"
 #include "lagat/refine/refiner.hpp"
 #include "lagat/refine/sipp.hpp"
+#include "lagat/util/deadline.hpp"
 
 namespace lagat {
 

@@ -1,8 +1,8 @@
 #pragma once
 // lacam3's anytime helpers, run beside the search once it has a solution: each
 // helper thread repeatedly takes the best known solution and either refines it
-// (LNS: common/refine's refine_once, replanning a random group of agents with
-// SIPP, keeping non-worse plans) or, with probability recursive_rate, runs a
+// (LNS: common/refine's LnsSession, replanning a group of agents with SIPP,
+// keeping non-worse plans) or, with probability recursive_rate, runs a
 // recursive LaCAM* from one of its intermediate configurations. Results are
 // handed to the search, which merges them into its graph (LaCAM* rewiring).
 // With cfg.objective = kSoc the helpers spend the last cfg.soc_polish_share of
@@ -20,9 +20,6 @@
 #include "lagat/util/deadline.hpp"
 
 namespace lagat {
-
-// True when this build links the LNS refiner (common/refine).
-bool refiner_available();
 
 // What one helper's jobs have achieved: loss removed and time spent per kind.
 struct HelperYield {
@@ -59,6 +56,7 @@ class Improver {
   long long recursive_calls() const { return recursive_calls_; }
 
  private:
+  class Helper;  // one helper thread's loop and state (improver.cpp)
   void run(int worker, Deadline deadline);
   void post(Solution sol);
   const Instance& ins_;

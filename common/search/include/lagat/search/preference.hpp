@@ -8,7 +8,7 @@
 
 #include "lagat/mapf/config.hpp"
 #include "lagat/mapf/grid.hpp"
-#include "lagat/obs/action.hpp"
+#include "lagat/mapf/action.hpp"
 
 namespace lagat {
 

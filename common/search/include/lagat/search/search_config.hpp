@@ -2,6 +2,7 @@
 // Switches of the LaCAM* search, one per lacam3 enhancement (defaults = lacam3's
 // defaults). Passed by value to every planner: no global flags.
 #include "lagat/mapf/solution.hpp"
+#include "lagat/refine/refiner.hpp"
 
 namespace lagat {
 
@@ -19,8 +20,10 @@ struct SearchConfig {
   int scatter_margin = 10;      // SUO allows paths up to dist + margin
   bool refiner = true;          // anytime improvement helpers (LNS refinement + recursive LaCAM*)
   int refiner_num = 0;          // helper threads; 0 = one per spare hardware thread (at least 1)
-  int refiner_group_size = 30;  // LNS: agents replanned together (at most)
-  long long refiner_sipp_max_nodes = 1'000'000;  // LNS: SIPP label budget per replanned agent
+  // LNS: agents replanned together (at most), and SIPP's label budget per replanned
+  // agent; the defaults are RefinerConfig's (lacam3's 30; 1e6).
+  int refiner_group_size = RefinerConfig{}.max_group_size;
+  long long refiner_sipp_max_nodes = RefinerConfig{}.sipp_max_nodes;
   double recursive_rate = 0.2;            // share of helper time spent in recursive LaCAM* calls
   double recursive_time_limit_ms = 1000;  // budget of one recursive call, at most ...
   // ... this share of the whole time limit (lagat's addition: a recursive call runs

@@ -1,5 +1,5 @@
 // The expert stage: staged limits, resume, shards, expert.csv, and the binary.
-#include "lagat/search/expert_batch.hpp"
+#include "lagat/batch/expert_batch.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/csv.hpp"
 #include "lagat/util/error.hpp"
-#include "search_cases.hpp"
+#include "unit/search/search_cases.hpp"
 #include "test_util.hpp"
 
 namespace lagat {
@@ -46,8 +46,8 @@ std::string make_index(const test::ScratchDir& dir, int count) {
   return dir.file("index.csv", index);
 }
 
-BatchOptions options(const std::string& index, const std::string& out) {
-  BatchOptions o;
+ExpertBatchOptions options(const std::string& index, const std::string& out) {
+  ExpertBatchOptions o;
   o.index_path = index;
   o.out_dir = out;
   o.search.star = false;  // first solution: fast tests
@@ -58,10 +58,10 @@ BatchOptions options(const std::string& index, const std::string& out) {
 TEST(ExpertBatch, SolvesValidatesAndWritesTheTable) {
   test::ScratchDir dir;
   const std::string index = make_index(dir, 4);
-  BatchOptions o = options(index, dir.path() + "/out");
+  ExpertBatchOptions o = options(index, dir.path() + "/out");
   o.timeouts_s = {5};
   const BatchSummary s = run_expert_batch(o);
-  EXPECT_EQ(s.owned, 5);
+  EXPECT_EQ(s.tasks, 5);
   EXPECT_EQ(s.solved, 4);
   EXPECT_EQ(s.unsolved, 1);
   EXPECT_EQ(s.errors, 0);
@@ -88,7 +88,7 @@ TEST(ExpertBatch, SolvesValidatesAndWritesTheTable) {
 TEST(ExpertBatch, StagedTimeoutsRetryWithTheNextLimit) {
   test::ScratchDir dir;
   const std::string index = make_index(dir, 2);
-  BatchOptions o = options(index, dir.path() + "/out");
+  ExpertBatchOptions o = options(index, dir.path() + "/out");
   o.timeouts_s = {0, 0, 3};  // the first two limits expire at once
   const BatchSummary s = run_expert_batch(o);
   EXPECT_EQ(s.solved, 2);
@@ -113,7 +113,7 @@ TEST(ExpertBatch, StagedTimeoutsRetryWithTheNextLimit) {
 TEST(ExpertBatch, ResumeSkipsSolvedAndRedoesMissingOrBroken) {
   test::ScratchDir dir;
   const std::string index = make_index(dir, 3);
-  BatchOptions o = options(index, dir.path() + "/out");
+  ExpertBatchOptions o = options(index, dir.path() + "/out");
   o.timeouts_s = {5};
   ASSERT_EQ(run_expert_batch(o).solved, 3);
   const std::string sol0 = dir.path() + "/out/solutions/inst-0.txt";
@@ -139,18 +139,18 @@ TEST(ExpertBatch, ShardsSplitTheIndexAndWriteTheirOwnTables) {
   test::ScratchDir dir;
   const std::string index = make_index(dir, 3);
   for (int k = 0; k < 2; ++k) {
-    BatchOptions o = options(index, dir.path() + "/out");
+    ExpertBatchOptions o = options(index, dir.path() + "/out");
     o.timeouts_s = {5};
     o.shard = Shard{k, 2};
     o.jobs = 2;
     const BatchSummary s = run_expert_batch(o);
-    EXPECT_EQ(s.owned, 2);
-    EXPECT_TRUE(fs::exists(dir.path() + "/out/" + expert_table_name(o.shard)));
+    EXPECT_EQ(s.tasks, 2);
+    EXPECT_TRUE(fs::exists(dir.path() + "/out/" + shard_file_name("expert", o.shard)));
   }
   for (int k = 0; k < 3; ++k)
     EXPECT_TRUE(fs::exists(dir.path() + "/out/solutions/inst-" + std::to_string(k) + ".txt"));
   // An unsharded run afterwards finds everything done.
-  BatchOptions all = options(index, dir.path() + "/out");
+  ExpertBatchOptions all = options(index, dir.path() + "/out");
   all.timeouts_s = {5};
   const BatchSummary s = run_expert_batch(all);
   EXPECT_EQ(s.skipped, 4);
@@ -160,7 +160,7 @@ TEST(ExpertBatch, ShardsSplitTheIndexAndWriteTheirOwnTables) {
 TEST(ExpertBatch, BadIndexIsAClearError) {
   test::ScratchDir dir;
   const std::string index = dir.file("index.csv", "id,map,agents\na,maps/x.map,3\n");
-  BatchOptions o = options(index, dir.path() + "/out");
+  ExpertBatchOptions o = options(index, dir.path() + "/out");
   try {
     run_expert_batch(o);
     FAIL() << "expected an error";

@@ -1,14 +1,9 @@
-#include "lagat/refine/refiner.hpp"
+#include "lagat/refine/lns.hpp"
 
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <thread>
-
 #include "lagat/mapf/solution.hpp"
-#include "lagat/refine/lns.hpp"
 #include "lagat/refine/prioritized.hpp"
-#include "lagat/util/error.hpp"
 #include "refine_cases.hpp"
 
 namespace lagat {
@@ -31,7 +26,7 @@ Problem random_problem(std::mt19937_64& rng, int size, double obstacles, int age
   return p;
 }
 
-TEST(RefineOnce, NeverInvalidNorWorse) {
+TEST(LnsSession, StepsAreNeverInvalidNorWorse) {
   std::mt19937_64 rng(11);
   int instances = 0, improved = 0;
   for (int round = 0; round < 120; ++round) {
@@ -42,54 +37,65 @@ TEST(RefineOnce, NeverInvalidNorWorse) {
     RefinerConfig cfg;
     cfg.max_group_size = 1 + round % 6;
     cfg.neighborhood = static_cast<Neighborhood>(round % 4);
-    Solution sol = p.initial;
+    LnsSession session(p.ins, *p.dist, p.initial, cfg);
+    int loss = sum_of_loss(p.initial);
     for (int step = 0; step < 15; ++step) {
-      const Solution next = refine_once(p.ins, *p.dist, sol, rng, Deadline(), cfg);
+      session.step(rng, {});
+      const Solution next = session.solution();
       const auto v = find_violation(p.ins, next);
       ASSERT_FALSE(v) << "round " << round << " step " << step << ": " << v->describe();
-      ASSERT_LE(sum_of_loss(next), sum_of_loss(sol)) << "round " << round << " step " << step;
-      sol = next;
+      ASSERT_LE(sum_of_loss(next), loss) << "round " << round << " step " << step;
+      loss = sum_of_loss(next);
     }
-    if (sum_of_loss(sol) < sum_of_loss(p.initial)) ++improved;
+    if (loss < sum_of_loss(p.initial)) ++improved;
   }
   EXPECT_GT(instances, 60);
   EXPECT_GT(improved, instances / 2);
 }
 
-TEST(RefineOnce, ReturnsTheInputWhenTheDeadlineHasPassed) {
+TEST(LnsSession, AStepAfterTheDeadlineChangesNothing) {
   std::mt19937_64 rng(3);
   Problem p = random_problem(rng, 8, 0.1, 8, 2);
   ASSERT_FALSE(p.initial.empty());
-  EXPECT_EQ(refine_once(p.ins, *p.dist, p.initial, rng, Deadline(0), RefinerConfig{}), p.initial);
+  LnsSession session(p.ins, *p.dist, p.initial, RefinerConfig{});
+  const Deadline passed(0);
+  EXPECT_FALSE(session.step(rng, StopCondition{&passed, nullptr}).accepted);
+  EXPECT_EQ(session.solution(), to_solution(to_paths(p.initial)));
 }
 
-TEST(RefineOnce, HandlesAgentsAlreadyAtTheirGoals) {
+TEST(LnsSession, HandlesAgentsAlreadyAtTheirGoals) {
   auto grid = test::grid_of({"...", "..."});
   const Instance ins = test::instance_of(grid, {{0, 0}, {2, 1}}, {{0, 0}, {2, 1}});
   const DistTable dist(ins);
   const Solution idle = test::delayed(Solution{ins.starts}, 3);  // 4 configurations, loss 0
   std::mt19937_64 rng(1);
-  const Solution out = refine_once(ins, dist, idle, rng, Deadline(), RefinerConfig{});
-  EXPECT_FALSE(find_violation(ins, out));
-  EXPECT_EQ(sum_of_loss(out), 0);
+  LnsSession session(ins, dist, idle, RefinerConfig{});
+  session.step(rng, {});
+  EXPECT_FALSE(find_violation(ins, session.solution()));
+  EXPECT_EQ(session.cost(), 0);
 }
 
-TEST(RefineUntil, RemovesNeedlessWaitsDeterministically) {
+// Deterministic given the seed; removes most needless waits.
+TEST(LnsSession, RemovesNeedlessWaitsDeterministically) {
   std::mt19937_64 rng(5);
   Problem p = random_problem(rng, 12, 0.15, 30, 4);
   ASSERT_FALSE(p.initial.empty());
   RefinerConfig cfg;
   cfg.max_group_size = 8;
-  const Solution a = refine_until(p.ins, *p.dist, p.initial, Deadline(), cfg, 42, 300);
-  const Solution b = refine_until(p.ins, *p.dist, p.initial, Deadline(), cfg, 42, 300);
+  const auto refine = [&](uint64_t seed) {
+    LnsSession session(p.ins, *p.dist, p.initial, cfg);
+    std::mt19937_64 r(seed);
+    for (int k = 0; k < 300; ++k) session.step(r, {});
+    return session.solution();
+  };
+  const Solution a = refine(42), b = refine(42);
   EXPECT_EQ(a, b);
   EXPECT_FALSE(find_violation(p.ins, a));
   const int lb = sum_of_costs_lower_bound(p.ins, *p.dist);
   EXPECT_LT(sum_of_loss(a), sum_of_loss(p.initial));
   // 4 * 30 = 120 steps of pure waiting were added; most must be gone.
   EXPECT_LT(sum_of_loss(a) - lb, sum_of_loss(p.initial) - lb - 80);
-  const Solution c = refine_until(p.ins, *p.dist, p.initial, Deadline(), cfg, 43, 300);
-  EXPECT_FALSE(find_violation(p.ins, c));
+  EXPECT_FALSE(find_violation(p.ins, refine(43)));
 }
 
 TEST(LnsSession, StepsKeepTheLossConsistentWithTheSolution) {
@@ -150,77 +156,6 @@ TEST(LnsSession, SippNodeBudgetBoundsEachReplan) {
   LnsSession b(p.ins, *p.dist, p.initial, RefinerConfig{});  // default budget
   for (int k = 0; k < 50; ++k) b.step(rng, {});
   EXPECT_LT(b.cost(), sum_of_loss(p.initial));
-}
-
-TEST(IterativeRefiner, ImprovesABadSolutionAndStopsAtTheDeadline) {
-  std::mt19937_64 rng(21);
-  Problem p = random_problem(rng, 16, 0.15, 60, 5);
-  ASSERT_FALSE(p.initial.empty());
-  RefinerConfig cfg;
-  cfg.num_refiners = 2;
-  IterativeRefiner refiner(p.ins, *p.dist, cfg, 1);
-  EXPECT_EQ(refiner.best_cost(), INT_MAX);
-  EXPECT_TRUE(refiner.best().empty());
-  EXPECT_THROW(refiner.start(Deadline(1000)), Error);  // nothing offered yet
-  refiner.offer(p.initial);
-  EXPECT_EQ(refiner.best_cost(), sum_of_loss(p.initial));
-  const Deadline deadline(300);
-  refiner.start(deadline);
-  EXPECT_THROW(refiner.start(deadline), Error);
-  // The threads end by themselves once the deadline passes.
-  for (int k = 0; k < 2000 && refiner.running(); ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  EXPECT_FALSE(refiner.running());
-  EXPECT_TRUE(deadline.expired());
-  const long long iterations = refiner.iterations();
-  EXPECT_GT(iterations, 0);
-  const Solution best = refiner.best();
-  EXPECT_FALSE(find_violation(p.ins, best));
-  EXPECT_EQ(sum_of_loss(best), refiner.best_cost());
-  EXPECT_LT(refiner.best_cost(), sum_of_loss(p.initial));
-  refiner.stop();
-  refiner.stop();  // idempotent
-  EXPECT_EQ(refiner.iterations(), iterations);
-}
-
-TEST(IterativeRefiner, KeepsTheBestOfferAndRejectsInvalidOnes) {
-  std::mt19937_64 rng(4);
-  Problem p = random_problem(rng, 10, 0.1, 12, 3);
-  ASSERT_FALSE(p.initial.empty());
-  IterativeRefiner refiner(p.ins, *p.dist, RefinerConfig{}, 7);
-  refiner.offer(p.initial);
-  const Solution worse = test::delayed(p.initial, 2);
-  refiner.offer(worse);
-  EXPECT_EQ(refiner.best(), p.initial);
-  Solution broken = p.initial;  // everybody jumps to its goal at t = 1: cheap but invalid
-  for (size_t t = 1; t < broken.size(); ++t) broken[t] = broken.back();
-  ASSERT_LT(sum_of_loss(broken), sum_of_loss(p.initial));
-  EXPECT_THROW(refiner.offer(broken), Error);
-  EXPECT_EQ(refiner.best(), p.initial);
-  const Solution better =
-      refine_until(p.ins, *p.dist, p.initial, Deadline(), RefinerConfig{}, 1, 100);
-  ASSERT_LT(sum_of_loss(better), sum_of_loss(p.initial));
-  refiner.offer(better);
-  EXPECT_EQ(refiner.best(), better);
-}
-
-TEST(IterativeRefiner, StopJoinsBeforeTheDeadline) {
-  std::mt19937_64 rng(8);
-  Problem p = random_problem(rng, 16, 0.15, 60, 5);
-  ASSERT_FALSE(p.initial.empty());
-  RefinerConfig cfg;
-  cfg.num_refiners = 3;
-  IterativeRefiner refiner(p.ins, *p.dist, cfg, 2);
-  refiner.offer(p.initial);
-  refiner.start(Deadline(60'000));
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  refiner.stop();
-  EXPECT_FALSE(refiner.running());
-  EXPECT_FALSE(find_violation(p.ins, refiner.best()));
-  // Restartable after a stop.
-  refiner.start(Deadline(20));
-  refiner.stop();
-  EXPECT_FALSE(find_violation(p.ins, refiner.best()));
 }
 
 }  // namespace

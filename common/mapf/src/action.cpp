@@ -1,4 +1,4 @@
-#include "lagat/obs/action.hpp"
+#include "lagat/mapf/action.hpp"
 
 #include <string>
 

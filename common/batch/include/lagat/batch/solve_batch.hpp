@@ -1,10 +1,10 @@
 #pragma once
 // solve's batch mode: every instance of an index.csv with every requested
-// solver. Writes out_dir/results/<solver>/<id>.txt (lacam3 format, validated)
-// and out_dir/results.csv (results.shard-I-of-N.csv when sharded), one row per
-// instance and solver:
+// solver, on the generic batch runner. Writes out_dir/results/<solver>/<id>.txt
+// (lacam3 format, validated) and out_dir/results.csv (results.shard-I-of-N.csv
+// when sharded), one row per instance and solver:
 //   id,map,agents,solver,solved,soc,soc_lb,makespan,sum_of_loss,first_ms,
-//   first_sum_of_loss,final_ms
+//   first_sum_of_loss,final_ms,time_limit_s
 // first_ms / first_sum_of_loss: time and sum_of_loss of the first solution;
 // final_ms: the solver's whole run. Re-runs skip pairs already done (a valid
 // result file, or a row that failed within the same time limit).
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "lagat/batch/batch_runner.hpp"
 #include "lagat/guidance/action_model.hpp"
 #include "lagat/guidance/solve_mode.hpp"
 #include "lagat/util/shard.hpp"
@@ -33,15 +34,7 @@ struct SolveBatchOptions {
   std::vector<std::pair<std::string, std::string>> model_fields;
 };
 
-struct SolveBatchSummary {
-  int runs = 0;      // (instance, solver) pairs of this shard
-  int skipped = 0;   // done by an earlier run
-  int solved = 0;
-  int unsolved = 0;
-  int errors = 0;
-};
-
-std::string results_table_name(const Shard& shard);
-SolveBatchSummary run_solve_batch(const SolveBatchOptions& opts);
+// Throws lagat::Error on a bad index.csv or when no solver is given.
+BatchSummary run_solve_batch(const SolveBatchOptions& opts);
 
 }  // namespace lagat

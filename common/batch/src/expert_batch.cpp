@@ -1,0 +1,128 @@
+#include "lagat/batch/expert_batch.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "lagat/mapf/result_io.hpp"
+#include "lagat/util/atomic_file.hpp"
+#include "lagat/mapf/solution.hpp"
+#include "lagat/util/error.hpp"
+#include "lagat/util/strings.hpp"
+
+namespace lagat {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> kHeader = {"id",     "solved",   "timeout_s",   "soc",
+                                          "soc_lb", "makespan", "sum_of_loss", "time_ms"};
+enum Column { kId, kSolved, kTimeout };
+
+std::string fmt_number(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+TableRow make_row(const std::string& id, bool solved, double timeout_s, const Metrics& m,
+                  double time_ms) {
+  return {id,
+          solved ? "1" : "0",
+          fmt_number(timeout_s),
+          std::to_string(solved ? m.soc : 0),
+          std::to_string(m.soc_lb),
+          std::to_string(solved ? m.makespan : 0),
+          std::to_string(solved ? m.sum_of_loss : 0),
+          fmt_number(std::round(time_ms))};
+}
+
+class ExpertBatch {
+ public:
+  ExpertBatch(const ExpertBatchOptions& o, BatchRunner* runner) : o_(o), runner_(*runner) {}
+  TaskOutcome solve(const BatchTask& task);
+
+ private:
+  bool try_resume(const BatchTask& task, const Instance& ins);
+  std::string solution_path(const BatchTask& task) const {
+    return o_.out_dir + "/solutions/" + task.row->id + ".txt";
+  }
+
+  const ExpertBatchOptions& o_;
+  BatchRunner& runner_;
+};
+
+// A valid solution file, or a failure at the last limit before: done.
+bool ExpertBatch::try_resume(const BatchTask& task, const Instance& ins) {
+  const std::string path = solution_path(task);
+  const TableRow* prev = runner_.previous(task);
+  if (fs::exists(path)) {
+    try {
+      const ResultFile r = read_result(path);
+      const ResultCheck check = check_result(ins, r);
+      if (check.valid) {
+        const double timeout = prev ? parse_double((*prev)[kTimeout]).value_or(0) : 0;
+        const std::string* t = r.find("comp_time");
+        runner_.record(task, make_row(task.row->id, true, timeout, check.metrics,
+                                      t ? parse_double(*t).value_or(0) : 0));
+        return true;
+      }
+      spdlog::warn("expert: {} is not a valid solution ({}), solving again", path, check.problem);
+    } catch (const Error& e) {
+      spdlog::warn("expert: {} unreadable ({}), solving again", path, e.what());
+    }
+    return false;
+  }
+  if (prev && (*prev)[kSolved] == "0" &&
+      parse_double((*prev)[kTimeout]).value_or(0) >= o_.timeouts_s.back()) {
+    runner_.record(task, *prev);
+    return true;
+  }
+  return false;
+}
+
+TaskOutcome ExpertBatch::solve(const BatchTask& task) {
+  const Instance ins = runner_.load_instance(task);
+  if (try_resume(task, ins)) return TaskOutcome::kSkipped;
+  const StagedRun staged = run_expert_staged(ins, o_.search, static_cast<int>(task.row->seed),
+                                             o_.timeouts_s);
+  const ExpertRun& run = staged.run;
+  if (!run.problem.empty()) throw Error(run.problem);
+  const bool solved = run.search.solved();
+  if (solved) {
+    write_result(solution_path(task), run.result);
+  } else {
+    spdlog::info("expert: {}: {}", task.row->id,
+                 run.search.exhausted ? "no solution exists" : "no solution within the last limit");
+  }
+  const Metrics m = compute_metrics(ins, solved ? run.search.solution : Solution{ins.starts});
+  runner_.record(task, make_row(task.row->id, solved, staged.timeout_s, m, staged.total_ms));
+  return solved ? TaskOutcome::kSolved : TaskOutcome::kUnsolved;
+}
+
+}  // namespace
+
+BatchSummary run_expert_batch(const ExpertBatchOptions& o) {
+  if (o.timeouts_s.empty()) throw Error("expert: --timeouts is empty");
+  BatchPlan plan;
+  plan.stage = "expert";
+  plan.index_path = o.index_path;
+  plan.out_dir = o.out_dir;
+  plan.table_stem = "expert";
+  plan.header = kHeader;
+  plan.previous_from_all_tables = true;
+  plan.shard = o.shard;
+  plan.jobs = o.jobs;
+  plan.progress = o.progress;
+  BatchRunner runner(plan);
+  ensure_directory(o.out_dir + "/solutions");
+  spdlog::info("expert: {} instances in shard {} of {}", runner.tasks().size(), o.shard.str(),
+               o.index_path);
+  ExpertBatch batch(o, &runner);
+  return runner.run([&] { return [&](const BatchTask& t) { return batch.solve(t); }; });
+}
+
+}  // namespace lagat

@@ -1,0 +1,51 @@
+#pragma once
+// index.csv (docs/formats.md): the list of instances every stage reads and
+// gen_instances writes, one row per instance:
+//   id,map,scen,agents,seed,kind
+// map and scen are relative to the index's directory (or absolute). One reader
+// with one set of rules for every stage:
+// - the columns id, map, scen and agents are required; seed (default 0) and kind
+//   (default "") are optional;
+// - an id is non-empty, has no '/' or '\' (it names files) and is unique;
+// - agents is an integer >= 1; seed an integer >= 0.
+// A row that breaks a rule throws lagat::ParseError naming the file and line.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lagat/util/shard.hpp"
+
+namespace lagat {
+
+struct IndexRow {
+  std::string id;
+  std::string map;   // as written: relative to the index's directory, or absolute
+  std::string scen;  // likewise
+  int agents = 0;
+  uint64_t seed = 0;
+  std::string kind;
+  int line = 0;  // 1-based line in the file it was read from (0 when built in memory)
+};
+
+struct InstanceIndex {
+  std::string path;            // the file read
+  std::string dir;             // its directory ("." when the path has none)
+  std::vector<IndexRow> rows;  // in file order
+
+  std::string map_path(const IndexRow& r) const;   // r.map resolved against dir
+  std::string scen_path(const IndexRow& r) const;  // r.scen resolved against dir
+};
+
+InstanceIndex read_index(const std::string& path);
+
+// Sorted by id, written atomically (so a sharded run merged with merge_index is
+// byte-identical to the unsharded run). Throws lagat::Error on a duplicate id.
+void write_index(const std::string& path, std::vector<IndexRow> rows);
+
+// A table of a sharded stage: "<stem>.csv" for 0/1, else "<stem>.shard-<i>-of-<N>.csv"
+// (index, expert, results), so that job-array tasks never write the same file.
+std::string shard_file_name(const std::string& stem, const Shard& shard);
+// The inverse: true and (i, N) when `name` is "<stem>.shard-<i>-of-<N>.csv".
+bool parse_shard_file_name(const std::string& name, const std::string& stem, Shard* shard);
+
+}  // namespace lagat

@@ -1,0 +1,103 @@
+#include "lagat/mapf/instance_index.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <unordered_set>
+
+#include "lagat/util/atomic_file.hpp"
+#include "lagat/util/csv.hpp"
+#include "lagat/util/error.hpp"
+#include "lagat/util/strings.hpp"
+
+namespace fs = std::filesystem;
+
+namespace lagat {
+
+namespace {
+
+const std::vector<std::string> kHeader = {"id", "map", "scen", "agents", "seed", "kind"};
+
+std::string resolve(const std::string& dir, const std::string& rel) {
+  if (fs::path(rel).is_absolute()) return rel;
+  return (fs::path(dir) / rel).string();
+}
+
+IndexRow read_row(const CsvTable& t, size_t i, std::unordered_set<std::string>* ids) {
+  const int line = t.row_lines[i];
+  IndexRow r;
+  r.line = line;
+  r.id = t.at(i, "id");
+  if (r.id.empty()) throw ParseError(t.path, line, "empty instance id");
+  if (r.id.find_first_of("/\\") != std::string::npos)
+    throw ParseError(t.path, line, "instance id '" + r.id + "' contains a path separator");
+  if (!ids->insert(r.id).second)
+    throw ParseError(t.path, line, "duplicate instance id '" + r.id + "'");
+  r.map = t.at(i, "map");
+  r.scen = t.at(i, "scen");
+  if (r.map.empty() || r.scen.empty()) throw ParseError(t.path, line, "empty map or scen path");
+  const long long agents = t.int_at(i, "agents");
+  if (agents < 1 || agents > 1'000'000)
+    throw ParseError(t.path, line, "agents must be a positive number, not " + std::to_string(agents));
+  r.agents = static_cast<int>(agents);
+  if (t.has_column("seed")) {
+    const long long seed = t.int_at(i, "seed");
+    if (seed < 0) throw ParseError(t.path, line, "negative seed " + std::to_string(seed));
+    r.seed = static_cast<uint64_t>(seed);
+  }
+  if (t.has_column("kind")) r.kind = t.at(i, "kind");
+  return r;
+}
+
+}  // namespace
+
+std::string InstanceIndex::map_path(const IndexRow& r) const { return resolve(dir, r.map); }
+std::string InstanceIndex::scen_path(const IndexRow& r) const { return resolve(dir, r.scen); }
+
+InstanceIndex read_index(const std::string& path) {
+  const CsvTable t = read_csv(path);
+  for (const char* c : {"id", "map", "scen", "agents"}) t.column(c);  // throws when absent
+  InstanceIndex index;
+  index.path = path;
+  index.dir = fs::path(path).parent_path().string();
+  if (index.dir.empty()) index.dir = ".";
+  std::unordered_set<std::string> ids;
+  for (size_t i = 0; i < t.rows.size(); ++i) index.rows.push_back(read_row(t, i, &ids));
+  return index;
+}
+
+void write_index(const std::string& path, std::vector<IndexRow> rows) {
+  std::sort(rows.begin(), rows.end(),
+            [](const IndexRow& a, const IndexRow& b) { return a.id < b.id; });
+  for (size_t i = 1; i < rows.size(); ++i)
+    if (rows[i].id == rows[i - 1].id)
+      throw Error(path + ": duplicate instance id '" + rows[i].id + "'");
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << csv_line(kHeader) << '\n';
+    for (const auto& r : rows)
+      out << csv_line({r.id, r.map, r.scen, std::to_string(r.agents), std::to_string(r.seed),
+                       r.kind})
+          << '\n';
+  });
+}
+
+std::string shard_file_name(const std::string& stem, const Shard& shard) {
+  if (shard.count <= 1) return stem + ".csv";
+  return stem + ".shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) +
+         ".csv";
+}
+
+bool parse_shard_file_name(const std::string& name, const std::string& stem, Shard* shard) {
+  const std::string prefix = stem + ".shard-", suffix = ".csv";
+  if (!starts_with(name, prefix) || name.size() <= prefix.size() + suffix.size() ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return false;
+  const auto parts =
+      split(name.substr(prefix.size(), name.size() - prefix.size() - suffix.size()), '-');
+  if (parts.size() != 3 || parts[1] != "of") return false;
+  const auto i = parse_int(parts[0]), n = parse_int(parts[2]);
+  if (!i || !n || *i < 0 || *n < 2 || *i >= *n || *n > 1'000'000) return false;
+  *shard = Shard{static_cast<int>(*i), static_cast<int>(*n)};
+  return true;
+}
+
+}  // namespace lagat

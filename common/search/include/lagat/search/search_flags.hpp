@@ -1,0 +1,34 @@
+#pragma once
+// lacam3's command-line switches as a SearchConfig: the one mapping expert (and
+// any other front end) uses, tested against SearchConfig::vanilla().
+//   --no-all   vanilla LaCAM (SearchConfig::vanilla()); options given on the command
+//              line still apply on top of it (e.g. --no-all --pibt-num 10)
+//   --no-star, --no-swap, --no-multi-thread, --no-scatter, --no-refiner,
+//   --no-recursive-adaptive, --random-insert-init-node: one switch each
+#include <set>
+#include <string>
+
+#include "lagat/search/search_config.hpp"
+
+namespace lagat {
+
+struct SearchFlags {
+  bool no_all = false, no_star = false, no_swap = false, no_multi_thread = false,
+       no_scatter = false, no_refiner = false, no_recursive_adaptive = false,
+       random_insert_init_node = false;
+  // The numeric options as parsed (SearchConfig's defaults where not given) ...
+  SearchConfig values;
+  // ... and the SearchConfig fields given on the command line (search_option_fields()
+  // names); with no_all only these override vanilla().
+  std::set<std::string> given;
+};
+
+// The names of SearchConfig's numeric (non-switch) fields that have an option.
+const std::set<std::string>& search_option_fields();
+
+SearchConfig to_search_config(const SearchFlags& flags);
+
+bool operator==(const SearchConfig& a, const SearchConfig& b);
+inline bool operator!=(const SearchConfig& a, const SearchConfig& b) { return !(a == b); }
+
+}  // namespace lagat

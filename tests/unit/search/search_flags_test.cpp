@@ -1,0 +1,54 @@
+// lacam3's switches -> SearchConfig: --no-all is vanilla LaCAM exactly.
+#include "lagat/search/search_flags.hpp"
+
+#include <gtest/gtest.h>
+
+#include "lagat/util/error.hpp"
+
+namespace lagat {
+namespace {
+
+TEST(SearchFlags, NoAllIsVanillaLacam) {
+  SearchFlags f;
+  f.no_all = true;
+  EXPECT_TRUE(to_search_config(f) == SearchConfig::vanilla());
+  // What the hand-assembled --no-all used to leave on.
+  const SearchConfig c = to_search_config(f);
+  EXPECT_EQ(c.pibt_num, 1);
+  EXPECT_FALSE(c.shortcut);
+  EXPECT_FALSE(c.recursive_adaptive);
+  EXPECT_FALSE(c.star);
+}
+
+TEST(SearchFlags, NoFlagsAreTheDefaults) {
+  EXPECT_TRUE(to_search_config(SearchFlags{}) == SearchConfig{});
+  EXPECT_FALSE(SearchConfig{} == SearchConfig::vanilla());
+}
+
+TEST(SearchFlags, OptionsGivenWithNoAllApplyOnTopOfVanilla) {
+  SearchFlags f;
+  f.no_all = true;
+  f.values.pibt_num = 10;
+  f.values.scatter_margin = 3;  // parsed default-like, but not given: vanilla's stays
+  f.given = {"pibt_num"};
+  SearchConfig expected = SearchConfig::vanilla();
+  expected.pibt_num = 10;
+  EXPECT_TRUE(to_search_config(f) == expected);
+  f.given = {"no_such_field"};
+  EXPECT_THROW(to_search_config(f), Error);
+}
+
+TEST(SearchFlags, EachSwitchTurnsOneThingOff) {
+  SearchFlags f;
+  f.values.refiner_group_size = 12;
+  f.no_swap = f.no_scatter = true;
+  SearchConfig expected;
+  expected.refiner_group_size = 12;
+  expected.swap = expected.scatter = false;
+  EXPECT_TRUE(to_search_config(f) == expected);
+  EXPECT_EQ(search_option_fields().count("pibt_num"), 1u);
+  EXPECT_EQ(search_option_fields().count("star"), 0u);  // a switch, not an option
+}
+
+}  // namespace
+}  // namespace lagat
