@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Benchmark of the expert (lacam3-class LaCAM*) against lacam3's figures (DESIGN §8).
+"""Benchmark of the expert (lacam3-class LaCAM*) against lacam3's figures (docs/design.md §8).
 
 Runs `expert` on the MovingAI rows (first N agents of the given scen, seed 0) and on
 128-agent instances of the dense LaGAT maps (four per map, made by
@@ -18,7 +18,7 @@ import subprocess
 import sys
 import tempfile
 
-# (map, scen, agents, limit s, lacam3 SoC/LB, lacam3 first solution s) from DESIGN §8.
+# (map, scen, agents, limit s, lacam3 SoC/LB, lacam3 first solution s) from docs/design.md §8.
 MOVINGAI_ROWS = [
     ("random-32-32-10", "random-32-32-10-random-1", 100, 1, 1.026, None),
     ("random-32-32-10", "random-32-32-10-random-1", 200, 1, 1.109, None),

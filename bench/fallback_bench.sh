@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# LaGAT's unguided fallback (issue 15): first-solution time and final SoC/LB with the
+# LaGAT's unguided fallback (docs/solve.md, "unguided rival"): first-solution time and final SoC/LB with the
 # rival (vanilla LaCAM racing the guided search, the default) vs without it (the
 # paper's Algorithm 2 alone, --no-fallback), for the shipped model and a weak one,
 # beside vanilla LaCAM (the bound: a first solution no later than max(1 s, 10x) its,

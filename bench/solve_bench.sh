@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# solve benchmark (issue 7): lagat vs lacam-star vs lacam on the paper's dense maps
+# solve benchmark (docs/solve.md, "Benchmark"): lagat vs lacam-star vs lacam on the paper's dense maps
 # (the built-in layouts dense-warehouse, dense-room, dense-maze), SoC/LB and success
 # per map and agent count.
 #

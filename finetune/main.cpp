@@ -1,5 +1,5 @@
 // finetune: continues training a pre-trained MAGAT* on a target map's data
-// (DESIGN §6/§7; the paper: 1K target instances, 32/48/64/80 agents, 52 epochs).
+// (docs/design.md §6/§7; the paper: 1K target instances, 32/48/64/80 agents, 52 epochs).
 //   finetune --init model.pt --data target.h5 --out DIR [--epochs 52] [--index DIR/index.csv]
 // The loop, checkpoints, --resume, train.csv and model.pt + model.json are the
 // train stage's (lagat::train_policy); only the start differs: the weights of

@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
   app.add_option("-v,--verbosity", verbosity, "0 warnings, 1 info, 2 debug")->capture_default_str();
 
   PretrainFlags pf;
-  auto* pre = app.add_subcommand("pretrain", "pre-training instances (DESIGN §3): mazes and random maps, one map each");
+  auto* pre = app.add_subcommand("pretrain", "pre-training instances (docs/design.md §3): mazes and random maps, one map each");
   add_run_flags(pre, pf.run, "16,24,32", "disjoint");
   pre->add_option("--count", pf.count, "number of instances")->capture_default_str();
   pre->add_option("--maze-ratio", pf.maze_ratio, "share of maze instances (the rest random maps)")->capture_default_str();

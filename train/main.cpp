@@ -1,4 +1,4 @@
-// train: pre-trains MAGAT* on expert trajectories (issue 6, DESIGN §6).
+// train: pre-trains MAGAT* on expert trajectories (docs/design.md §6).
 //   train --data data.h5 --index DIR/index.csv --out DIR [--profile quick|paper] [--epochs E]
 //         [--device cpu|cuda] [--threads T] [--resume]
 // With --index, DAgger rounds roll the current model out on training instances

@@ -1,4 +1,4 @@
-# lagat_guidance: LaGAT's parts on top of the search core, torch-free (DESIGN §7):
+# lagat_guidance: LaGAT's parts on top of the search core, torch-free (docs/design.md §7):
 # the model's PIBT preferences (GuidedPreference), deadlock detection
 # (Algorithm 2, DeadlockDetector), the CS-PIBT rollout (policy + PIBT shield, also
 # for DAgger), and the solve stage's single-instance runner. The

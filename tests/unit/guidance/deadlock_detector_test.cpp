@@ -1,4 +1,4 @@
-// Algorithm 2 (DESIGN §7): each of the three conditions, the unguided set, the
+// Algorithm 2 (docs/design.md §7): each of the three conditions, the unguided set, the
 // constraint reset and the reinsertion (reopen), the depth limit.
 #include <gtest/gtest.h>
 

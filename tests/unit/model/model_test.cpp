@@ -112,7 +112,7 @@ TEST(ModelConfig, RejectsACnnThatShrinksTheViewToNothing) {
   EXPECT_THROW(c.validate(ObsSpec{}), Error);
 }
 
-// The layer against a loop over DESIGN §6's equations.
+// The layer against a loop over docs/design.md §6's equations.
 TEST(GraphAttention, MatchesTheEquations) {
   torch::manual_seed(0);
   const int f = 6, de = 4, n = 5;

@@ -1,5 +1,5 @@
 // Golden tests of MAGAT*'s observation on hand-made configurations, plus a
-// cross-check against a direct (slow) transcription of DESIGN §6.
+// cross-check against a direct (slow) transcription of docs/design.md §6.
 #include "lagat/obs/observation.hpp"
 
 #include <gtest/gtest.h>
@@ -203,7 +203,7 @@ TEST(Observation, UnreachableCellsHaveZeroCostToGo) {
   EXPECT_FLOAT_EQ(at(obs, spec, 0, ObsSpec::kObstacles, 3, 0), 0.0f);         // but free
 }
 
-// Direct transcription of DESIGN §6, cell by cell, with floating-point projection.
+// Direct transcription of docs/design.md §6, cell by cell, with floating-point projection.
 std::vector<float> reference_observation(const Grid& g, const Config& q, const Config& goals,
                                          int r) {
   const int s = 2 * r + 1;

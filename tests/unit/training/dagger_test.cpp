@@ -1,4 +1,4 @@
-// DAgger (DESIGN §6): a bad policy's failed rollouts get expert episodes from
+// DAgger (docs/design.md §6): a bad policy's failed rollouts get expert episodes from
 // where they stopped; a good one's do not; the training loop appends them to
 // out_dir/dagger.h5, trains on them, logs the counts and resumes consistently.
 // Also: a real `train` process killed mid-run resumes from its last epoch.

@@ -1,6 +1,6 @@
 #pragma once
 // The contents of a dataset file in memory: maps and expert episodes, stored as
-// compactly as the file (DESIGN §5). Features are never stored; the loader
+// compactly as the file (docs/design.md §5). Features are never stored; the loader
 // computes them with the shared ObservationBuilder.
 //
 // Positions are vertex ids (int16): the rank of the free cell in row-major order

@@ -21,7 +21,7 @@ struct MazeParams {
 // Throws lagat::Error on non-positive sizes, wall_components < 1, or weights outside [0, 1].
 Grid generate_maze(const MazeParams& p, Rng& rng, const std::string& name = "");
 
-// The ranges pre-training draws maze parameters from (DESIGN §3). The maze obstacle
+// The ranges pre-training draws maze parameters from (docs/design.md §3). The maze obstacle
 // density range is calibrated so that generated mazes land in ratio_min..ratio_max;
 // mazes outside that band are redrawn (see sample_maze).
 struct MazeRange {

@@ -23,7 +23,7 @@ struct InstanceSpec {
   std::string scen;  // relative to the output directory
 };
 
-// Pre-training (DESIGN §3, MAPF-GPT protocol): kind of instance k is maze for a
+// Pre-training (docs/design.md §3, MAPF-GPT protocol): kind of instance k is maze for a
 // maze_ratio share spread evenly over k (exact for every prefix), agents cycle
 // through `agents`; one map per instance, maps/<id>.map.
 struct PretrainOptions {

@@ -1,5 +1,5 @@
 #pragma once
-// LaGAT's deadlock detection (Algorithm 2, DESIGN §7), run after every new
+// LaGAT's deadlock detection (Algorithm 2, docs/design.md §7), run after every new
 // high-level node Q_new. Walking up to `depth` ancestors Q_anc (parent first),
 // an agent i is deadlocked w.r.t. Q_anc when
 //   (1) Q_new[i] != g_i                      (not at its goal),

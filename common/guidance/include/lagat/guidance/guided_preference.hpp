@@ -1,5 +1,5 @@
 #pragma once
-// LaGAT's PIBT preferences (DESIGN §7): at every new high-level node, the
+// LaGAT's PIBT preferences (docs/design.md §7): at every new high-level node, the
 // observations and communication graph of ALL agents are built once and scored
 // in one batched model call; PIBT then sorts each guided agent's candidates by
 // the model's probability (ties by cost-to-go: deterministic). Agents in the

@@ -1,5 +1,5 @@
 #pragma once
-// The solvers of the solve stage (DESIGN §7) and their ablation switches.
+// The solvers of the solve stage (docs/design.md §7) and their ablation switches.
 //   lagat       LaCAM* with the model's PIBT preferences, deadlock detection
 //               (Algorithm 2), an unguided rival for the first solution and
 //               LNS refinement until the deadline

@@ -42,7 +42,7 @@ Solution to_solution(const Grid& g, const std::vector<std::vector<Cell>>& cells)
 
 // What anytime refinement minimises: lacam3's sum_of_loss (steps not spent
 // staying at the goal; Markovian, so LaCAM*'s own edge cost) or the sum of costs
-// (SoC, each agent's last arrival at its goal: the quality DESIGN §1 reports).
+// (SoC, each agent's last arrival at its goal: the quality docs/design.md §1 reports).
 enum class Objective { kLoss, kSoc };
 const char* to_string(Objective o);                  // "loss", "soc"
 Objective parse_objective(const std::string& name);  // throws lagat::Error on other names

@@ -1,5 +1,5 @@
 #pragma once
-// MAGAT* architecture (DESIGN §6) and helpers for the observation spec it is
+// MAGAT* architecture (docs/design.md §6) and helpers for the observation spec it is
 // trained on (lagat::ObsSpec from common/obs). Torch-free, so that stages can
 // read, print and compare model specs without torch headers.
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// MAGAT*'s communication graph (DESIGN §6): a directed edge j -> i for every
+// MAGAT*'s communication graph (docs/design.md §6): a directed edge j -> i for every
 // ordered pair of distinct agents whose positions are within R_comm, with edge
 // feature ω_ji = (dx, dy, |dx|+|dy|), dx = x_j - x_i, dy = y_j - y_i (cells;
 // y grows downward), stored unnormalised as floats.

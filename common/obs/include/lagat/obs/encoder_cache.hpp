@@ -4,7 +4,7 @@
 // just hashed) -> the encoder's output for it. MAGAT*'s CNN sees one agent's
 // field of view and nothing else, so an agent whose observation is unchanged
 // since an earlier node (it waited and nobody near it moved: most agents in a
-// dense LaCAM search) gets the same features back without a CNN pass (DESIGN §9).
+// dense LaCAM search) gets the same features back without a CNN pass (docs/design.md §9).
 // Nothing can go stale while the weights are fixed: a solve's Policy never
 // changes; the trainer's model does, so training never uses one.
 // Bounded: a ring of `capacity` slots, the oldest entry is evicted first.

@@ -1,5 +1,5 @@
 #pragma once
-// The shape of MAGAT*'s input (DESIGN §6): per agent 4 channels of a square
+// The shape of MAGAT*'s input (docs/design.md §6): per agent 4 channels of a square
 // field of view of side 2R+1 centred on the agent, plus the communication radius.
 // Stored in model.json so that solve rebuilds exactly the features a model saw.
 namespace lagat {

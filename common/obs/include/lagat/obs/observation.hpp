@@ -1,5 +1,5 @@
 #pragma once
-// MAGAT*'s per-agent observation (DESIGN §6), shared by train, DAgger and solve.
+// MAGAT*'s per-agent observation (docs/design.md §6), shared by train, DAgger and solve.
 //
 // For agent i at configuration Q, a float tensor [4][2R+1][2R+1] centred on
 // Q[i]; row index dy+R for row offset dy = -R..R (y grows downward), column

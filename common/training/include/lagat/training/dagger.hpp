@@ -1,5 +1,5 @@
 #pragma once
-// Dataset aggregation (DAgger, DESIGN §6): every few epochs, sample training
+// Dataset aggregation (DAgger, docs/design.md §6): every few epochs, sample training
 // instances, roll the current model out with CS-PIBT (step limit = a multiple of
 // the expert's makespan on that instance); where the rollout does not reach the
 // goals, run the expert (staged timeouts) from the rollout's last configuration

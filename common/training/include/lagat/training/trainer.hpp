@@ -1,5 +1,5 @@
 #pragma once
-// The train stage's loop (issue 6, DESIGN §6): cross-entropy on the expert's
+// The train stage's loop (docs/design.md §6): cross-entropy on the expert's
 // actions, AdamW, batches of 64 configurations, cosine lr 1e-3 -> 1e-6 per
 // step, a held-out validation split by episode, a checkpoint every epoch
 // (model + optimiser + schedule position + RNG + epoch, written atomically),
