@@ -48,3 +48,7 @@ endif()
 if(TARGET unit_guidance)
   target_link_libraries(unit_guidance PRIVATE lagat_inference lagat_gen)
 endif()
+# The store tests corrupt files through the HDF5 layer.
+if(TARGET unit_dataset)
+  target_link_libraries(unit_dataset PRIVATE lagat_h5)
+endif()

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "dataset_fixtures.hpp"
+#include "lagat/h5/h5_file.hpp"
 #include "lagat/util/error.hpp"
 
 namespace lagat {
@@ -170,6 +171,36 @@ TEST(Store, EmptyStoreAndBadFiles) {
   }
   EXPECT_THROW(read_store(dir.path() + "/absent.h5"), Error);
   EXPECT_THROW(append_store(junk, test::small_data()), Error);
+}
+
+// One map reader for read and append: a stored map whose cell offset points past the
+// cell table is refused by both, naming the file (append used to read it unchecked).
+TEST(Store, ABadStoredMapOffsetIsRefusedByReadAndAppend) {
+  test::ScratchDir dir;
+  const std::string path = dir.path() + "/d.h5";
+  write_store(path, test::small_data());
+  {
+    const size_t maps = read_store(path).maps.size();
+    ASSERT_GT(maps, 0u);
+    std::vector<int64_t> offsets(maps, 0);
+    offsets[0] = 1'000'000;  // past the cell table
+    h5::File f = h5::File::open(path, true);
+    f.write_rows("maps/cell_offset", h5::Type::kI64, 0, maps, offsets.data());
+    f.close();
+  }
+  for (int append = 0; append < 2; ++append) {
+    try {
+      if (append)
+        append_store(path, test::small_data());
+      else
+        read_store(path);
+      ADD_FAILURE() << (append ? "append" : "read") << " accepted a bad cell offset";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("bad size or cell offset"), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("d.h5"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Store, RefusesMapsTooLargeForInt16) {
