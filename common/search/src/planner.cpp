@@ -274,6 +274,17 @@ HNode* Planner::pick_node() {
 }
 
 SearchResult Planner::solve(const Deadline& deadline) {
+  start_search(deadline);
+  const bool stopped_early = search_loop(deadline);
+  if (cfg_.depth == 0) spdlog::debug("search: loop ended at {:.0f} ms", deadline.elapsed_ms());
+  stop_rival();  // still racing: the deadline (or a cancel) came first
+  Solution helper_best = stop_helpers(deadline);
+  finish_result(deadline, stopped_early, std::move(helper_best));
+  return result_;
+}
+
+// The root on OPEN, scatter's paths, the PIBT samplers and the unguided rival.
+void Planner::start_search(const Deadline& deadline) {
   update_checkpoints(deadline.elapsed_ms());
   root_ = create_node(Config(ins_.starts), nullptr);
   open_.push_front(root_);
@@ -296,25 +307,23 @@ SearchResult Planner::solve(const Deadline& deadline) {
     rival_ = std::make_unique<UnguidedRival>(ins_, dist_, seed_);
     rival_->start(deadline);
   }
-  std::uniform_real_distribution<double> unit(0, 1);
+}
+
+// LaCAM*'s loop until OPEN is empty (exhausted: returns false) or it stops early
+// (deadline, cancel, or a first solution with star off: returns true).
+bool Planner::search_loop(const Deadline& deadline) {
   LNode constraint;
   Config q;
-  bool stopped_early = false;
-  double last_ms = deadline.elapsed_ms(), longest_iteration_ms = 0;  // for the debug log
+  double last_ms = deadline.elapsed_ms();
   while (!open_.empty()) {
     const double now_ms = deadline.elapsed_ms();
-    longest_iteration_ms = std::max(longest_iteration_ms, now_ms - last_ms);
+    longest_iteration_ms_ = std::max(longest_iteration_ms_, now_ms - last_ms);
     last_ms = now_ms;
     if (now_ms >= deadline.limit_ms() ||
-        (hooks_.cancel != nullptr && hooks_.cancel->load(std::memory_order_relaxed))) {
-      stopped_early = true;
-      break;
-    }
+        (hooks_.cancel != nullptr && hooks_.cancel->load(std::memory_order_relaxed)))
+      return true;
     if (rival_ != nullptr && rival_->finished()) {
-      if (adopt_rival_solution(deadline)) {
-        stopped_early = true;
-        break;
-      }
+      if (adopt_rival_solution(deadline)) return true;
       if (goal_ != nullptr) continue;  // adopted: take the next node
     }
     ++result_.iterations;
@@ -329,55 +338,65 @@ SearchResult Planner::solve(const Deadline& deadline) {
       continue;
     }
     if (goal_ == nullptr && h->h() == 0) {  // every agent at its goal
-      if (on_first_solution(h, deadline)) {
-        stopped_early = true;
-        break;
-      }
+      if (on_first_solution(h, deadline)) return true;
       continue;
     }
-    if (!h->next_constraint(&constraint, *ins_.grid, rng_, &result_.low_level_nodes)) {
-      if (front) open_.pop_front();
-      continue;
-    }
-    if (!generate(h, constraint, &q)) continue;
-    if (HNode* known = explored_.find(q)) {
-      rewire(h, known);
-      publish_if_better();
-      open_.push_front(unit(rng_) >= cfg_.random_insert_prob1 ? known : root_);
-    } else {
-      HNode* node = create_node(std::move(q), h);
-      open_.push_front(node);
-      if (hooks_.node_hook != nullptr) hooks_.node_hook->on_new_node(*this, *node);
-    }
+    expand(h, front, &constraint, &q);
   }
-  if (cfg_.depth == 0) spdlog::debug("search: loop ended at {:.0f} ms", deadline.elapsed_ms());
-  stop_rival();  // still racing: the deadline (or a cancel) came first
-  // The answer when it is not the graph's best path: with kLoss a helper's last word that
-  // beats the graph, with kSoc the lowest-SoC complete solution seen.
+  return false;
+}
+
+// h's next low-level constraint, its successor configuration, and the successor
+// rewired into the graph (known) or created and pushed on OPEN (new).
+void Planner::expand(HNode* h, bool front, LNode* constraint, Config* q) {
+  if (!h->next_constraint(constraint, *ins_.grid, rng_, &result_.low_level_nodes)) {
+    if (front) open_.pop_front();
+    return;
+  }
+  if (!generate(h, *constraint, q)) return;
+  if (HNode* known = explored_.find(*q)) {
+    rewire(h, known);
+    publish_if_better();
+    open_.push_front(std::uniform_real_distribution<double>(0, 1)(rng_) >= cfg_.random_insert_prob1
+                         ? known
+                         : root_);
+  } else {
+    HNode* node = create_node(std::move(*q), h);
+    open_.push_front(node);
+    if (hooks_.node_hook != nullptr) hooks_.node_hook->on_new_node(*this, *node);
+  }
+}
+
+// Joins the helpers. Returns the answer when it is not the graph's best path: with
+// kLoss a helper's last word that beats the graph, with kSoc the lowest-SoC complete
+// solution seen (empty: the graph's).
+Solution Planner::stop_helpers(const Deadline& deadline) {
   Solution helper_best;
-  if (improver_ != nullptr) {
-    improver_->stop();
-    if (cfg_.depth == 0)
-      spdlog::debug("search: helpers joined at {:.0f} ms", deadline.elapsed_ms());
-    // No more merging (it would cost time past the deadline): keep the best
-    // complete solution handed over since the last merge, if it beats the graph.
-    std::vector<Solution> late;
-    improver_->take(&late);
-    if (cfg_.objective == Objective::kSoc) {
-      if (goal_ != nullptr) consider(backtrack(goal_));
-      for (const Solution& s : late) consider(s);
-      helper_best = std::move(best_soc_);
-    } else {
-      int best = goal_ != nullptr ? goal_->g() : INT_MAX;
-      for (Solution& s : late)
-        if (!s.empty() && s.front() == ins_.starts && sum_of_loss(s) < best) {
-          best = sum_of_loss(s);
-          helper_best = std::move(s);
-        }
-    }
-    result_.refine_steps = improver_->refine_steps();
-    result_.recursive_calls = improver_->recursive_calls();
+  if (improver_ == nullptr) return helper_best;
+  improver_->stop();
+  if (cfg_.depth == 0) spdlog::debug("search: helpers joined at {:.0f} ms", deadline.elapsed_ms());
+  // No more merging (it would cost time past the deadline): keep the best
+  // complete solution handed over since the last merge, if it beats the graph.
+  std::vector<Solution> late;
+  improver_->take(&late);
+  if (cfg_.objective == Objective::kSoc) {
+    if (goal_ != nullptr) consider(backtrack(goal_));
+    for (const Solution& s : late) consider(s);
+    helper_best = std::move(best_soc_);
+  } else {
+    int best = goal_ != nullptr ? goal_->g() : INT_MAX;
+    for (Solution& s : late)
+      if (!s.empty() && s.front() == ins_.starts && sum_of_loss(s) < best) {
+        best = sum_of_loss(s);
+        helper_best = std::move(s);
+      }
   }
+  result_.refine_steps = improver_->refine_steps();
+  result_.recursive_calls = improver_->recursive_calls();
+  return helper_best;
+}
+
+void Planner::finish_result(const Deadline& deadline, bool stopped_early, Solution helper_best) {
   result_.exhausted = !stopped_early && open_.empty();
   update_checkpoints(deadline.elapsed_ms());
   result_.high_level_nodes = static_cast<long long>(nodes_.size());
@@ -395,9 +414,8 @@ SearchResult Planner::solve(const Deadline& deadline) {
     spdlog::debug(
         "search: done at {:.0f} ms: {} iterations (longest {:.1f} ms), {} nodes, {} refine steps, "
         "{} recursive calls, {} merged",
-        result_.elapsed_ms, result_.iterations, longest_iteration_ms, result_.high_level_nodes,
+        result_.elapsed_ms, result_.iterations, longest_iteration_ms_, result_.high_level_nodes,
         result_.refine_steps, result_.recursive_calls, result_.improvements_applied);
-  return result_;
 }
 
 int resolved_pibt_num(const SearchConfig& cfg, const Instance& ins) {

@@ -249,119 +249,163 @@ DaggerReport dagger_round(Magat& model, const torch::Device& device,
   return run_dagger_round(current, pool, one, rng, added);
 }
 
-}  // namespace
-
-TrainSummary train_policy(const TrainOptions& o) {
-  const int total_epochs = o.total_epochs();
-  if (total_epochs <= 0) throw Error("--epochs must be positive");
+void check_options(const TrainOptions& o) {
+  if (o.total_epochs() <= 0) throw Error("--epochs must be positive");
   if (o.batch_size <= 0) throw Error("--batch-size must be positive");
   if (o.validation_fraction < 0 || o.validation_fraction >= 1)
     throw Error("--val-fraction must lie in [0, 1)");
-  const std::string model_path = (fs::path(o.out_dir) / "model.pt").string();
-  const std::string ckpt_path = (fs::path(o.out_dir) / "checkpoint.pt").string();
-  const std::string csv_path = (fs::path(o.out_dir) / "train.csv").string();
-  TrainSummary summary;
+}
 
-  const torch::Device device = parse_device(o.device);
-  const TrajectoryData data = read_store(o.data_path);
-  if (data.num_configurations() == 0) throw Error(o.data_path + ": no training samples");
-  const Split split = split_episodes(data, o.validation_fraction, o.seed);
-  LoaderOptions lo;
-  lo.batch_size = o.batch_size;
-  lo.seed = o.seed;
-  lo.obs = o.obs;
-  LoaderOptions val_lo = lo;
-  val_lo.shuffle = false;
-  std::unique_ptr<Loader> val_loader =
-      split.validation ? std::make_unique<Loader>(split.validation, val_lo) : nullptr;
-  const DaggerOptions dagger = o.dagger_options();
-  const std::string dagger_path = (fs::path(o.out_dir) / "dagger.h5").string();
-  std::vector<DaggerInstance> dagger_instances;
-  if (dagger.enabled()) {
-    dagger_instances = dagger_pool(dagger.index_path, *split.train);
-    if (dagger_instances.empty())
-      throw Error(dagger.index_path + ": none of its instances has an expert episode in the " +
-                  "training split of " + o.data_path + " (DAgger needs the same instances)");
+// One training run, as steps that read top to bottom in run(): the data and its
+// split, the DAgger pool, the model and optimiser, the checkpoint to resume from,
+// then per epoch the steps, validation, a DAgger round and the checkpoint.
+class Trainer {
+ public:
+  explicit Trainer(const TrainOptions& o)
+      : o_(o),
+        total_epochs_(o.total_epochs()),
+        model_path_((fs::path(o.out_dir) / "model.pt").string()),
+        ckpt_path_((fs::path(o.out_dir) / "checkpoint.pt").string()),
+        csv_path_((fs::path(o.out_dir) / "train.csv").string()),
+        dagger_path_((fs::path(o.out_dir) / "dagger.h5").string()),
+        device_(parse_device(o.device)),
+        data_(read_store(o.data_path)),
+        dagger_(o.dagger_options()),
+        model_(o.architecture, o.obs) {}
+
+  TrainSummary run() {
+    load_data();
+    build_model();
+    if (!restore()) return summary_;
+    start_loaders();
+    model_->train();
+    while (state_.epoch < total_epochs_ &&
+           (o_.stop_after <= 0 || summary_.epochs_this_run < o_.stop_after))
+      run_epoch(state_.epoch + 1);
+    finish();
+    return summary_;
+  }
+
+ private:
+  void load_data() {
+    if (data_.num_configurations() == 0) throw Error(o_.data_path + ": no training samples");
+    split_ = split_episodes(data_, o_.validation_fraction, o_.seed);
+    lo_.batch_size = o_.batch_size;
+    lo_.seed = o_.seed;
+    lo_.obs = o_.obs;
+    LoaderOptions val_lo = lo_;
+    val_lo.shuffle = false;
+    if (split_.validation) val_loader_ = std::make_unique<Loader>(split_.validation, val_lo);
+    if (!dagger_.enabled()) return;
+    dagger_instances_ = dagger_pool(dagger_.index_path, *split_.train);
+    if (dagger_instances_.empty())
+      throw Error(dagger_.index_path + ": none of its instances has an expert episode in the " +
+                  "training split of " + o_.data_path + " (DAgger needs the same instances)");
     spdlog::info("DAgger: {} instances after every {} epochs, drawn from {} training instances",
-                 dagger.instances, dagger.every, dagger_instances.size());
+                 dagger_.instances, dagger_.every, dagger_instances_.size());
   }
 
-  Magat model(o.architecture, o.obs);
-  init_parameters(*model, o.seed);
-  if (!o.init_weights.empty()) copy_initial_weights(o, model);
-  model->to(device);
-  const torch::Dtype compute_type = parse_precision(o.precision, device);
-  model->set_compute_type(compute_type);
-  torch::optim::AdamW optimizer(model->parameters(),
-                                torch::optim::AdamWOptions(o.lr_max).weight_decay(o.weight_decay));
-  TrainingState state;
-  state.rng.seed(o.seed);
-  state.settings = resume_settings(o, o.data_path, compute_type);
+  void build_model() {
+    init_parameters(*model_, o_.seed);
+    if (!o_.init_weights.empty()) copy_initial_weights(o_, model_);
+    model_->to(device_);
+    compute_type_ = parse_precision(o_.precision, device_);
+    model_->set_compute_type(compute_type_);
+    optimizer_ = std::make_unique<torch::optim::AdamW>(
+        model_->parameters(), torch::optim::AdamWOptions(o_.lr_max).weight_decay(o_.weight_decay));
+    state_.rng.seed(o_.seed);
+    state_.settings = resume_settings(o_, o_.data_path, compute_type_);
+  }
 
-  if (fs::exists(ckpt_path)) {
-    if (!o.resume && fs::exists(model_path) &&
-        read_model_metadata(metadata_path_for(model_path)).metrics.value("epochs", 0) >=
-            total_epochs) {
-      spdlog::info("{} is complete: nothing to do", model_path);
-      summary.skipped = true;
-      summary.model_path = model_path;
-      summary.epochs_done = total_epochs;
-      return summary;
+  // Resumes from the checkpoint; false when the run is complete (nothing to do).
+  bool restore() {
+    if (fs::exists(ckpt_path_)) {
+      if (!o_.resume && fs::exists(model_path_) &&
+          read_model_metadata(metadata_path_for(model_path_)).metrics.value("epochs", 0) >=
+              total_epochs_) {
+        spdlog::info("{} is complete: nothing to do", model_path_);
+        summary_.skipped = true;
+        summary_.model_path = model_path_;
+        summary_.epochs_done = total_epochs_;
+        return false;
+      }
+      if (!o_.resume)
+        throw Error(ckpt_path_ + " exists: pass --resume to continue it, or choose a new --out");
+      state_ = load_checkpoint(ckpt_path_, model_, *optimizer_, device_);
+      check_resume_settings(state_.settings, resume_settings(o_, o_.data_path, compute_type_),
+                            ckpt_path_);
+      spdlog::info("resuming {} after epoch {} (step {})", ckpt_path_, state_.epoch, state_.step);
+    } else if (o_.resume) {
+      spdlog::info("no checkpoint in {}: starting from scratch", o_.out_dir);
     }
-    if (!o.resume)
-      throw Error(ckpt_path + " exists: pass --resume to continue it, or choose a new --out");
-    state = load_checkpoint(ckpt_path, model, optimizer, device);
-    check_resume_settings(state.settings, resume_settings(o, o.data_path, compute_type), ckpt_path);
-    spdlog::info("resuming {} after epoch {} (step {})", ckpt_path, state.epoch, state.step);
-  } else if (o.resume) {
-    spdlog::info("no checkpoint in {}: starting from scratch", o.out_dir);
-  }
-  if (state.epoch >= total_epochs && fs::exists(model_path)) {
-    spdlog::info("{} is complete ({} epochs): nothing to do", model_path, state.epoch);
-    summary.skipped = true;
-    summary.epochs_done = state.epoch;
-    summary.history = state.history;
-    summary.model_path = model_path;
-    return summary;
+    if (state_.epoch >= total_epochs_ && fs::exists(model_path_)) {
+      spdlog::info("{} is complete ({} epochs): nothing to do", model_path_, state_.epoch);
+      summary_.skipped = true;
+      summary_.epochs_done = state_.epoch;
+      summary_.history = state_.history;
+      summary_.model_path = model_path_;
+      return false;
+    }
+    return true;
   }
 
-  std::shared_ptr<const TrajectoryData> train_data = split.train;
-  if (dagger.enabled() && state.dagger_episodes > 0) {
-    auto with = std::make_shared<TrajectoryData>(*split.train);
-    append_data(with.get(), read_dagger_episodes(dagger_path, state.dagger_episodes));
-    train_data = with;
-  } else if (dagger.enabled() && fs::exists(dagger_path)) {
-    read_dagger_episodes(dagger_path, 0);  // rows of a run killed before its first checkpoint
+  // The training split plus the DAgger episodes the checkpoint counts.
+  void start_loaders() {
+    train_data_ = split_.train;
+    if (dagger_.enabled() && state_.dagger_episodes > 0) {
+      auto with = std::make_shared<TrajectoryData>(*split_.train);
+      append_data(with.get(), read_dagger_episodes(dagger_path_, state_.dagger_episodes));
+      train_data_ = with;
+    } else if (dagger_.enabled() && fs::exists(dagger_path_)) {
+      read_dagger_episodes(dagger_path_, 0);  // rows of a run killed before its first checkpoint
+    }
+    train_loader_ = std::make_unique<Loader>(train_data_, lo_);
+    spdlog::info(
+        "training MAGAT* ({} parameters) on {}: {} train / {} validation episodes, {} "
+        "batches of {} configurations per epoch, epochs {}..{}, device {}, {} products",
+        count_parameters(*model_), o_.data_path, train_data_->episodes.size(),
+        split_.validation ? split_.validation->episodes.size() : 0,
+        train_loader_->batches_per_epoch(), o_.batch_size, state_.epoch + 1, total_epochs_,
+        device_.str(), precision_name(compute_type_));
   }
-  auto train_loader = std::make_unique<Loader>(train_data, lo);
-  int64_t steps_per_epoch = train_loader->batches_per_epoch();
-  spdlog::info(
-      "training MAGAT* ({} parameters) on {}: {} train / {} validation episodes, {} "
-      "batches of {} configurations per epoch, epochs {}..{}, device {}, {} products",
-      count_parameters(*model), o.data_path, train_data->episodes.size(),
-      split.validation ? split.validation->episodes.size() : 0, steps_per_epoch, o.batch_size,
-      state.epoch + 1, total_epochs, device.str(), precision_name(compute_type));
-  model->train();
-  Batch batch;
-  while (state.epoch < total_epochs &&
-         (o.stop_after <= 0 || summary.epochs_this_run < o.stop_after)) {
-    const int epoch = state.epoch + 1;
+
+  void run_epoch(int epoch) {
+    EpochRecord r = train_steps(epoch);
+    validate(&r);
+    if (dagger_.enabled() && epoch % dagger_.every == 0 && epoch < total_epochs_)
+      dagger_after(epoch, &r);
+    state_.epoch = epoch;
+    state_.history.push_back(r);
+    ensure_directory(o_.out_dir);
+    save_checkpoint(ckpt_path_, model_, *optimizer_, state_);
+    write_train_csv(csv_path_, state_.history);
+    ++summary_.epochs_this_run;
+    spdlog::info(
+        "epoch {}/{}: loss {:.4f} acc {:.2f}% | val loss {:.4f} acc {:.2f}% | lr {:.3g} | "
+        "{:.0f} samples/s",
+        epoch, total_epochs_, r.train_loss, 100 * r.train_accuracy, r.val_loss,
+        100 * r.val_accuracy, r.lr, r.samples / std::max(r.seconds, 1e-9));
+    if (o_.after_checkpoint) o_.after_checkpoint(epoch);
+  }
+
+  // One pass over the training data. The schedule runs over epochs: batch b of
+  // epoch e sits at (e - 1 + b / steps) / epochs.
+  EpochRecord train_steps(int epoch) {
     const auto t0 = Clock::now();
     EpochTotals totals;
-    steps_per_epoch = train_loader->batches_per_epoch();  // grows with DAgger's episodes
-    ProgressBar bar("epoch " + std::to_string(epoch) + "/" + std::to_string(total_epochs),
-                    steps_per_epoch, o.progress);
-    train_loader->start_epoch(epoch);
-    double lr = o.lr_max;
-    // The schedule runs over epochs: batch b of epoch e sits at (e - 1 + b / steps) / epochs.
+    const int64_t steps_per_epoch = train_loader_->batches_per_epoch();  // grows with DAgger
+    ProgressBar bar("epoch " + std::to_string(epoch) + "/" + std::to_string(total_epochs_),
+                    steps_per_epoch, o_.progress);
+    train_loader_->start_epoch(epoch);
+    double lr = o_.lr_max;
     int64_t b = 0;
-    while (train_loader->next(&batch)) {
+    while (train_loader_->next(&batch_)) {
       const int64_t position = (epoch - 1) * steps_per_epoch + b++;
-      if (batch.num_nodes == 0) continue;
-      lr = cosine_lr(position, steps_per_epoch * total_epochs, o.lr_max, o.lr_min);
-      set_lr(optimizer, lr);
-      const StepResult step = training_step(model, optimizer, batch, o.obs, device);
-      ++state.step;
+      if (batch_.num_nodes == 0) continue;
+      lr = cosine_lr(position, steps_per_epoch * total_epochs_, o_.lr_max, o_.lr_min);
+      set_lr(*optimizer_, lr);
+      const StepResult step = training_step(model_, *optimizer_, batch_, o_.obs, device_);
+      ++state_.step;
       totals.add(step.loss_sum, step.logits, step.labels);
       const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
       char status[128];
@@ -378,60 +422,83 @@ TrainSummary train_policy(const TrainOptions& o) {
     r.samples = totals.samples;
     r.lr = lr;
     r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (val_loader) {
-      const EpochTotals v = evaluate(model, *val_loader, o.obs, device);
-      r.val_loss = v.loss();
-      r.val_accuracy = v.accuracy();
-    } else {
-      r.val_loss = r.val_accuracy = NAN;
+    return r;
+  }
+
+  void validate(EpochRecord* r) {
+    if (!val_loader_) {
+      r->val_loss = r->val_accuracy = NAN;
+      return;
     }
-    if (dagger.enabled() && epoch % dagger.every == 0 && epoch < total_epochs) {
-      model->eval();
-      TrajectoryData add;
-      const DaggerReport d = dagger_round(model, device, dagger_instances, dagger, state.rng, &add);
-      model->train();
-      if (!add.episodes.empty()) {
-        ensure_directory(o.out_dir);
-        create_store_if_absent(dagger_path);
-        append_store(dagger_path, add);
-        state.dagger_episodes += static_cast<long long>(add.episodes.size());
-        auto with = std::make_shared<TrajectoryData>(*train_data);
-        append_data(with.get(), std::move(add));
-        train_data = with;
-        train_loader = std::make_unique<Loader>(train_data, lo);
-      }
-      r.dagger_failed = d.failed;
-      r.dagger_added = d.added;
-      spdlog::info(
-          "DAgger after epoch {}: {} of {} rollouts failed, {} expert episodes added ({} "
-          "agent-steps; expert unsolved {}, errors {}) in {:.1f} s (rollouts {:.1f} s); {} DAgger "
-          "episodes in {}",
-          epoch, d.failed, d.sampled, d.added, d.added_agent_steps, d.expert_unsolved, d.errors,
-          d.seconds, d.rollout_seconds, state.dagger_episodes, dagger_path);
+    const EpochTotals v = evaluate(model_, *val_loader_, o_.obs, device_);
+    r->val_loss = v.loss();
+    r->val_accuracy = v.accuracy();
+  }
+
+  // Rolls the current model out; the expert episodes of failed rollouts are appended
+  // to dagger.h5 (before the checkpoint that counts them) and to the training data.
+  void dagger_after(int epoch, EpochRecord* r) {
+    model_->eval();
+    TrajectoryData add;
+    const DaggerReport d = dagger_round(model_, device_, dagger_instances_, dagger_, state_.rng, &add);
+    model_->train();
+    if (!add.episodes.empty()) {
+      ensure_directory(o_.out_dir);
+      create_store_if_absent(dagger_path_);
+      append_store(dagger_path_, add);
+      state_.dagger_episodes += static_cast<long long>(add.episodes.size());
+      auto with = std::make_shared<TrajectoryData>(*train_data_);
+      append_data(with.get(), std::move(add));
+      train_data_ = with;
+      train_loader_ = std::make_unique<Loader>(train_data_, lo_);
     }
-    state.epoch = epoch;
-    state.history.push_back(r);
-    ensure_directory(o.out_dir);
-    save_checkpoint(ckpt_path, model, optimizer, state);
-    write_train_csv(csv_path, state.history);
-    ++summary.epochs_this_run;
+    r->dagger_failed = d.failed;
+    r->dagger_added = d.added;
     spdlog::info(
-        "epoch {}/{}: loss {:.4f} acc {:.2f}% | val loss {:.4f} acc {:.2f}% | lr {:.3g} | "
-        "{:.0f} samples/s",
-        epoch, total_epochs, r.train_loss, 100 * r.train_accuracy, r.val_loss, 100 * r.val_accuracy,
-        r.lr, r.samples / std::max(r.seconds, 1e-9));
-    if (o.after_checkpoint) o.after_checkpoint(epoch);
+        "DAgger after epoch {}: {} of {} rollouts failed, {} expert episodes added ({} "
+        "agent-steps; expert unsolved {}, errors {}) in {:.1f} s (rollouts {:.1f} s); {} DAgger "
+        "episodes in {}",
+        epoch, d.failed, d.sampled, d.added, d.added_agent_steps, d.expert_unsolved, d.errors,
+        d.seconds, d.rollout_seconds, state_.dagger_episodes, dagger_path_);
   }
-  summary.epochs_done = state.epoch;
-  summary.history = state.history;
-  if (state.epoch >= total_epochs) {
-    save_model(model, model_path, final_metadata(o, data, split, state, compute_type));
-    summary.model_path = model_path;
-    spdlog::info("wrote {} and {}", model_path, metadata_path_for(model_path));
-  } else {
-    spdlog::info("stopped after epoch {} of {}: continue with --resume", state.epoch, total_epochs);
+
+  void finish() {
+    summary_.epochs_done = state_.epoch;
+    summary_.history = state_.history;
+    if (state_.epoch < total_epochs_) {
+      spdlog::info("stopped after epoch {} of {}: continue with --resume", state_.epoch,
+                   total_epochs_);
+      return;
+    }
+    save_model(model_, model_path_, final_metadata(o_, data_, split_, state_, compute_type_));
+    summary_.model_path = model_path_;
+    spdlog::info("wrote {} and {}", model_path_, metadata_path_for(model_path_));
   }
-  return summary;
+
+  const TrainOptions& o_;
+  const int total_epochs_;
+  const std::string model_path_, ckpt_path_, csv_path_, dagger_path_;
+  const torch::Device device_;
+  const TrajectoryData data_;
+  const DaggerOptions dagger_;
+  Split split_;
+  LoaderOptions lo_;
+  std::unique_ptr<Loader> val_loader_, train_loader_;
+  std::shared_ptr<const TrajectoryData> train_data_;
+  std::vector<DaggerInstance> dagger_instances_;
+  Magat model_;
+  torch::Dtype compute_type_ = torch::kFloat32;
+  std::unique_ptr<torch::optim::AdamW> optimizer_;
+  TrainingState state_;
+  TrainSummary summary_;
+  Batch batch_;
+};
+
+}  // namespace
+
+TrainSummary train_policy(const TrainOptions& o) {
+  check_options(o);
+  return Trainer(o).run();
 }
 
 }  // namespace lagat

@@ -71,6 +71,11 @@ class Planner {
   const HNode* goal_node() const { return goal_; }
 
  private:
+  void start_search(const Deadline& deadline);
+  bool search_loop(const Deadline& deadline);
+  void expand(HNode* h, bool front, LNode* constraint, Config* q);
+  Solution stop_helpers(const Deadline& deadline);
+  void finish_result(const Deadline& deadline, bool stopped_early, Solution helper_best);
   HNode* create_node(Config&& q, HNode* parent);
   bool generate(HNode* h, const LNode& constraint, Config* out);
   void ensure_guidance(HNode* h);
@@ -112,7 +117,8 @@ class Planner {
   Solution best_soc_;
   int best_soc_cost_ = INT_MAX;
   std::unique_ptr<class Improver> improver_;
-  std::unique_ptr<class UnguidedRival> rival_;  // cfg.unguided_rival with a preference
+  std::unique_ptr<class UnguidedRival> rival_;
+  double longest_iteration_ms_ = 0;  // for the debug log  // cfg.unguided_rival with a preference
   SearchResult result_;
   double checkpoint_next_ms_ = 0;
 };
