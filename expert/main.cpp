@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "lagat/gen/layouts.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/result_io.hpp"
 #include "lagat/batch/expert_batch.hpp"
@@ -115,9 +116,10 @@ lagat::SearchConfig search_config(Flags& f) {
 }
 
 int solve_one(const Flags& f, const lagat::SearchConfig& cfg) {
-  const lagat::Instance ins = lagat::load_instance(f.map, f.scen, f.agents);
-  spdlog::info("expert: {} agents on {}, limit {} s", ins.num_agents(), lagat::basename(f.map),
-               f.time_limit_s);
+  const lagat::gen::ResolvedMap map = lagat::gen::resolve_map(f.map);
+  lagat::Instance ins = lagat::load_instance(map.grid, f.scen, f.agents);
+  ins.map_path = f.map;
+  spdlog::info("expert: {} agents on {}, limit {} s", ins.num_agents(), map.name, f.time_limit_s);
   const lagat::ExpertRun run = lagat::run_expert(ins, cfg, f.seed, f.time_limit_s * 1000.0);
   if (!run.problem.empty()) throw lagat::Error(run.problem);
   lagat::write_result(f.out, run.result);
@@ -165,7 +167,8 @@ int main(int argc, char** argv) {
       "[--shard i/N]\n"
       "Exit status: 0 solved / batch complete, 3 single instance unsolved, 1 errors."};
   Flags f;
-  app.add_option("-m,--map", f.map, "MovingAI .map file");
+  app.add_option("-m,--map", f.map,
+                 "MovingAI .map file or a built-in layout name (e.g. dense-warehouse)");
   app.add_option("-i,--scen", f.scen, "MovingAI .scen file");
   app.add_option("-N,--num", f.agents, "number of agents (first N of the scen)")
       ->check(CLI::PositiveNumber);

@@ -183,108 +183,213 @@ int list_layouts() {
   return 0;
 }
 
+void add_pretrain_command(CLI::App& app, PretrainFlags& pf, CLI::App** cmd) {
+  auto* pre = app.add_subcommand(
+      "pretrain", "pre-training instances (docs/design.md §3): mazes and random maps, one map each");
+  add_run_flags(pre, pf.run, "16,24,32", "disjoint");
+  pre->add_option("--count", pf.count, "number of instances")->capture_default_str();
+  pre->add_option("--maze-ratio", pf.maze_ratio, "share of maze instances (the rest random maps)")
+      ->capture_default_str();
+  pre->add_option("--size", pf.size, "width/height range LO:HI (mazes round to odd sides)")
+      ->capture_default_str();
+  pre->add_option("--maze-density", pf.maze_density, "POGEMA maze obstacle_density range")
+      ->capture_default_str();
+  pre->add_option("--maze-obstacles", pf.maze_obstacles,
+                  "accepted maze obstacle ratios (others are redrawn)")
+      ->capture_default_str();
+  pre->add_option("--wall-components", pf.wall_components, "maze wall_components range")
+      ->capture_default_str();
+  pre->add_option("--go-straight", pf.go_straight, "maze go_straight range")->capture_default_str();
+  pre->add_option("--random-obstacles", pf.random_obstacles, "random-map obstacle ratio range")
+      ->capture_default_str();
+  *cmd = pre;
+}
+
+void add_fixed_commands(CLI::App& app, FixedFlags& tf, FixedFlags& ef, CLI::App** target,
+                        CLI::App** eval) {
+  *target = app.add_subcommand("target",
+                               "fine-tuning instances on one map (agents cycle through --agents)");
+  add_run_flags(*target, tf.run, "32,48,64,80", "distinct");
+  (*target)
+      ->add_option("--map", tf.map, "MovingAI .map file or built-in layout name (see 'layout list')")
+      ->required();
+  (*target)->add_option("--count", tf.count, "number of instances")->capture_default_str();
+  *eval = app.add_subcommand("eval",
+                             "evaluation instances on one map: --per instances per agent count");
+  add_run_flags(*eval, ef.run, "32,64,96,128", "distinct");
+  (*eval)
+      ->add_option("--map", ef.map, "MovingAI .map file or built-in layout name (see 'layout list')")
+      ->required();
+  (*eval)->add_option("--per", ef.per, "instances per agent count")->capture_default_str();
+}
+
+// `layout ...`: one generated or built-in map.
+struct LayoutCommands {
+  std::string out, doors;
+  uint64_t seed = 0;
+  gen::WarehouseParams wp;
+  gen::RoomsParams rp;
+  gen::MazeParams mp;
+  gen::RandomMapParams qp;
+  CLI::App *warehouse = nullptr, *rooms = nullptr, *maze = nullptr, *random = nullptr,
+           *list = nullptr;
+  std::vector<std::pair<std::string, CLI::App*>> builtins;
+
+  void add(CLI::App& app) {
+    auto* layout = app.add_subcommand("layout", "write a map layout (MovingAI .map)");
+    layout->require_subcommand(1);
+    layout->fallthrough();
+    add_warehouse(layout);
+    add_rooms(layout);
+    add_maze(layout);
+    random = layout->add_subcommand("random",
+                                    "one random-obstacle map (exactly int(W*H*ratio) obstacles)");
+    random->add_option("--width", qp.width, "width")->capture_default_str();
+    random->add_option("--height", qp.height, "height")->capture_default_str();
+    random->add_option("--ratio", qp.obstacle_ratio, "obstacle ratio")->capture_default_str();
+    random->add_option("--seed", seed, "seed")->capture_default_str();
+    random->add_option("--out", out, "output .map")->required();
+    list = layout->add_subcommand("list", "list the built-in layouts");
+    for (const auto& l : gen::builtin_layouts()) {
+      auto* b = layout->add_subcommand(l.name, "built-in: " + l.description);
+      b->add_option("--out", out, "output .map")->required();
+      builtins.emplace_back(l.name, b);
+    }
+  }
+
+  void add_warehouse(CLI::App* layout) {
+    warehouse =
+        layout->add_subcommand("warehouse", "rows of shelf blocks with aisles and a free margin");
+    warehouse->add_option("--shelf-length", wp.shelf_length, "block length (x)")
+        ->capture_default_str();
+    warehouse->add_option("--shelf-depth", wp.shelf_depth, "block depth (y)")->capture_default_str();
+    warehouse->add_option("--blocks-per-row", wp.blocks_per_row, "blocks side by side")
+        ->capture_default_str();
+    warehouse->add_option("--rows", wp.block_rows, "rows of blocks")->capture_default_str();
+    warehouse->add_option("--aisle-x", wp.aisle_x, "free columns between blocks")
+        ->capture_default_str();
+    warehouse->add_option("--aisle-y", wp.aisle_y, "free rows between block rows")
+        ->capture_default_str();
+    warehouse->add_option("--margin-x", wp.margin_x, "free columns left and right")
+        ->capture_default_str();
+    warehouse->add_option("--margin-y", wp.margin_y, "free rows top and bottom")
+        ->capture_default_str();
+    warehouse->add_option("--out", out, "output .map")->required();
+  }
+
+  void add_rooms(CLI::App* layout) {
+    rooms = layout->add_subcommand("rooms", "a grid of rooms split by 1-cell walls with doors");
+    rooms->add_option("--rooms-x", rp.rooms_x, "rooms per row")->capture_default_str();
+    rooms->add_option("--rooms-y", rp.rooms_y, "rooms per column")->capture_default_str();
+    rooms->add_option("--room-width", rp.room_width, "room width")->capture_default_str();
+    rooms->add_option("--room-height", rp.room_height, "room height")->capture_default_str();
+    rooms->add_option("--doors-per-wall", rp.doors_per_wall, "door cells per wall segment")
+        ->capture_default_str();
+    rooms->add_option("--doors", doors,
+                      "explicit door offsets, comma-separated: vertical walls left to right (each "
+                      "top to bottom), then horizontal walls top to bottom (each left to right); "
+                      "default random");
+    rooms->add_option("--core-obstacles", rp.core_obstacle_ratio,
+                      "share of room-core cells (room minus a free ring) blocked at random")
+        ->capture_default_str();
+    rooms->add_option("--seed", seed, "seed for random doors and core obstacles")
+        ->capture_default_str();
+    rooms->add_option("--out", out, "output .map")->required();
+  }
+
+  void add_maze(CLI::App* layout) {
+    maze = layout->add_subcommand("maze", "one POGEMA maze");
+    maze->add_option("--width", mp.width, "width (rounded to odd)")->capture_default_str();
+    maze->add_option("--height", mp.height, "height (rounded to odd)")->capture_default_str();
+    maze->add_option("--density", mp.obstacle_density, "POGEMA obstacle_density")
+        ->capture_default_str();
+    maze->add_option("--wall-components", mp.wall_components, "steps per wall seed")
+        ->capture_default_str();
+    maze->add_option("--go-straight", mp.go_straight, "weight of going straight")
+        ->capture_default_str();
+    maze->add_option("--seed", seed, "seed")->capture_default_str();
+    maze->add_option("--out", out, "output .map")->required();
+  }
+
+  // The exit code when a layout subcommand ran; -1 when none was given.
+  int run() {
+    const std::string name = lagat::basename(out);
+    if (*warehouse) return write_layout(gen::generate_warehouse(wp, name), out);
+    gen::Rng rng(seed);
+    if (*rooms) {
+      if (!doors.empty()) rp.doors = lagat::parse_int_list(doors, "--doors");
+      return write_layout(gen::generate_rooms(rp, rng, name), out);
+    }
+    if (*maze) return write_layout(gen::generate_maze(mp, rng, name), out);
+    if (*random) return write_layout(gen::generate_random_map(qp, rng, name), out);
+    if (*list) return list_layouts();
+    for (const auto& [builtin, b] : builtins)
+      if (*b) return write_layout(*gen::builtin_layout(builtin), out);
+    return -1;
+  }
+};
+
+// `merge-index`: DIR's shard indexes, or any index files with --out.
+struct MergeCommand {
+  std::string out;
+  std::vector<std::string> inputs;
+  CLI::App* cmd = nullptr;
+
+  void add(CLI::App& app) {
+    cmd = app.add_subcommand(
+        "merge-index",
+        "merge shard indexes: 'merge-index DIR' joins DIR/index.shard-*-of-N.csv into "
+        "DIR/index.csv; 'merge-index --out OUT.csv A.csv B.csv ...' joins any indexes (paths "
+        "rewritten)");
+    cmd->add_option("--out", out, "merged index file (with input files)");
+    cmd->add_option("INPUTS", inputs, "DIR, or index files with --out")->required();
+  }
+
+  int run() const {
+    std::vector<std::string> files = inputs;
+    std::string target = out;
+    if (target.empty()) {
+      if (files.size() != 1)
+        throw lagat::Error("merge-index: give one DIR, or --out with index files");
+      target = files[0] + "/index.csv";
+      files = gen::shard_index_files(files[0]);
+    }
+    const size_t n = gen::merge_index(files, target);
+    std::printf("%s: %zu instances from %zu index files\n", target.c_str(), n, files.size());
+    return 0;
+  }
+};
+
+int run_stats(const std::string& dir) {
+  const auto s = gen::compute_stats(dir);
+  std::fputs(gen::format_stats(s).c_str(), stdout);
+  return s.invalid == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "gen_instances: MAPF instances in MovingAI format (maps/, scens/, index.csv): POGEMA-style pre-training "
-      "mazes and random maps, target-map and evaluation instances, map layouts, statistics"};
+      "gen_instances: MAPF instances in MovingAI format (maps/, scens/, index.csv): POGEMA-style "
+      "pre-training mazes and random maps, target-map and evaluation instances, map layouts, "
+      "statistics"};
   app.require_subcommand(1);
   app.fallthrough();  // -v works after the subcommand too
   int verbosity = 1;
   app.add_option("-v,--verbosity", verbosity, "0 warnings, 1 info, 2 debug")->capture_default_str();
-
   PretrainFlags pf;
-  auto* pre = app.add_subcommand("pretrain", "pre-training instances (docs/design.md §3): mazes and random maps, one map each");
-  add_run_flags(pre, pf.run, "16,24,32", "disjoint");
-  pre->add_option("--count", pf.count, "number of instances")->capture_default_str();
-  pre->add_option("--maze-ratio", pf.maze_ratio, "share of maze instances (the rest random maps)")->capture_default_str();
-  pre->add_option("--size", pf.size, "width/height range LO:HI (mazes round to odd sides)")->capture_default_str();
-  pre->add_option("--maze-density", pf.maze_density, "POGEMA maze obstacle_density range")->capture_default_str();
-  pre->add_option("--maze-obstacles", pf.maze_obstacles, "accepted maze obstacle ratios (others are redrawn)")
-      ->capture_default_str();
-  pre->add_option("--wall-components", pf.wall_components, "maze wall_components range")->capture_default_str();
-  pre->add_option("--go-straight", pf.go_straight, "maze go_straight range")->capture_default_str();
-  pre->add_option("--random-obstacles", pf.random_obstacles, "random-map obstacle ratio range")->capture_default_str();
-
   FixedFlags tf, ef;
-  auto* target = app.add_subcommand("target", "fine-tuning instances on one map (agents cycle through --agents)");
-  add_run_flags(target, tf.run, "32,48,64,80", "distinct");
-  target->add_option("--map", tf.map, "MovingAI .map file or built-in layout name (see 'layout list')")->required();
-  target->add_option("--count", tf.count, "number of instances")->capture_default_str();
-  auto* eval = app.add_subcommand("eval", "evaluation instances on one map: --per instances per agent count");
-  add_run_flags(eval, ef.run, "32,64,96,128", "distinct");
-  eval->add_option("--map", ef.map, "MovingAI .map file or built-in layout name (see 'layout list')")->required();
-  eval->add_option("--per", ef.per, "instances per agent count")->capture_default_str();
-
-  auto* layout = app.add_subcommand("layout", "write a map layout (MovingAI .map)");
-  layout->require_subcommand(1);
-  layout->fallthrough();
-  std::string layout_out;
-  gen::WarehouseParams wp;
-  auto* wh = layout->add_subcommand("warehouse", "rows of shelf blocks with aisles and a free margin");
-  wh->add_option("--shelf-length", wp.shelf_length, "block length (x)")->capture_default_str();
-  wh->add_option("--shelf-depth", wp.shelf_depth, "block depth (y)")->capture_default_str();
-  wh->add_option("--blocks-per-row", wp.blocks_per_row, "blocks side by side")->capture_default_str();
-  wh->add_option("--rows", wp.block_rows, "rows of blocks")->capture_default_str();
-  wh->add_option("--aisle-x", wp.aisle_x, "free columns between blocks")->capture_default_str();
-  wh->add_option("--aisle-y", wp.aisle_y, "free rows between block rows")->capture_default_str();
-  wh->add_option("--margin-x", wp.margin_x, "free columns left and right")->capture_default_str();
-  wh->add_option("--margin-y", wp.margin_y, "free rows top and bottom")->capture_default_str();
-  wh->add_option("--out", layout_out, "output .map")->required();
-  gen::RoomsParams rp;
-  std::string doors;
-  uint64_t layout_seed = 0;
-  auto* rooms = layout->add_subcommand("rooms", "a grid of rooms split by 1-cell walls with doors");
-  rooms->add_option("--rooms-x", rp.rooms_x, "rooms per row")->capture_default_str();
-  rooms->add_option("--rooms-y", rp.rooms_y, "rooms per column")->capture_default_str();
-  rooms->add_option("--room-width", rp.room_width, "room width")->capture_default_str();
-  rooms->add_option("--room-height", rp.room_height, "room height")->capture_default_str();
-  rooms->add_option("--doors-per-wall", rp.doors_per_wall, "door cells per wall segment")->capture_default_str();
-  rooms->add_option("--doors", doors,
-                    "explicit door offsets, comma-separated: vertical walls left to right (each top to bottom), "
-                    "then horizontal walls top to bottom (each left to right); default random");
-  rooms->add_option("--core-obstacles", rp.core_obstacle_ratio,
-                    "share of room-core cells (room minus a free ring) blocked at random")
-      ->capture_default_str();
-  rooms->add_option("--seed", layout_seed, "seed for random doors and core obstacles")->capture_default_str();
-  rooms->add_option("--out", layout_out, "output .map")->required();
-  gen::MazeParams mp;
-  auto* maze = layout->add_subcommand("maze", "one POGEMA maze");
-  maze->add_option("--width", mp.width, "width (rounded to odd)")->capture_default_str();
-  maze->add_option("--height", mp.height, "height (rounded to odd)")->capture_default_str();
-  maze->add_option("--density", mp.obstacle_density, "POGEMA obstacle_density")->capture_default_str();
-  maze->add_option("--wall-components", mp.wall_components, "steps per wall seed")->capture_default_str();
-  maze->add_option("--go-straight", mp.go_straight, "weight of going straight")->capture_default_str();
-  maze->add_option("--seed", layout_seed, "seed")->capture_default_str();
-  maze->add_option("--out", layout_out, "output .map")->required();
-  gen::RandomMapParams qp;
-  auto* random = layout->add_subcommand("random", "one random-obstacle map (exactly int(W*H*ratio) obstacles)");
-  random->add_option("--width", qp.width, "width")->capture_default_str();
-  random->add_option("--height", qp.height, "height")->capture_default_str();
-  random->add_option("--ratio", qp.obstacle_ratio, "obstacle ratio")->capture_default_str();
-  random->add_option("--seed", layout_seed, "seed")->capture_default_str();
-  random->add_option("--out", layout_out, "output .map")->required();
-  auto* list = layout->add_subcommand("list", "list the built-in layouts");
-  std::vector<std::pair<std::string, CLI::App*>> builtins;
-  for (const auto& l : gen::builtin_layouts()) {
-    auto* b = layout->add_subcommand(l.name, "built-in: " + l.description);
-    b->add_option("--out", layout_out, "output .map")->required();
-    builtins.emplace_back(l.name, b);
-  }
-
+  CLI::App *pre = nullptr, *target = nullptr, *eval = nullptr;
+  add_pretrain_command(app, pf, &pre);
+  add_fixed_commands(app, tf, ef, &target, &eval);
+  LayoutCommands layout;
+  layout.add(app);
   std::string stats_dir;
-  auto* stats = app.add_subcommand("stats", "counts by kind, size and agents, obstacle-ratio histogram; validates all");
+  auto* stats = app.add_subcommand(
+      "stats", "counts by kind, size and agents, obstacle-ratio histogram; validates all");
   stats->add_option("DIR", stats_dir, "instance directory (or its index.csv)")->required();
-
-  std::string merge_dir, merge_out;
-  std::vector<std::string> merge_inputs;
-  auto* merge = app.add_subcommand(
-      "merge-index",
-      "merge shard indexes: 'merge-index DIR' joins DIR/index.shard-*-of-N.csv into DIR/index.csv; "
-      "'merge-index --out OUT.csv A.csv B.csv ...' joins any indexes (paths rewritten)");
-  merge->add_option("--out", merge_out, "merged index file (with input files)");
-  merge->add_option("INPUTS", merge_inputs, "DIR, or index files with --out")->required();
+  MergeCommand merge;
+  merge.add(app);
 
   CLI11_PARSE(app, argc, argv);
   lagat::init_logging(verbosity);
@@ -292,41 +397,10 @@ int main(int argc, char** argv) {
     if (*pre) return run_pretrain(pf);
     if (*target) return run_fixed(tf, false);
     if (*eval) return run_fixed(ef, true);
-    if (*wh) return write_layout(gen::generate_warehouse(wp, lagat::basename(layout_out)), layout_out);
-    if (*rooms) {
-      if (!doors.empty()) rp.doors = lagat::parse_int_list(doors, "--doors");
-      gen::Rng rng(layout_seed);
-      return write_layout(gen::generate_rooms(rp, rng, lagat::basename(layout_out)), layout_out);
-    }
-    if (*maze) {
-      gen::Rng rng(layout_seed);
-      return write_layout(gen::generate_maze(mp, rng, lagat::basename(layout_out)), layout_out);
-    }
-    if (*random) {
-      gen::Rng rng(layout_seed);
-      return write_layout(gen::generate_random_map(qp, rng, lagat::basename(layout_out)), layout_out);
-    }
-    if (*list) return list_layouts();
-    for (const auto& [name, b] : builtins)
-      if (*b) return write_layout(*gen::builtin_layout(name), layout_out);
-    if (*stats) {
-      const auto s = gen::compute_stats(stats_dir);
-      std::fputs(gen::format_stats(s).c_str(), stdout);
-      return s.invalid == 0 ? 0 : 1;
-    }
-    if (*merge) {
-      std::vector<std::string> inputs = merge_inputs;
-      std::string out = merge_out;
-      if (out.empty()) {
-        if (inputs.size() != 1) throw lagat::Error("merge-index: give one DIR, or --out with index files");
-        out = inputs[0] + "/index.csv";
-        inputs = gen::shard_index_files(inputs[0]);
-      }
-      const size_t n = gen::merge_index(inputs, out);
-      std::printf("%s: %zu instances from %zu index files\n", out.c_str(), n, inputs.size());
-      return 0;
-    }
-    return 2;
+    if (*stats) return run_stats(stats_dir);
+    if (*merge.cmd) return merge.run();
+    const int rc = layout.run();
+    return rc >= 0 ? rc : 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gen_instances: error: %s\n", e.what());
     return 1;

@@ -29,7 +29,7 @@ int run_check(const std::string& map, const std::string& scen, int n,
               const std::string& result_path) {
   const lagat::ResultFile r = lagat::read_result(result_path);
   if (n <= 0) n = static_cast<int>(r.get_int("agents", result_path));
-  const lagat::Instance ins = lagat::load_instance(map, scen, n);
+  const lagat::Instance ins = lagat::load_instance(lagat::gen::resolve_map(map).grid, scen, n);
   const lagat::ResultCheck c = lagat::check_result(ins, r);
   if (!c.valid) {
     std::printf("invalid: %s: %s\n", result_path.c_str(), c.problem.c_str());
@@ -208,33 +208,26 @@ int solve_batch(const Flags& flags, const std::vector<lagat::SolveOptions>& s) {
   return r.errors > 0 ? 1 : 0;
 }
 
-}  // namespace
+// `solve check -m MAP -i SCEN [-N n] RESULT`.
+struct CheckCommand {
+  std::string map, scen, result;
+  int agents = 0;
+  CLI::App* cmd = nullptr;
 
-int main(int argc, char** argv) {
-  CLI::App app{
-      "solve: plan collision-free paths with LaGAT (LaCAM* guided by MAGAT*) or a baseline.\n"
-      "One instance: solve -m MAP -i SCEN -N n -t SEC -o result.txt [--mode "
-      "lagat|lacam|lacam-star|cspibt]\n"
-      "              [--model DIR/model.pt] [-s seed] [--no-dd] [--no-lns] [--dd-depth d] "
-      "[--no-fallback]\n"
-      "Batch:        solve --index DIR/index.csv --out DIR --mode lagat,lacam-star,... [--jobs J] "
-      "[--shard i/N]\n"
-      "Check:        solve check -m MAP -i SCEN -N n RESULT\n"
-      "Exit status: 0 solved / batch complete, 3 single instance unsolved, 1-2 errors."};
-  app.require_subcommand(0, 1);
-  std::string cmap, cscen, cresult;
-  int cn = 0;
-  auto* check = app.add_subcommand("check",
-                                   "exit 0 iff RESULT is a valid solution of the instance; exit 1 "
-                                   "with the first violation otherwise");
-  check->add_option("-m,--map", cmap, "MovingAI .map file")->required()->check(CLI::ExistingFile);
-  check->add_option("-i,--scen", cscen, "MovingAI .scen file")
-      ->required()
-      ->check(CLI::ExistingFile);
-  check->add_option("-N,--agents", cn, "number of agents (default: the file's agents=)");
-  check->add_option("RESULT", cresult, "lacam3 result.txt")->required()->check(CLI::ExistingFile);
+  void add(CLI::App& app) {
+    cmd = app.add_subcommand("check",
+                             "exit 0 iff RESULT is a valid solution of the instance; exit 1 with "
+                             "the first violation otherwise");
+    cmd->add_option("-m,--map", map, "MovingAI .map file or a built-in layout name")->required();
+    cmd->add_option("-i,--scen", scen, "MovingAI .scen file")
+        ->required()
+        ->check(CLI::ExistingFile);
+    cmd->add_option("-N,--agents", agents, "number of agents (default: the file's agents=)");
+    cmd->add_option("RESULT", result, "lacam3 result.txt")->required()->check(CLI::ExistingFile);
+  }
+};
 
-  Flags f;
+void add_instance_flags(CLI::App& app, Flags& f) {
   app.add_option("-m,--map", f.map,
                  "MovingAI .map file or a built-in layout name (e.g. dense-warehouse)");
   app.add_option("-i,--scen", f.scen, "MovingAI .scen file");
@@ -248,6 +241,9 @@ int main(int argc, char** argv) {
   app.add_option("-v,--verbose", f.verbose, "0 warnings, 1 info, 2 debug")->capture_default_str();
   app.add_option("--mode", f.modes, "lagat, lacam, lacam-star or cspibt (batch: a comma list)")
       ->capture_default_str();
+}
+
+void add_model_flags(CLI::App& app, Flags& f) {
   app.add_option("--model", f.model,
                  "model for lagat and cspibt: DIR/model.pt or DIR (model.json beside it; the eigen "
                  "backend reads model.h5, torch model.pt). Default: the model in --models-dir "
@@ -276,6 +272,9 @@ int main(int argc, char** argv) {
                  "observation recurs (exact; 0: off)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+}
+
+void add_solver_flags(CLI::App& app, Flags& f) {
   app.add_option_function<std::string>(
          "--objective",
          [&f](const std::string& s) { f.base.objective = lagat::parse_objective(s); },
@@ -296,6 +295,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--label", f.label,
                  "solver name in outputs (e.g. lagat-no-finetune for another model)");
+}
+
+void add_batch_flags(CLI::App& app, Flags& f) {
   app.add_option("--index", f.index, "batch: index.csv of the instances");
   app.add_option("--out", f.out_dir, "batch: output directory (results/, results.csv)");
   app.add_option("--jobs", f.jobs, "batch: instances solved at once")
@@ -304,31 +306,63 @@ int main(int argc, char** argv) {
   app.add_option("--shard", f.shard,
                  "batch: i/N, this job's share (default: SLURM array variables)");
   app.add_flag("--no-progress", f.no_progress, "batch: no progress bar");
+}
+
+// The model backend's process-wide settings (threads, allocator), from the flags.
+void set_up_backend(CLI::App& app, Flags* f) {
+  // A GPU is libtorch's: --device cuda without --backend picks it.
+  if (f->device != "cpu" && app.count("--backend") == 0) f->backend = "torch";
+  if (f->threads == 0)
+    f->threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+#ifdef LAGAT_HAVE_TORCH
+  if (f->backend == "torch") {
+    lagat::set_torch_threads(f->threads);
+    lagat::tune_allocator_for_torch();
+  }
+#endif
+}
+
+int run(const Flags& f) {
+  const std::vector<lagat::SolveOptions> s = solvers(f);
+  if (!f.index.empty()) {
+    if (f.out_dir.empty()) throw lagat::Error("--index needs --out DIR");
+    return solve_batch(f, s);
+  }
+  if (f.map.empty() || f.scen.empty() || f.agents <= 0)
+    throw lagat::Error(
+        "give -m MAP -i SCEN -N n (one instance), --index FILE --out DIR (batch) or check; see "
+        "--help");
+  if (s.size() != 1) throw lagat::Error("one instance takes one --mode");
+  return solve_one(f, s[0]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "solve: plan collision-free paths with LaGAT (LaCAM* guided by MAGAT*) or a baseline.\n"
+      "One instance: solve -m MAP -i SCEN -N n -t SEC -o result.txt [--mode "
+      "lagat|lacam|lacam-star|cspibt]\n"
+      "              [--model DIR/model.pt] [-s seed] [--no-dd] [--no-lns] [--dd-depth d] "
+      "[--no-fallback]\n"
+      "Batch:        solve --index DIR/index.csv --out DIR --mode lagat,lacam-star,... [--jobs J] "
+      "[--shard i/N]\n"
+      "Check:        solve check -m MAP -i SCEN -N n RESULT\n"
+      "Exit status: 0 solved / batch complete, 3 single instance unsolved, 1-2 errors."};
+  app.require_subcommand(0, 1);
+  CheckCommand check;
+  check.add(app);
+  Flags f;
+  add_instance_flags(app, f);
+  add_model_flags(app, f);
+  add_solver_flags(app, f);
+  add_batch_flags(app, f);
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*check) return run_check(cmap, cscen, cn, cresult);
+    if (*check.cmd) return run_check(check.map, check.scen, check.agents, check.result);
     lagat::init_logging(f.verbose);
-    // A GPU is libtorch's: --device cuda without --backend picks it.
-    if (f.device != "cpu" && app.count("--backend") == 0) f.backend = "torch";
-    if (f.threads == 0)
-      f.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-#ifdef LAGAT_HAVE_TORCH
-    if (f.backend == "torch") {
-      lagat::set_torch_threads(f.threads);
-      lagat::tune_allocator_for_torch();
-    }
-#endif
-    const std::vector<lagat::SolveOptions> s = solvers(f);
-    if (!f.index.empty()) {
-      if (f.out_dir.empty()) throw lagat::Error("--index needs --out DIR");
-      return solve_batch(f, s);
-    }
-    if (f.map.empty() || f.scen.empty() || f.agents <= 0)
-      throw lagat::Error(
-          "give -m MAP -i SCEN -N n (one instance), --index FILE --out DIR (batch) or check; see "
-          "--help");
-    if (s.size() != 1) throw lagat::Error("one instance takes one --mode");
-    return solve_one(f, s[0]);
+    set_up_backend(app, &f);
+    return run(f);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "solve: error: %s\n", e.what());
     return 2;

@@ -104,6 +104,32 @@ TEST_F(SolveCli, ExpertNoAllIsSolveModeLacam) {
   EXPECT_EQ(solution_of(a), solution_of(b));
 }
 
+// Built-in map names work wherever a map is expected: expert -m and solve check -m.
+TEST_F(SolveCli, BuiltInMapNamesWorkInExpertAndCheck) {
+  const std::string bin = test::bin_dir();
+  if (!std::filesystem::exists(bin + "/expert") || !std::filesystem::exists(bin + "/gen_instances"))
+    GTEST_SKIP() << "expert or gen_instances not built";
+  std::string out;
+  ASSERT_EQ(test::run_command(bin + "/gen_instances eval --map dense-warehouse --agents 8 --per 1 "
+                                    "--no-progress --out " + dir.path() + "/e",
+                              &out),
+            0)
+      << out;
+  const std::string scen = dir.path() + "/e/scens/eval-dense-warehouse-008-000.scen";
+  const std::string result = dir.path() + "/dw.txt";
+  ASSERT_EQ(test::run_command(bin + "/expert -m dense-warehouse -i " + scen + " -N 8 -t 0.5 -o " +
+                                  result,
+                              &out),
+            0)
+      << out;
+  int rc = 0;
+  out = run("check -m dense-warehouse -i " + scen + " -N 8 " + result, &rc);
+  EXPECT_EQ(rc, 0) << out;
+  out = run("check -m no-such-layout -i " + scen + " -N 8 " + result, &rc);
+  EXPECT_EQ(rc, 2) << out;
+  EXPECT_NE(out.find("no-such-layout"), std::string::npos) << out;
+}
+
 TEST_F(SolveCli, BadInputFailsWithAMessage) {
   int rc = 0;
   std::string out = run("-m " + map + " -i " + scen_a + " -N 4 --mode lacam4", &rc);
