@@ -5,7 +5,7 @@
 set -euo pipefail
 
 PKGS=(
-  cmake g++ make pkg-config git
+  cmake g++ make pkg-config git clang-format
   libtorch-dev libopenblas0-pthread
   libhdf5-dev libeigen3-dev libtbb-dev
   libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev

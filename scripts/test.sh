@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The project's test command (README, CI): installs what is missing, builds in
-# Release and runs every test (unit + end-to-end), then builds with
-# ASan+UBSan and runs the unit tests again.
+# The project's test command (README, CI): installs what is missing, checks the
+# formatting (scripts/check-format.sh), builds in Release and runs every test
+# (unit + end-to-end), then builds with ASan+UBSan and runs the unit tests again.
 #   scripts/test.sh            everything
 #   SKIP_SANITIZE=1 scripts/test.sh   Release tests only
 set -euo pipefail
@@ -9,6 +9,9 @@ cd "$(dirname "$0")/.."
 JOBS=${JOBS:-$(nproc)}
 
 bash scripts/install-deps.sh
+
+echo "== formatting (clang-format)"
+bash scripts/check-format.sh
 
 echo "== Release build"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release

@@ -135,6 +135,25 @@ Handle select_rows(hid_t dset, hsize_t offset, hsize_t count) {
   return space;
 }
 
+// Rows [offset, offset + count) of dataset `d` and the memory side of a transfer:
+// what write_rows and read_rows share.
+struct RowTransfer {
+  Handle file_space, memory_space, string_memory_type;
+  hid_t memory = -1;
+};
+
+RowTransfer row_transfer(hid_t d, Type type, hsize_t offset, hsize_t count) {
+  RowTransfer t;
+  t.file_space = select_rows(d, offset, count);
+  t.memory_space = Handle(H5Screate_simple(1, &count, nullptr), H5Sclose);
+  t.memory = memory_type(type);
+  if (type == Type::kString) {
+    t.string_memory_type = string_type();
+    t.memory = t.string_memory_type.get();
+  }
+  return t;
+}
+
 }  // namespace
 
 void File::write_rows(const std::string& name, Type type, hsize_t offset, hsize_t count,
@@ -144,15 +163,8 @@ void File::write_rows(const std::string& name, Type type, hsize_t offset, hsize_
   const hsize_t size = offset + count;
   if (H5Dset_extent(d.get(), &size) < 0) fail("cannot extend " + name);
   if (count == 0) return;
-  Handle fspace = select_rows(d.get(), offset, count);
-  Handle mspace(H5Screate_simple(1, &count, nullptr), H5Sclose);
-  Handle str;
-  hid_t mtype = memory_type(type);
-  if (type == Type::kString) {
-    str = string_type();
-    mtype = str.get();
-  }
-  if (H5Dwrite(d.get(), mtype, mspace.get(), fspace.get(), H5P_DEFAULT, data) < 0)
+  const RowTransfer t = row_transfer(d.get(), type, offset, count);
+  if (H5Dwrite(d.get(), t.memory, t.memory_space.get(), t.file_space.get(), H5P_DEFAULT, data) < 0)
     fail("cannot write " + name);
 }
 
@@ -169,20 +181,14 @@ void File::read_rows(const std::string& name, Type type, hsize_t offset, hsize_t
   if (!d.valid()) fail("missing dataset " + name);
   if (extent(name) < offset + count) fail(name + " holds fewer rows than committed");
   if (count == 0) return;
-  Handle fspace = select_rows(d.get(), offset, count);
-  Handle mspace(H5Screate_simple(1, &count, nullptr), H5Sclose);
-  Handle str;
-  hid_t mtype = memory_type(type);
-  if (type == Type::kString) {
-    str = string_type();
-    mtype = str.get();
-  } else {
+  const RowTransfer t = row_transfer(d.get(), type, offset, count);
+  if (type != Type::kString) {
     Handle ft(H5Dget_type(d.get()), H5Tclose);
-    if (H5Tget_class(ft.get()) != H5Tget_class(mtype) ||
-        H5Tget_size(ft.get()) != H5Tget_size(mtype))
+    if (H5Tget_class(ft.get()) != H5Tget_class(t.memory) ||
+        H5Tget_size(ft.get()) != H5Tget_size(t.memory))
       fail(name + " has an unexpected element type");
   }
-  if (H5Dread(d.get(), mtype, mspace.get(), fspace.get(), H5P_DEFAULT, data) < 0)
+  if (H5Dread(d.get(), t.memory, t.memory_space.get(), t.file_space.get(), H5P_DEFAULT, data) < 0)
     fail("cannot read " + name);
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "lagat/util/counting_sort.hpp"
 #include "lagat/util/error.hpp"
 
 namespace lagat {
@@ -380,17 +381,15 @@ void EigenMagat::Impl::group_edges(int n, const CommGraph& g, Workspace& ws) con
   const size_t e = g.src.size();
   if (g.dst.size() != e || g.features.size() != e * kEdgeFeatures)
     throw Error("model input: the communication graph's src, dst and features disagree");
-  ws.start.assign(static_cast<size_t>(n) + 1, 0);
-  for (size_t k = 0; k < e; ++k) {
+  for (size_t k = 0; k < e; ++k)
     if (g.src[k] < 0 || g.src[k] >= n || g.dst[k] < 0 || g.dst[k] >= n)
       throw Error("model input: edge " + std::to_string(k) + " names an agent outside 0.." +
                   std::to_string(n - 1));
-    ++ws.start[g.dst[k] + 1];
-  }
-  for (int i = 0; i < n; ++i) ws.start[i + 1] += ws.start[i];
+  ws.start.resize(static_cast<size_t>(n) + 1);
   ws.order.resize(e);
-  std::vector<int> fill(ws.start.begin(), ws.start.end() - 1);
-  for (size_t k = 0; k < e; ++k) ws.order[fill[g.dst[k]]++] = static_cast<int>(k);
+  counting_sort(
+      e, static_cast<size_t>(n), [&g](size_t k) { return g.dst[k]; }, ws.start.data(),
+      ws.order.data());
   // Each edge's φ row: from the table for integer offsets within R_comm, else computed.
   const int de = config.edge_features;
   ws.edge_rows.resize(e);

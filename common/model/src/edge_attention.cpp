@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "lagat/util/counting_sort.hpp"
 #include "lagat/util/error.hpp"
 
 namespace lagat {
@@ -23,17 +24,14 @@ using ConstRow = Eigen::Map<const Eigen::VectorXf>;
 
 const int64_t* ints(const Tensor& t) { return t.data_ptr<int64_t>(); }
 
-// Counting sort of the positions 0..size-1 by key[p] in [0, buckets): start
-// [buckets+1] and the positions in key order (stable).
+// The positions 0..size-1 grouped by key[p] in [0, buckets) (util/counting_sort.hpp):
+// start [buckets+1] and the positions in key order (stable).
 std::pair<Tensor, Tensor> bucket(const int64_t* key, int64_t size, int64_t buckets) {
-  Tensor start = torch::zeros({buckets + 1}, torch::kLong),
+  Tensor start = torch::empty({buckets + 1}, torch::kLong),
          order = torch::empty({size}, torch::kLong);
-  int64_t* s = start.data_ptr<int64_t>();
-  for (int64_t p = 0; p < size; ++p) ++s[key[p] + 1];
-  for (int64_t b = 0; b < buckets; ++b) s[b + 1] += s[b];
-  std::vector<int64_t> fill(s, s + buckets);
-  int64_t* o = order.data_ptr<int64_t>();
-  for (int64_t p = 0; p < size; ++p) o[fill[key[p]]++] = p;
+  counting_sort(
+      static_cast<size_t>(size), static_cast<size_t>(buckets), [key](size_t p) { return key[p]; },
+      start.data_ptr<int64_t>(), order.data_ptr<int64_t>());
   return {start, order};
 }
 
