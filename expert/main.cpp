@@ -9,10 +9,10 @@
 #include <utility>
 #include <vector>
 
+#include "lagat/batch/expert_batch.hpp"
 #include "lagat/gen/layouts.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/result_io.hpp"
-#include "lagat/batch/expert_batch.hpp"
 #include "lagat/search/expert_run.hpp"
 #include "lagat/search/search_flags.hpp"
 #include "lagat/util/error.hpp"

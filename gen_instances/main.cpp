@@ -28,17 +28,21 @@ struct RunFlags {
   bool no_progress = false;
 };
 
-void add_run_flags(CLI::App* c, RunFlags& f, const std::string& agents, const std::string& placement) {
+void add_run_flags(CLI::App* c, RunFlags& f, const std::string& agents,
+                   const std::string& placement) {
   f.agents = agents;
   f.placement = placement;
-  c->add_option("--out", f.out, "output directory (maps/, scens/, index.csv, gen_params.txt)")->required();
+  c->add_option("--out", f.out, "output directory (maps/, scens/, index.csv, gen_params.txt)")
+      ->required();
   c->add_option("--agents", f.agents, "comma-separated agent counts")->capture_default_str();
   c->add_option("--seed", f.seed, "run seed; instance <id> uses the seed derived from (seed, id)")
       ->capture_default_str();
-  c->add_option("--shard", f.shard, "i/N: write only ids k with k % N == i (default: SLURM_ARRAY_TASK_ID/COUNT)");
+  c->add_option("--shard", f.shard,
+                "i/N: write only ids k with k % N == i (default: SLURM_ARRAY_TASK_ID/COUNT)");
   c->add_option("--jobs", f.jobs, "threads (0: all cores)")->capture_default_str();
-  c->add_option("--placement", f.placement,
-                "disjoint: no goal on any start (POGEMA); distinct: a goal may be another agent's start")
+  c->add_option(
+       "--placement", f.placement,
+       "disjoint: no goal on any start (POGEMA); distinct: a goal may be another agent's start")
       ->capture_default_str();
   c->add_flag("--no-progress", f.no_progress, "no progress bar");
 }
@@ -47,7 +51,8 @@ std::pair<double, double> parse_range(const std::string& s, const std::string& w
   const auto parts = lagat::split(s, ':');
   const auto a = parts.size() == 2 ? lagat::parse_double(parts[0]) : std::nullopt;
   const auto b = parts.size() == 2 ? lagat::parse_double(parts[1]) : std::nullopt;
-  if (!a || !b || *a > *b) throw lagat::Error(what + ": '" + s + "' is not a range LO:HI with LO <= HI");
+  if (!a || !b || *a > *b)
+    throw lagat::Error(what + ": '" + s + "' is not a range LO:HI with LO <= HI");
   return {*a, *b};
 }
 
@@ -72,8 +77,8 @@ std::string join(const std::vector<int>& v) {
 
 void report(const gen::RunSummary& s, const std::chrono::steady_clock::time_point& t0) {
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  spdlog::info("{} instances: {} generated, {} already there; index {} ({:.2f} s)", s.owned, s.generated, s.skipped,
-               s.index_path, secs);
+  spdlog::info("{} instances: {} generated, {} already there; index {} ({:.2f} s)", s.owned,
+               s.generated, s.skipped, s.index_path, secs);
 }
 
 // ---- pretrain -------------------------------------------------------------------------
@@ -101,24 +106,28 @@ int run_pretrain(const PretrainFlags& f) {
   std::tie(o.maze.ratio_min, o.maze.ratio_max) = parse_range(f.maze_obstacles, "--maze-obstacles");
   std::tie(o.maze.wall_components_min, o.maze.wall_components_max) =
       parse_int_range(f.wall_components, "--wall-components");
-  std::tie(o.maze.go_straight_min, o.maze.go_straight_max) = parse_range(f.go_straight, "--go-straight");
-  std::tie(o.random.ratio_min, o.random.ratio_max) = parse_range(f.random_obstacles, "--random-obstacles");
+  std::tie(o.maze.go_straight_min, o.maze.go_straight_max) =
+      parse_range(f.go_straight, "--go-straight");
+  std::tie(o.random.ratio_min, o.random.ratio_max) =
+      parse_range(f.random_obstacles, "--random-obstacles");
   const auto plan = gen::pretrain_plan(o);
   const lagat::Shard shard = lagat::parse_shard(f.run.shard);
   std::ostringstream params;  // everything the content of instance <id> depends on (not --count)
   params << "mode=pretrain\nformat=1\nseed=" << o.seed << "\nmaze_ratio=" << g17(o.maze_ratio)
-         << "\nagents=" << join(o.agents) << "\nplacement=" << gen::placement_name(o.placement) << "\nsize=" << smin
-         << ":" << smax << "\nmaze_density=" << g17(o.maze.density_min) << ":" << g17(o.maze.density_max)
-         << "\nmaze_obstacles=" << g17(o.maze.ratio_min) << ":" << g17(o.maze.ratio_max)
-         << "\nwall_components=" << o.maze.wall_components_min << ":" << o.maze.wall_components_max
-         << "\ngo_straight=" << g17(o.maze.go_straight_min) << ":" << g17(o.maze.go_straight_max)
-         << "\nrandom_obstacles=" << g17(o.random.ratio_min) << ":" << g17(o.random.ratio_max) << "\n";
+         << "\nagents=" << join(o.agents) << "\nplacement=" << gen::placement_name(o.placement)
+         << "\nsize=" << smin << ":" << smax << "\nmaze_density=" << g17(o.maze.density_min) << ":"
+         << g17(o.maze.density_max) << "\nmaze_obstacles=" << g17(o.maze.ratio_min) << ":"
+         << g17(o.maze.ratio_max) << "\nwall_components=" << o.maze.wall_components_min << ":"
+         << o.maze.wall_components_max << "\ngo_straight=" << g17(o.maze.go_straight_min) << ":"
+         << g17(o.maze.go_straight_max) << "\nrandom_obstacles=" << g17(o.random.ratio_min) << ":"
+         << g17(o.random.ratio_max) << "\n";
   gen::check_run_params(f.run.out, params.str());
-  spdlog::info("pretrain: {} instances (shard {}), {:.0f}% mazes, agents {}, sizes {}..{}, seed {}", o.count,
-               shard.str(), 100 * o.maze_ratio, join(o.agents), smin, smax, o.seed);
+  spdlog::info("pretrain: {} instances (shard {}), {:.0f}% mazes, agents {}, sizes {}..{}, seed {}",
+               o.count, shard.str(), 100 * o.maze_ratio, join(o.agents), smin, smax, o.seed);
   const auto sum = gen::write_instances(
-      f.run.out, plan, shard, f.run.jobs, [&](const gen::InstanceSpec& s) { return gen::make_pretrain_instance(s, o); },
-      true, !f.run.no_progress);
+      f.run.out, plan, shard, f.run.jobs,
+      [&](const gen::InstanceSpec& s) { return gen::make_pretrain_instance(s, o); }, true,
+      !f.run.no_progress);
   report(sum, t0);
   return 0;
 }
@@ -146,24 +155,27 @@ int run_fixed(const FixedFlags& f, bool eval) {
   for (int a : o.agents)
     if (a > cap)
       throw lagat::Error("map " + f.map + " (" + std::to_string(m.grid->width()) + "x" +
-                         std::to_string(m.grid->height()) + ", " + std::to_string(m.grid->num_vertices()) +
-                         " free cells) cannot hold " + std::to_string(a) + " agents with " +
-                         gen::placement_name(o.placement) + " placement: at most " + std::to_string(cap));
+                         std::to_string(m.grid->height()) + ", " +
+                         std::to_string(m.grid->num_vertices()) + " free cells) cannot hold " +
+                         std::to_string(a) + " agents with " + gen::placement_name(o.placement) +
+                         " placement: at most " + std::to_string(cap));
   const auto plan = eval ? gen::eval_plan(o) : gen::target_plan(o);
   const lagat::Shard shard = lagat::parse_shard(f.run.shard);
   std::ostringstream params;
-  params << "mode=" << (eval ? "eval" : "target") << "\nformat=1\nseed=" << o.seed << "\nmap=" << m.name
-         << "\nplacement=" << gen::placement_name(o.placement) << "\n";
+  params << "mode=" << (eval ? "eval" : "target") << "\nformat=1\nseed=" << o.seed
+         << "\nmap=" << m.name << "\nplacement=" << gen::placement_name(o.placement) << "\n";
   if (!eval) params << "agents=" << join(o.agents) << "\n";
   gen::check_run_params(f.run.out, params.str());
   gen::write_shared_map(f.run.out, plan.front().map, *m.grid);
-  spdlog::info("{}: {} instances on {} ({}x{}, {} free cells), agents {}, shard {}, seed {}", eval ? "eval" : "target",
-               plan.size(), m.name, m.grid->width(), m.grid->height(), m.grid->num_vertices(), join(o.agents),
-               shard.str(), o.seed);
+  spdlog::info("{}: {} instances on {} ({}x{}, {} free cells), agents {}, shard {}, seed {}",
+               eval ? "eval" : "target", plan.size(), m.name, m.grid->width(), m.grid->height(),
+               m.grid->num_vertices(), join(o.agents), shard.str(), o.seed);
   const auto sum = gen::write_instances(
       f.run.out, plan, shard, f.run.jobs,
-      [&](const gen::InstanceSpec& s) { return gen::make_fixed_map_instance(s, m.grid, o.placement); }, false,
-      !f.run.no_progress);
+      [&](const gen::InstanceSpec& s) {
+        return gen::make_fixed_map_instance(s, m.grid, o.placement);
+      },
+      false, !f.run.no_progress);
   report(sum, t0);
   return 0;
 }
@@ -172,20 +184,22 @@ int run_fixed(const FixedFlags& f, bool eval) {
 
 int write_layout(const lagat::Grid& g, const std::string& out) {
   lagat::write_file_atomically(out, lagat::to_movingai_map(g));
-  std::printf("%s: %dx%d, %d free cells, obstacle ratio %.3f, %d component(s)\n", out.c_str(), g.width(), g.height(),
-              g.num_vertices(), g.obstacle_ratio(), g.num_components());
+  std::printf("%s: %dx%d, %d free cells, obstacle ratio %.3f, %d component(s)\n", out.c_str(),
+              g.width(), g.height(), g.num_vertices(), g.obstacle_ratio(), g.num_components());
   return 0;
 }
 
 int list_layouts() {
   for (const auto& l : gen::builtin_layouts())
-    std::printf("%-17s %s%s\n", l.name.c_str(), l.description.c_str(), l.same_as_paper ? "" : " [not the paper's map]");
+    std::printf("%-17s %s%s\n", l.name.c_str(), l.description.c_str(),
+                l.same_as_paper ? "" : " [not the paper's map]");
   return 0;
 }
 
 void add_pretrain_command(CLI::App& app, PretrainFlags& pf, CLI::App** cmd) {
   auto* pre = app.add_subcommand(
-      "pretrain", "pre-training instances (docs/design.md §3): mazes and random maps, one map each");
+      "pretrain",
+      "pre-training instances (docs/design.md §3): mazes and random maps, one map each");
   add_run_flags(pre, pf.run, "16,24,32", "disjoint");
   pre->add_option("--count", pf.count, "number of instances")->capture_default_str();
   pre->add_option("--maze-ratio", pf.maze_ratio, "share of maze instances (the rest random maps)")
@@ -211,14 +225,16 @@ void add_fixed_commands(CLI::App& app, FixedFlags& tf, FixedFlags& ef, CLI::App*
                                "fine-tuning instances on one map (agents cycle through --agents)");
   add_run_flags(*target, tf.run, "32,48,64,80", "distinct");
   (*target)
-      ->add_option("--map", tf.map, "MovingAI .map file or built-in layout name (see 'layout list')")
+      ->add_option("--map", tf.map,
+                   "MovingAI .map file or built-in layout name (see 'layout list')")
       ->required();
   (*target)->add_option("--count", tf.count, "number of instances")->capture_default_str();
   *eval = app.add_subcommand("eval",
                              "evaluation instances on one map: --per instances per agent count");
   add_run_flags(*eval, ef.run, "32,64,96,128", "distinct");
   (*eval)
-      ->add_option("--map", ef.map, "MovingAI .map file or built-in layout name (see 'layout list')")
+      ->add_option("--map", ef.map,
+                   "MovingAI .map file or built-in layout name (see 'layout list')")
       ->required();
   (*eval)->add_option("--per", ef.per, "instances per agent count")->capture_default_str();
 }
@@ -262,7 +278,8 @@ struct LayoutCommands {
         layout->add_subcommand("warehouse", "rows of shelf blocks with aisles and a free margin");
     warehouse->add_option("--shelf-length", wp.shelf_length, "block length (x)")
         ->capture_default_str();
-    warehouse->add_option("--shelf-depth", wp.shelf_depth, "block depth (y)")->capture_default_str();
+    warehouse->add_option("--shelf-depth", wp.shelf_depth, "block depth (y)")
+        ->capture_default_str();
     warehouse->add_option("--blocks-per-row", wp.blocks_per_row, "blocks side by side")
         ->capture_default_str();
     warehouse->add_option("--rows", wp.block_rows, "rows of blocks")->capture_default_str();
@@ -289,8 +306,9 @@ struct LayoutCommands {
                       "explicit door offsets, comma-separated: vertical walls left to right (each "
                       "top to bottom), then horizontal walls top to bottom (each left to right); "
                       "default random");
-    rooms->add_option("--core-obstacles", rp.core_obstacle_ratio,
-                      "share of room-core cells (room minus a free ring) blocked at random")
+    rooms
+        ->add_option("--core-obstacles", rp.core_obstacle_ratio,
+                     "share of room-core cells (room minus a free ring) blocked at random")
         ->capture_default_str();
     rooms->add_option("--seed", seed, "seed for random doors and core obstacles")
         ->capture_default_str();

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <thread>
 
-#include "lagat/gen/layouts.hpp"
 #include "lagat/batch/solve_batch.hpp"
+#include "lagat/gen/layouts.hpp"
 #include "lagat/guidance/solve_runner.hpp"
 #include "lagat/inference/policy.hpp"
 #include "lagat/mapf/instance.hpp"
@@ -219,9 +219,7 @@ struct CheckCommand {
                              "exit 0 iff RESULT is a valid solution of the instance; exit 1 with "
                              "the first violation otherwise");
     cmd->add_option("-m,--map", map, "MovingAI .map file or a built-in layout name")->required();
-    cmd->add_option("-i,--scen", scen, "MovingAI .scen file")
-        ->required()
-        ->check(CLI::ExistingFile);
+    cmd->add_option("-i,--scen", scen, "MovingAI .scen file")->required()->check(CLI::ExistingFile);
     cmd->add_option("-N,--agents", agents, "number of agents (default: the file's agents=)");
     cmd->add_option("RESULT", result, "lacam3 result.txt")->required()->check(CLI::ExistingFile);
   }

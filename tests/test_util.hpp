@@ -13,8 +13,8 @@ inline std::string shared_dir() { return LAGAT_SHARED_DIR; }
 inline std::string bin_dir() { return LAGAT_BIN_DIR; }
 inline bool have_shared() { return std::filesystem::exists(shared_dir() + "/maps"); }
 
-#define LAGAT_REQUIRE_SHARED()                                              \
-  do {                                                                      \
+#define LAGAT_REQUIRE_SHARED()                                             \
+  do {                                                                     \
     if (!::lagat::test::have_shared()) GTEST_SKIP() << "../shared absent"; \
   } while (0)
 

@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "lagat/mapf/result_io.hpp"
-#include "lagat/util/atomic_file.hpp"
 #include "lagat/mapf/solution.hpp"
+#include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/strings.hpp"
 
@@ -87,8 +87,8 @@ bool ExpertBatch::try_resume(const BatchTask& task, const Instance& ins) {
 TaskOutcome ExpertBatch::solve(const BatchTask& task) {
   const Instance ins = runner_.load_instance(task);
   if (try_resume(task, ins)) return TaskOutcome::kSkipped;
-  const StagedRun staged = run_expert_staged(ins, o_.search, static_cast<int>(task.row->seed),
-                                             o_.timeouts_s);
+  const StagedRun staged =
+      run_expert_staged(ins, o_.search, static_cast<int>(task.row->seed), o_.timeouts_s);
   const ExpertRun& run = staged.run;
   if (!run.problem.empty()) throw Error(run.problem);
   const bool solved = run.search.solved();

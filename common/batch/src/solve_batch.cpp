@@ -18,10 +18,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kHeader = {
-    "id",       "map",         "agents",   "solver",   "solved",
-    "soc",      "soc_lb",      "makespan", "sum_of_loss", "first_ms",
-    "first_sum_of_loss", "final_ms", "time_limit_s"};
+const std::vector<std::string> kHeader = {"id",
+                                          "map",
+                                          "agents",
+                                          "solver",
+                                          "solved",
+                                          "soc",
+                                          "soc_lb",
+                                          "makespan",
+                                          "sum_of_loss",
+                                          "first_ms",
+                                          "first_sum_of_loss",
+                                          "final_ms",
+                                          "time_limit_s"};
 enum Column { kSolver = 3, kSolved = 4, kTimeLimit = 12 };
 
 std::string num(double v) {
@@ -45,8 +54,7 @@ class SolveBatch {
   TableRow row(const BatchTask& task, bool solved, const Metrics& m, double first_ms,
                double first_loss, double final_ms) const;
   std::string result_path(const BatchTask& task) const {
-    return o_.out_dir + "/results/" + o_.solvers[task.variant].name() + "/" + task.row->id +
-           ".txt";
+    return o_.out_dir + "/results/" + o_.solvers[task.variant].name() + "/" + task.row->id + ".txt";
   }
 
   const SolveBatchOptions& o_;
@@ -105,8 +113,8 @@ TaskOutcome SolveBatch::solve(const BatchTask& task, std::unique_ptr<ActionModel
     if (!o_.make_model) throw Error("solver " + so.name() + " needs a model (--model)");
     *model = o_.make_model();
   }
-  SolveRun run = run_solver(ins, so, model->get(), static_cast<int>(task.row->seed),
-                            o_.time_limit_s * 1000.0);
+  SolveRun run =
+      run_solver(ins, so, model->get(), static_cast<int>(task.row->seed), o_.time_limit_s * 1000.0);
   if (!run.problem.empty()) throw Error(run.problem);
   if (so.needs_model())
     for (const auto& [key, value] : o_.model_fields) run.result.set(key, value);

@@ -10,7 +10,6 @@ namespace lagat {
 
 namespace {
 
-
 // Fisher-Yates with raw mt19937_64 draws (std::shuffle's algorithm is unspecified).
 void shuffle(std::vector<int64_t>* v, std::mt19937_64& rng) {
   for (size_t i = v->size(); i > 1; --i) {

@@ -128,8 +128,7 @@ void validate_solution(const Episode& e, const std::shared_ptr<const Grid>& grid
 }
 
 // The committed maps, each checked against the cell table's bounds.
-std::vector<StoredMap> read_maps(const h5::File& f, const StoreCounts& c,
-                                 const std::string& path) {
+std::vector<StoredMap> read_maps(const h5::File& f, const StoreCounts& c, const std::string& path) {
   const auto names = f.read_strings("maps/name", 0, c[kMaps]);
   const auto widths = read_column<int32_t>(f, "maps/width", Type::kI32, c[kMaps]);
   const auto heights = read_column<int32_t>(f, "maps/height", Type::kI32, c[kMaps]);

@@ -58,7 +58,8 @@ void place_distinct(const Grid& g, int n, Rng& rng, Instance& ins) {
   for (int i = 0; i < n; ++i) {
     const int c = g.components()[ins.starts[i]];
     auto& cells = pool[c];
-    if (cells.back() == ins.starts[i] && cells.size() >= 2) std::swap(cells.back(), cells[cells.size() - 2]);
+    if (cells.back() == ins.starts[i] && cells.size() >= 2)
+      std::swap(cells.back(), cells[cells.size() - 2]);
     if (cells.back() != ins.starts[i]) {
       ins.goals[i] = cells.back();
       cells.pop_back();
@@ -80,7 +81,9 @@ Placement parse_placement(const std::string& s) {
   throw Error("--placement: '" + s + "' is not 'disjoint' or 'distinct'");
 }
 
-std::string placement_name(Placement p) { return p == Placement::kDisjoint ? "disjoint" : "distinct"; }
+std::string placement_name(Placement p) {
+  return p == Placement::kDisjoint ? "disjoint" : "distinct";
+}
 
 int agent_capacity(const Grid& grid, Placement p) {
   int cap = 0;
@@ -99,8 +102,10 @@ Instance place_agents(std::shared_ptr<const Grid> grid, int n, Placement p, Rng&
                 " agents with " + placement_name(p) + " placement: at most " + std::to_string(cap));
   Instance ins;
   ins.grid = grid;
-  if (p == Placement::kDisjoint) place_disjoint(g, n, rng, ins);
-  else place_distinct(g, n, rng, ins);
+  if (p == Placement::kDisjoint)
+    place_disjoint(g, n, rng, ins);
+  else
+    place_distinct(g, n, rng, ins);
   return ins;
 }
 

@@ -43,19 +43,24 @@ std::vector<std::string> shard_index_files(const std::string& dir) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     Shard s;
-    if (parse_shard_file_name(e.path().filename().string(), "index", &s)) found[s.count].insert(s.index);
+    if (parse_shard_file_name(e.path().filename().string(), "index", &s))
+      found[s.count].insert(s.index);
   }
   if (ec) throw Error(dir + ": cannot list directory: " + ec.message());
   if (found.empty()) throw Error(dir + ": no index.shard-<i>-of-<N>.csv files to merge");
-  if (found.size() > 1) throw Error(dir + ": shard indexes of different shard counts N; remove the stale ones");
+  if (found.size() > 1)
+    throw Error(dir + ": shard indexes of different shard counts N; remove the stale ones");
   const int n = found.begin()->first;
   std::string missing;
   for (int i = 0; i < n; ++i)
-    if (!found.begin()->second.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+    if (!found.begin()->second.count(i))
+      missing += (missing.empty() ? "" : ", ") + std::to_string(i);
   if (!missing.empty())
-    throw Error(dir + ": shards " + missing + " of " + std::to_string(n) + " have no index yet (not run or not finished)");
+    throw Error(dir + ": shards " + missing + " of " + std::to_string(n) +
+                " have no index yet (not run or not finished)");
   std::vector<std::string> files;
-  for (int i = 0; i < n; ++i) files.push_back((fs::path(dir) / shard_file_name("index", Shard{i, n})).string());
+  for (int i = 0; i < n; ++i)
+    files.push_back((fs::path(dir) / shard_file_name("index", Shard{i, n})).string());
   return files;
 }
 

@@ -16,7 +16,8 @@ struct Step {
 // The working grid (border included), row-major, 1 = wall.
 class WorkGrid {
  public:
-  WorkGrid(int rows, int cols) : rows_(rows), cols_(cols), cells_(static_cast<size_t>(rows) * cols, 0) {
+  WorkGrid(int rows, int cols)
+      : rows_(rows), cols_(cols), cells_(static_cast<size_t>(rows) * cols, 0) {
     for (int x = 0; x < cols; ++x) set(0, x), set(rows - 1, x);
     for (int y = 0; y < rows; ++y) set(y, 0), set(y, cols - 1);
   }
@@ -52,11 +53,12 @@ Step choose_step(const WorkGrid& g, int y, int x, const Step& last, double go_st
 Grid generate_maze(const MazeParams& p, Rng& rng, const std::string& name) {
   if (p.width <= 0 || p.height <= 0) throw Error("maze: width and height must be positive");
   if (p.wall_components < 1) throw Error("maze: wall_components must be at least 1");
-  if (p.go_straight < 0.0 || p.go_straight > 1.0) throw Error("maze: go_straight must lie in [0, 1]");
+  if (p.go_straight < 0.0 || p.go_straight > 1.0)
+    throw Error("maze: go_straight must lie in [0, 1]");
   if (p.obstacle_density < 0.0) throw Error("maze: obstacle_density must be non-negative");
   WorkGrid g((p.height / 2) * 2 + 3, (p.width / 2) * 2 + 3);
-  const long long seeds = static_cast<long long>(
-      std::floor(static_cast<double>(g.rows()) * g.cols() * p.obstacle_density / p.wall_components));
+  const long long seeds = static_cast<long long>(std::floor(
+      static_cast<double>(g.rows()) * g.cols() * p.obstacle_density / p.wall_components));
   for (long long s = 0; s < seeds; ++s) {
     int x = static_cast<int>(uniform_int(rng, 0, g.cols() / 2 - 1)) * 2;
     int y = static_cast<int>(uniform_int(rng, 0, g.rows() / 2 - 1)) * 2;
@@ -83,7 +85,8 @@ MazeParams sample_maze_params(const MazeRange& r, Rng& rng) {
   p.width = static_cast<int>(uniform_int(rng, r.size_min, r.size_max));
   p.height = static_cast<int>(uniform_int(rng, r.size_min, r.size_max));
   p.obstacle_density = uniform_real(rng, r.density_min, r.density_max);
-  p.wall_components = static_cast<int>(uniform_int(rng, r.wall_components_min, r.wall_components_max));
+  p.wall_components =
+      static_cast<int>(uniform_int(rng, r.wall_components_min, r.wall_components_max));
   p.go_straight = uniform_real(rng, r.go_straight_min, r.go_straight_max);
   return p;
 }

@@ -33,7 +33,8 @@ bool exists(const std::string& path) {
 }
 
 // Generates one instance and writes its files unless they are complete already.
-bool write_one(const std::string& out_dir, const InstanceSpec& s, const MakeInstance& make, bool per_instance_map) {
+bool write_one(const std::string& out_dir, const InstanceSpec& s, const MakeInstance& make,
+               bool per_instance_map) {
   const std::string map_path = out_dir + "/" + s.map, scen_path = out_dir + "/" + s.scen;
   if (exists(scen_path) && (!per_instance_map || exists(map_path))) return false;
   const Instance ins = make(s);
@@ -53,8 +54,8 @@ void check_run_params(const std::string& out_dir, const std::string& params_text
   if (exists(path)) {
     const std::string old = read_file(path);
     if (old == params_text) return;
-    throw Error(path + ": this directory holds a run with other parameters (" + first_difference(old, params_text) +
-                "); use a new --out or remove the directory");
+    throw Error(path + ": this directory holds a run with other parameters (" +
+                first_difference(old, params_text) + "); use a new --out or remove the directory");
   }
   write_file_atomically(path, params_text);
 }
@@ -69,8 +70,9 @@ void write_shared_map(const std::string& out_dir, const std::string& rel, const 
   write_file_atomically(path, text);
 }
 
-RunSummary write_instances(const std::string& out_dir, const std::vector<InstanceSpec>& plan, const Shard& shard,
-                           int jobs, const MakeInstance& make, bool per_instance_maps, bool progress) {
+RunSummary write_instances(const std::string& out_dir, const std::vector<InstanceSpec>& plan,
+                           const Shard& shard, int jobs, const MakeInstance& make,
+                           bool per_instance_maps, bool progress) {
   ensure_directory(out_dir + "/scens");
   if (per_instance_maps) ensure_directory(out_dir + "/maps");
   std::vector<const InstanceSpec*> owned;

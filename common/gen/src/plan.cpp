@@ -27,7 +27,8 @@ void check_agents(const std::vector<int>& agents) {
     if (a < 1) throw Error("--agents: agent counts must be positive, got " + std::to_string(a));
 }
 
-InstanceSpec spec(long long k, std::string id, std::string kind, int agents, uint64_t run_seed, std::string map) {
+InstanceSpec spec(long long k, std::string id, std::string kind, int agents, uint64_t run_seed,
+                  std::string map) {
   InstanceSpec s;
   s.k = k;
   s.seed = instance_seed(run_seed, id);
@@ -55,7 +56,8 @@ std::vector<InstanceSpec> pretrain_plan(const PretrainOptions& o) {
   std::vector<InstanceSpec> plan;
   plan.reserve(o.count);
   for (long long k = 0; k < o.count; ++k)
-    plan.push_back(spec(k, "pretrain-" + padded(k, digits), pretrain_is_maze(k, o.maze_ratio) ? "maze" : "random",
+    plan.push_back(spec(k, "pretrain-" + padded(k, digits),
+                        pretrain_is_maze(k, o.maze_ratio) ? "maze" : "random",
                         o.agents[k % o.agents.size()], o.seed, ""));
   return plan;
 }
@@ -66,8 +68,8 @@ std::vector<InstanceSpec> target_plan(const FixedMapOptions& o) {
   const int digits = digits_for(o.count, 6);
   std::vector<InstanceSpec> plan;
   for (long long k = 0; k < o.count; ++k)
-    plan.push_back(spec(k, "target-" + padded(k, digits), "target", o.agents[k % o.agents.size()], o.seed,
-                        "maps/" + o.map_name + ".map"));
+    plan.push_back(spec(k, "target-" + padded(k, digits), "target", o.agents[k % o.agents.size()],
+                        o.seed, "maps/" + o.map_name + ".map"));
   return plan;
 }
 
@@ -81,8 +83,9 @@ std::vector<InstanceSpec> eval_plan(const FixedMapOptions& o) {
   for (size_t a = 0; a < o.agents.size(); ++a)
     for (int j = 0; j < o.per; ++j) {
       const long long k = static_cast<long long>(a) * o.per + j;
-      plan.push_back(spec(k, "eval-" + o.map_name + "-" + padded(o.agents[a], a_digits) + "-" + padded(j, j_digits),
-                          "eval", o.agents[a], o.seed, "maps/" + o.map_name + ".map"));
+      plan.push_back(spec(
+          k, "eval-" + o.map_name + "-" + padded(o.agents[a], a_digits) + "-" + padded(j, j_digits),
+          "eval", o.agents[a], o.seed, "maps/" + o.map_name + ".map"));
     }
   return plan;
 }
@@ -93,20 +96,24 @@ Instance make_pretrain_instance(const InstanceSpec& s, const PretrainOptions& o)
   for (int draw = 0; draw < o.max_map_draws; ++draw) {
     std::shared_ptr<const Grid> grid;
     if (s.kind == "maze") {
-      grid = std::make_shared<const Grid>(generate_maze(sample_maze_params(o.maze, rng), rng, name));
+      grid =
+          std::make_shared<const Grid>(generate_maze(sample_maze_params(o.maze, rng), rng, name));
       const double ratio = grid->obstacle_ratio();
       if (ratio < o.maze.ratio_min || ratio > o.maze.ratio_max) continue;
     } else {
-      grid = std::make_shared<const Grid>(generate_random_map(sample_random_map_params(o.random, rng), rng, name));
+      grid = std::make_shared<const Grid>(
+          generate_random_map(sample_random_map_params(o.random, rng), rng, name));
     }
     if (agent_capacity(*grid, o.placement) < s.agents) continue;
     return place_agents(grid, s.agents, o.placement, rng);
   }
-  throw Error(s.id + ": no " + s.kind + " map of the requested ranges could hold " + std::to_string(s.agents) +
-              " agents in " + std::to_string(o.max_map_draws) + " draws (check --size, the ratio ranges, --agents)");
+  throw Error(s.id + ": no " + s.kind + " map of the requested ranges could hold " +
+              std::to_string(s.agents) + " agents in " + std::to_string(o.max_map_draws) +
+              " draws (check --size, the ratio ranges, --agents)");
 }
 
-Instance make_fixed_map_instance(const InstanceSpec& s, std::shared_ptr<const Grid> grid, Placement p) {
+Instance make_fixed_map_instance(const InstanceSpec& s, std::shared_ptr<const Grid> grid,
+                                 Placement p) {
   Rng rng = instance_rng(s.seed, s.id);
   return place_agents(std::move(grid), s.agents, p, rng);
 }

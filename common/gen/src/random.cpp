@@ -32,7 +32,8 @@ int64_t uniform_int(Rng& rng, int64_t lo, int64_t hi) {
   if (range == std::numeric_limits<uint64_t>::max()) return static_cast<int64_t>(rng());
   const uint64_t n = range + 1;
   // Reject the top partial block so every residue is equally likely.
-  const uint64_t limit = std::numeric_limits<uint64_t>::max() - std::numeric_limits<uint64_t>::max() % n;
+  const uint64_t limit =
+      std::numeric_limits<uint64_t>::max() - std::numeric_limits<uint64_t>::max() % n;
   uint64_t x = rng();
   while (x >= limit) x = rng();
   return static_cast<int64_t>(static_cast<uint64_t>(lo) + x % n);

@@ -20,7 +20,8 @@ std::vector<Segment> wall_segments(const RoomsParams& p, int width) {
     const int x = (i + 1) * (p.room_width + 1) - 1;
     for (int j = 0; j < p.rooms_y; ++j) {
       Segment s;
-      for (int k = 0; k < p.room_height; ++k) s.cells.push_back((j * (p.room_height + 1) + k) * width + x);
+      for (int k = 0; k < p.room_height; ++k)
+        s.cells.push_back((j * (p.room_height + 1) + k) * width + x);
       segs.push_back(std::move(s));
     }
   }
@@ -28,7 +29,8 @@ std::vector<Segment> wall_segments(const RoomsParams& p, int width) {
     const int y = (i + 1) * (p.room_height + 1) - 1;
     for (int j = 0; j < p.rooms_x; ++j) {
       Segment s;
-      for (int k = 0; k < p.room_width; ++k) s.cells.push_back(y * width + j * (p.room_width + 1) + k);
+      for (int k = 0; k < p.room_width; ++k)
+        s.cells.push_back(y * width + j * (p.room_width + 1) + k);
       segs.push_back(std::move(s));
     }
   }
@@ -36,7 +38,8 @@ std::vector<Segment> wall_segments(const RoomsParams& p, int width) {
 }
 
 void check(const RoomsParams& p) {
-  if (p.rooms_x < 1 || p.rooms_y < 1) throw Error("rooms: need at least one room in each direction");
+  if (p.rooms_x < 1 || p.rooms_y < 1)
+    throw Error("rooms: need at least one room in each direction");
   if (p.room_width < 1 || p.room_height < 1) throw Error("rooms: room sides must be at least 1");
   if (p.doors_per_wall < 1 || p.doors_per_wall > std::min(p.room_width, p.room_height))
     throw Error("rooms: doors per wall must lie in 1..min(room width, room height)");
@@ -44,8 +47,9 @@ void check(const RoomsParams& p) {
     throw Error("rooms: core obstacle ratio must lie in [0, 1]");
   const int expected = num_wall_segments(p) * p.doors_per_wall;
   if (!p.doors.empty() && static_cast<int>(p.doors.size()) != expected)
-    throw Error("rooms: " + std::to_string(p.doors.size()) + " door offsets given, the layout has " +
-                std::to_string(num_wall_segments(p)) + " wall segments x " + std::to_string(p.doors_per_wall) +
+    throw Error("rooms: " + std::to_string(p.doors.size()) +
+                " door offsets given, the layout has " + std::to_string(num_wall_segments(p)) +
+                " wall segments x " + std::to_string(p.doors_per_wall) +
                 " doors = " + std::to_string(expected));
 }
 
@@ -56,8 +60,8 @@ std::vector<int> door_offsets(const RoomsParams& p, size_t s, int len, Rng& rng)
     for (int d = 0; d < p.doors_per_wall; ++d) {
       const int off = p.doors[s * p.doors_per_wall + d];
       if (off < 0 || off >= len)
-        throw Error("rooms: door offset " + std::to_string(off) + " of wall segment " + std::to_string(s) +
-                    " is outside 0.." + std::to_string(len - 1));
+        throw Error("rooms: door offset " + std::to_string(off) + " of wall segment " +
+                    std::to_string(s) + " is outside 0.." + std::to_string(len - 1));
       out.push_back(off);
     }
     return out;

@@ -38,7 +38,8 @@ std::string pct(long long n, long long total) {
 }  // namespace
 
 InstanceStats compute_stats(const std::string& dir_or_index) {
-  const fs::path index = fs::is_directory(dir_or_index) ? fs::path(dir_or_index) / "index.csv" : fs::path(dir_or_index);
+  const fs::path index = fs::is_directory(dir_or_index) ? fs::path(dir_or_index) / "index.csv"
+                                                        : fs::path(dir_or_index);
   const fs::path dir = index.parent_path();
   InstanceStats s;
   std::unordered_map<std::string, std::shared_ptr<const Grid>> grids;
@@ -70,15 +71,16 @@ std::string format_stats(const InstanceStats& s) {
   out << "\nby kind:\n";
   for (const auto& [k, n] : s.by_kind) out << "  " << k << "\t" << n << "\t" << pct(n, ok) << "\n";
   out << "\nby agents:\n";
-  for (const auto& [a, n] : s.by_agents) out << "  " << a << "\t" << n << "\t" << pct(n, ok) << "\n";
+  for (const auto& [a, n] : s.by_agents)
+    out << "  " << a << "\t" << n << "\t" << pct(n, ok) << "\n";
   out << "\nby size (width x height):\n";
   for (const auto& [wh, n] : s.by_size)
     out << "  " << wh.first << "x" << wh.second << "\t" << n << "\t" << pct(n, ok) << "\n";
   out << "\nobstacle ratio by kind:\n";
   char buf[160];
   for (const auto& [k, n] : s.by_kind) {
-    std::snprintf(buf, sizeof buf, "  %-8s min %.3f  mean %.3f  max %.3f\n", k.c_str(), s.ratio_min.at(k),
-                  s.ratio_sum.at(k) / n, s.ratio_max.at(k));
+    std::snprintf(buf, sizeof buf, "  %-8s min %.3f  mean %.3f  max %.3f\n", k.c_str(),
+                  s.ratio_min.at(k), s.ratio_sum.at(k) / n, s.ratio_max.at(k));
     out << buf;
   }
   out << "\nobstacle-ratio histogram (bin " << InstanceStats::kBin << "):\n";
@@ -94,7 +96,8 @@ std::string format_stats(const InstanceStats& s) {
     bool any = false;
     for (const auto& [k, h] : s.ratio_hist) any = any || h[b] > 0;
     if (!any) continue;
-    std::snprintf(buf, sizeof buf, "  %.2f-%.2f  ", b * InstanceStats::kBin, (b + 1) * InstanceStats::kBin);
+    std::snprintf(buf, sizeof buf, "  %.2f-%.2f  ", b * InstanceStats::kBin,
+                  (b + 1) * InstanceStats::kBin);
     out << buf;
     for (const auto& [k, n] : s.by_kind) {
       std::snprintf(buf, sizeof buf, " %10lld", s.ratio_hist.at(k)[b]);

@@ -14,7 +14,8 @@ namespace {
 // fractional tie-breaker (dist/|V| plus a small random epsilon) at the goal.
 class Priorities {
  public:
-  Priorities(const Instance& ins, const DistTable& dist, std::mt19937_64& rng) : order_(ins.num_agents()) {
+  Priorities(const Instance& ins, const DistTable& dist, std::mt19937_64& rng)
+      : order_(ins.num_agents()) {
     const int n = ins.num_agents();
     const double nv = std::max(1, ins.grid->num_vertices());
     std::uniform_real_distribution<double> eps(0, 1e-3);

@@ -11,7 +11,8 @@ DeadlockDetector::DeadlockDetector(const Grid& grid, const Config& goals, int de
       depth_(depth),
       occ_new_(grid.num_vertices(), -1),
       occ_anc_(grid.num_vertices(), -1) {
-  if (depth < 1) throw Error("deadlock detection: depth must be >= 1 (got " + std::to_string(depth) + ")");
+  if (depth < 1)
+    throw Error("deadlock detection: depth must be >= 1 (got " + std::to_string(depth) + ")");
 }
 
 void DeadlockDetector::occupy(const Config& q, std::vector<int>* occ) const {

@@ -41,8 +41,8 @@ void ConfigScorer::score(const Config& q, Guidance* out) {
   stats_.encoder_misses += (h + m == n) ? m : n;
   ++stats_.calls;
   if (static_cast<int>(p.size()) != n)
-    throw Error("guidance: the model returned " + std::to_string(p.size()) + " rows for " + std::to_string(n) +
-                " agents");
+    throw Error("guidance: the model returned " + std::to_string(p.size()) + " rows for " +
+                std::to_string(n) + " agents");
   out->scores.resize(static_cast<size_t>(n) * kNumActions);
   for (int i = 0; i < n; ++i)
     for (int a = 0; a < kNumActions; ++a) out->scores[i * kNumActions + a] = p[i][a];

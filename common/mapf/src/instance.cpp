@@ -25,7 +25,8 @@ void check_instance(const Instance& ins, const std::string& origin) {
   for (int i = 0; i < ins.num_agents(); ++i) {
     const VertexId s = ins.starts[i], t = ins.goals[i];
     if (s < 0 || s >= g.num_vertices() || t < 0 || t >= g.num_vertices())
-      throw Error(origin + ": agent " + std::to_string(i) + " has a start or goal that is not a free cell");
+      throw Error(origin + ": agent " + std::to_string(i) +
+                  " has a start or goal that is not a free cell");
     if (auto [it, ok] = start_of.emplace(s, i); !ok)
       throw Error(origin + ": agents " + std::to_string(it->second) + " and " + std::to_string(i) +
                   " share the start " + at(g, s));
@@ -61,37 +62,44 @@ Instance load_instance(std::shared_ptr<const Grid> grid, const std::string& scen
       f = ws;
     }
     if (f.size() < 8 || f.size() > 9)
-      throw ParseError(scen_path, lineno, "expected 'bucket map width height sx sy gx gy optimal', found " +
-                                              std::to_string(f.size()) + " fields");
+      throw ParseError(scen_path, lineno,
+                       "expected 'bucket map width height sx sy gx gy optimal', found " +
+                           std::to_string(f.size()) + " fields");
     int v[4];
     for (int k = 0; k < 4; ++k) {
       const auto p = parse_int(f[4 + k]);
-      if (!p) throw ParseError(scen_path, lineno, "coordinate '" + f[4 + k] + "' is not an integer");
+      if (!p)
+        throw ParseError(scen_path, lineno, "coordinate '" + f[4 + k] + "' is not an integer");
       v[k] = static_cast<int>(*p);
     }
     const int agent = ins.num_agents();
     auto place = [&](int x, int y, const char* what) {
       if (!g.in_bounds(x, y))
-        throw ParseError(scen_path, lineno, std::string("agent ") + std::to_string(agent) + ": " + what + " (" +
-                                                std::to_string(x) + "," + std::to_string(y) + ") is off the " +
-                                                std::to_string(g.width()) + "x" + std::to_string(g.height()) + " map");
+        throw ParseError(scen_path, lineno,
+                         std::string("agent ") + std::to_string(agent) + ": " + what + " (" +
+                             std::to_string(x) + "," + std::to_string(y) + ") is off the " +
+                             std::to_string(g.width()) + "x" + std::to_string(g.height()) + " map");
       const VertexId id = g.vertex(x, y);
       if (id == kNoVertex)
-        throw ParseError(scen_path, lineno, std::string("agent ") + std::to_string(agent) + ": " + what + " (" +
-                                                std::to_string(x) + "," + std::to_string(y) + ") is on an obstacle");
+        throw ParseError(scen_path, lineno,
+                         std::string("agent ") + std::to_string(agent) + ": " + what + " (" +
+                             std::to_string(x) + "," + std::to_string(y) + ") is on an obstacle");
       return id;
     };
     const VertexId s = place(v[0], v[1], "start");
     const VertexId goal = place(v[2], v[3], "goal");
     if (auto [it, ok] = start_line.emplace(s, lineno); !ok)
-      throw ParseError(scen_path, lineno, "agent " + std::to_string(agent) + ": start " + at(g, s) +
-                                              " duplicates the start on line " + std::to_string(it->second));
+      throw ParseError(scen_path, lineno,
+                       "agent " + std::to_string(agent) + ": start " + at(g, s) +
+                           " duplicates the start on line " + std::to_string(it->second));
     if (auto [it, ok] = goal_line.emplace(goal, lineno); !ok)
-      throw ParseError(scen_path, lineno, "agent " + std::to_string(agent) + ": goal " + at(g, goal) +
-                                              " duplicates the goal on line " + std::to_string(it->second));
+      throw ParseError(scen_path, lineno,
+                       "agent " + std::to_string(agent) + ": goal " + at(g, goal) +
+                           " duplicates the goal on line " + std::to_string(it->second));
     if (g.components()[s] != g.components()[goal])
-      throw ParseError(scen_path, lineno, "agent " + std::to_string(agent) + ": goal " + at(g, goal) +
-                                              " is unreachable from start " + at(g, s));
+      throw ParseError(scen_path, lineno,
+                       "agent " + std::to_string(agent) + ": goal " + at(g, goal) +
+                           " is unreachable from start " + at(g, s));
     ins.starts.push_back(s);
     ins.goals.push_back(goal);
   }
@@ -115,9 +123,9 @@ std::string to_movingai_scen(const Instance& ins, const std::string& map_name) {
   out << "version 1\n";
   for (int i = 0; i < ins.num_agents(); ++i) {
     const int d = bfs_distances(g, ins.goals[i])[ins.starts[i]];
-    out << d / 4 << '\t' << map_name << '\t' << g.width() << '\t' << g.height() << '\t' << g.x(ins.starts[i])
-        << '\t' << g.y(ins.starts[i]) << '\t' << g.x(ins.goals[i]) << '\t' << g.y(ins.goals[i]) << '\t' << d
-        << '\n';
+    out << d / 4 << '\t' << map_name << '\t' << g.width() << '\t' << g.height() << '\t'
+        << g.x(ins.starts[i]) << '\t' << g.y(ins.starts[i]) << '\t' << g.x(ins.goals[i]) << '\t'
+        << g.y(ins.goals[i]) << '\t' << d << '\n';
   }
   return out.str();
 }

@@ -37,7 +37,8 @@ IndexRow read_row(const CsvTable& t, size_t i, std::unordered_set<std::string>* 
   if (r.map.empty() || r.scen.empty()) throw ParseError(t.path, line, "empty map or scen path");
   const long long agents = t.int_at(i, "agents");
   if (agents < 1 || agents > 1'000'000)
-    throw ParseError(t.path, line, "agents must be a positive number, not " + std::to_string(agents));
+    throw ParseError(t.path, line,
+                     "agents must be a positive number, not " + std::to_string(agents));
   r.agents = static_cast<int>(agents);
   if (t.has_column("seed")) {
     const long long seed = t.int_at(i, "seed");
@@ -74,8 +75,8 @@ void write_index(const std::string& path, std::vector<IndexRow> rows) {
   write_file_atomically(path, [&](std::ostream& out) {
     out << csv_line(kHeader) << '\n';
     for (const auto& r : rows)
-      out << csv_line({r.id, r.map, r.scen, std::to_string(r.agents), std::to_string(r.seed),
-                       r.kind})
+      out << csv_line(
+                 {r.id, r.map, r.scen, std::to_string(r.agents), std::to_string(r.seed), r.kind})
           << '\n';
   });
 }

@@ -67,13 +67,17 @@ std::vector<Cell> parse_cells(const std::string& s, const std::string& origin, i
       ++i;
       continue;
     }
-    if (s[i] != '(') throw ParseError(origin, lineno, "expected '(' at column " + std::to_string(i + 1));
+    if (s[i] != '(')
+      throw ParseError(origin, lineno, "expected '(' at column " + std::to_string(i + 1));
     const size_t close = s.find(')', i);
-    if (close == std::string::npos) throw ParseError(origin, lineno, "unclosed '(' at column " + std::to_string(i + 1));
+    if (close == std::string::npos)
+      throw ParseError(origin, lineno, "unclosed '(' at column " + std::to_string(i + 1));
     const auto xy = split(s.substr(i + 1, close - i - 1), ',');
     const auto x = xy.size() == 2 ? parse_int(trim(xy[0])) : std::nullopt;
     const auto y = xy.size() == 2 ? parse_int(trim(xy[1])) : std::nullopt;
-    if (!x || !y) throw ParseError(origin, lineno, "'" + s.substr(i, close - i + 1) + "' is not a coordinate (x,y)");
+    if (!x || !y)
+      throw ParseError(origin, lineno,
+                       "'" + s.substr(i, close - i + 1) + "' is not a coordinate (x,y)");
     out.push_back({static_cast<int>(*x), static_cast<int>(*y)});
     i = close + 1;
   }
@@ -141,15 +145,20 @@ ResultFile parse_result(const std::string& text, const std::string& origin) {
     if (in_solution) {
       const size_t colon = line.find(':');
       const auto t = colon == std::string::npos ? std::nullopt : parse_int(line.substr(0, colon));
-      if (!t) throw ParseError(origin, lineno, "expected 't:(x,y),...' in the solution, found '" + line.substr(0, 40) + "'");
+      if (!t)
+        throw ParseError(
+            origin, lineno,
+            "expected 't:(x,y),...' in the solution, found '" + line.substr(0, 40) + "'");
       if (*t != static_cast<long long>(r.solution.size()))
-        throw ParseError(origin, lineno, "solution step " + std::to_string(*t) + " where step " +
-                                             std::to_string(r.solution.size()) + " was expected");
+        throw ParseError(origin, lineno,
+                         "solution step " + std::to_string(*t) + " where step " +
+                             std::to_string(r.solution.size()) + " was expected");
       r.solution.push_back(parse_cells(line.substr(colon + 1), origin, lineno));
       continue;
     }
     const size_t eq = line.find('=');
-    if (eq == std::string::npos || eq == 0) throw ParseError(origin, lineno, "expected 'key=value', found '" + line.substr(0, 40) + "'");
+    if (eq == std::string::npos || eq == 0)
+      throw ParseError(origin, lineno, "expected 'key=value', found '" + line.substr(0, 40) + "'");
     const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
     if (key == "starts") {
       r.starts = parse_cells(value, origin, lineno);
@@ -162,13 +171,16 @@ ResultFile parse_result(const std::string& text, const std::string& origin) {
       r.fields.emplace_back(key, value);
     }
   }
-  if (r.find("agents") == nullptr) throw ParseError(origin, 0, "no 'agents=' line: not a lacam3 result file");
+  if (r.find("agents") == nullptr)
+    throw ParseError(origin, 0, "no 'agents=' line: not a lacam3 result file");
   return r;
 }
 
 ResultFile read_result(const std::string& path) { return parse_result(read_file(path), path); }
 
-void write_result(const std::string& path, const ResultFile& r) { write_file_atomically(path, format_result(r)); }
+void write_result(const std::string& path, const ResultFile& r) {
+  write_file_atomically(path, format_result(r));
+}
 
 }  // namespace lagat
 
@@ -181,8 +193,10 @@ ResultCheck check_result(const Instance& ins, const ResultFile& r) {
     c.problem = "the file reports solved=" + *solved + " (no solution)";
     return c;
   }
-  if (const std::string* agents = r.find("agents"); agents != nullptr && *agents != std::to_string(ins.num_agents())) {
-    c.problem = "the file has agents=" + *agents + " but the instance has " + std::to_string(ins.num_agents());
+  if (const std::string* agents = r.find("agents");
+      agents != nullptr && *agents != std::to_string(ins.num_agents())) {
+    c.problem = "the file has agents=" + *agents + " but the instance has " +
+                std::to_string(ins.num_agents());
     // a different agent count shows up below as a missing agent too; report the cause
     return c;
   }
@@ -200,7 +214,8 @@ ResultCheck check_result(const Instance& ins, const ResultFile& r) {
   for (const auto& [key, value] : claims) {
     const std::string* v = r.find(key);
     if (v != nullptr && *v != std::to_string(value)) {
-      c.problem = std::string("the file claims ") + key + "=" + *v + " but the solution gives " + std::to_string(value);
+      c.problem = std::string("the file claims ") + key + "=" + *v + " but the solution gives " +
+                  std::to_string(value);
       return c;
     }
   }

@@ -101,8 +101,8 @@ class Improver::Helper {
     if (o_.cfg_.depth == 0)
       spdlog::debug(
           "helper {}: recursive {:.0f} loss in {:.0f} ms, refine {:.0f} in {:.0f} ms, share {:.2f}",
-          worker_, yield_.recursive_gain, yield_.recursive_ms, yield_.refine_gain,
-          yield_.refine_ms, recursive_share(o_.cfg_, yield_));
+          worker_, yield_.recursive_gain, yield_.recursive_ms, yield_.refine_gain, yield_.refine_ms,
+          recursive_share(o_.cfg_, yield_));
   }
 
  private:
@@ -147,8 +147,7 @@ class Improver::Helper {
     if (unposted_) post_local();  // the search must know the start configuration
     std::uniform_int_distribution<size_t> pick(1, local_.size() - 2);
     const size_t at = pick(rng_);
-    Solution sol =
-        o_.recursive_(local_[at], deadline_.sub(recursive_limit_ms_), rng_(), &o_.stop_);
+    Solution sol = o_.recursive_(local_[at], deadline_.sub(recursive_limit_ms_), rng_(), &o_.stop_);
     ++o_.recursive_calls_;
     const double ms = deadline_.elapsed_ms() - t0;
     recursive_ms_ += ms;

@@ -7,12 +7,26 @@ namespace lagat {
 namespace {
 
 // SearchConfig's numeric fields that have a command-line option.
-#define LAGAT_SEARCH_OPTION_FIELDS(X)                                                   \
-  X(pibt_num) X(crowded_density) X(scatter_margin) X(refiner_num) X(refiner_group_size) \
-  X(refiner_sipp_max_nodes) X(recursive_rate) X(recursive_time_limit_ms)                \
-  X(recursive_time_share) X(recursive_pibt_num) X(recursive_rate_max)                   \
-  X(random_insert_prob1) X(random_insert_prob2) X(objective) X(soc_polish_share)        \
-  X(shortcut_window) X(checkpoints_duration_ms)
+// clang-format off
+#define LAGAT_SEARCH_OPTION_FIELDS(X) \
+  X(pibt_num)                         \
+  X(crowded_density)                  \
+  X(scatter_margin)                   \
+  X(refiner_num)                      \
+  X(refiner_group_size)               \
+  X(refiner_sipp_max_nodes)           \
+  X(recursive_rate)                   \
+  X(recursive_time_limit_ms)          \
+  X(recursive_time_share)             \
+  X(recursive_pibt_num)               \
+  X(recursive_rate_max)               \
+  X(random_insert_prob1)              \
+  X(random_insert_prob2)              \
+  X(objective)                        \
+  X(soc_polish_share)                 \
+  X(shortcut_window)                  \
+  X(checkpoints_duration_ms)
+// clang-format on
 
 // Copies field `name` from `from` to `to`; false when it is not a numeric option.
 bool copy_field(const std::string& name, const SearchConfig& from, SearchConfig* to) {
@@ -56,9 +70,8 @@ SearchConfig to_search_config(const SearchFlags& f) {
 bool operator==(const SearchConfig& a, const SearchConfig& b) {
   return a.star == b.star && a.swap == b.swap && a.multi_thread == b.multi_thread &&
          a.pibt_num == b.pibt_num && a.crowded_density == b.crowded_density &&
-         a.scatter == b.scatter && a.scatter_margin == b.scatter_margin &&
-         a.refiner == b.refiner && a.refiner_num == b.refiner_num &&
-         a.refiner_group_size == b.refiner_group_size &&
+         a.scatter == b.scatter && a.scatter_margin == b.scatter_margin && a.refiner == b.refiner &&
+         a.refiner_num == b.refiner_num && a.refiner_group_size == b.refiner_group_size &&
          a.refiner_sipp_max_nodes == b.refiner_sipp_max_nodes &&
          a.recursive_rate == b.recursive_rate &&
          a.recursive_time_limit_ms == b.recursive_time_limit_ms &&

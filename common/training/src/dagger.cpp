@@ -10,11 +10,11 @@
 #include <thread>
 #include <unordered_map>
 
-#include "lagat/mapf/instance_index.hpp"
 #include "lagat/guidance/cspibt.hpp"
 #include "lagat/mapf/dist_table.hpp"
 #include "lagat/mapf/grid_cache.hpp"
 #include "lagat/mapf/instance.hpp"
+#include "lagat/mapf/instance_index.hpp"
 #include "lagat/mapf/solution.hpp"
 #include "lagat/search/expert_run.hpp"
 #include "lagat/util/error.hpp"

@@ -440,7 +440,8 @@ class Trainer {
   void dagger_after(int epoch, EpochRecord* r) {
     model_->eval();
     TrajectoryData add;
-    const DaggerReport d = dagger_round(model_, device_, dagger_instances_, dagger_, state_.rng, &add);
+    const DaggerReport d =
+        dagger_round(model_, device_, dagger_instances_, dagger_, state_.rng, &add);
     model_->train();
     if (!add.episodes.empty()) {
       ensure_directory(o_.out_dir);

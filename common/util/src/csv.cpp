@@ -25,13 +25,17 @@ const std::string& CsvTable::at(size_t row, const std::string& name) const {
 
 long long CsvTable::int_at(size_t row, const std::string& name) const {
   const auto v = parse_int(at(row, name));
-  if (!v) throw ParseError(path, row_lines.at(row), "column '" + name + "': '" + at(row, name) + "' is not an integer");
+  if (!v)
+    throw ParseError(path, row_lines.at(row),
+                     "column '" + name + "': '" + at(row, name) + "' is not an integer");
   return *v;
 }
 
 double CsvTable::double_at(size_t row, const std::string& name) const {
   const auto v = parse_double(at(row, name));
-  if (!v) throw ParseError(path, row_lines.at(row), "column '" + name + "': '" + at(row, name) + "' is not a number");
+  if (!v)
+    throw ParseError(path, row_lines.at(row),
+                     "column '" + name + "': '" + at(row, name) + "' is not a number");
   return *v;
 }
 
@@ -53,8 +57,9 @@ CsvTable read_csv(const std::string& path) {
       continue;
     }
     if (fields.size() != t.header.size())
-      throw ParseError(path, lineno, "expected " + std::to_string(t.header.size()) + " fields, found " +
-                                         std::to_string(fields.size()));
+      throw ParseError(path, lineno,
+                       "expected " + std::to_string(t.header.size()) + " fields, found " +
+                           std::to_string(fields.size()));
     t.rows.push_back(std::move(fields));
     t.row_lines.push_back(lineno);
   }

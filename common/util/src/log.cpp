@@ -8,7 +8,7 @@ void init_logging(int verbosity) {
   auto logger = spdlog::stderr_color_mt("lagat");
   logger->set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
   spdlog::set_default_logger(logger);
-  spdlog::set_level(verbosity <= 0 ? spdlog::level::warn
+  spdlog::set_level(verbosity <= 0   ? spdlog::level::warn
                     : verbosity == 1 ? spdlog::level::info
                                      : spdlog::level::debug);
 }

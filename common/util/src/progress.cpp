@@ -50,8 +50,8 @@ void ProgressBar::draw(bool final) {
   std::string bar(filled > kWidth ? kWidth : filled, '#');
   bar.resize(kWidth, '.');
   std::fprintf(stderr, "%s%s [%s] %lld/%lld %5.1f%% %.0fs eta %.0fs %s%s", tty_ ? "\r" : "",
-               label_.c_str(), bar.c_str(), done, total_, 100.0 * frac, secs, eta,
-               status_.c_str(), (final || !tty_) ? "\n" : "");
+               label_.c_str(), bar.c_str(), done, total_, 100.0 * frac, secs, eta, status_.c_str(),
+               (final || !tty_) ? "\n" : "");
   std::fflush(stderr);
 }
 

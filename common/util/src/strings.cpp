@@ -59,7 +59,8 @@ std::vector<int> parse_int_list(std::string_view s, const std::string& what) {
   std::vector<int> out;
   for (const auto& field : split(s, ',')) {
     const auto v = parse_int(trim(field));
-    if (!v) throw Error(what + ": '" + std::string(s) + "' is not a comma-separated list of integers");
+    if (!v)
+      throw Error(what + ": '" + std::string(s) + "' is not a comma-separated list of integers");
     out.push_back(static_cast<int>(*v));
   }
   return out;

@@ -10,8 +10,8 @@
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/csv.hpp"
 #include "lagat/util/error.hpp"
-#include "unit/search/search_cases.hpp"
 #include "test_util.hpp"
+#include "unit/search/search_cases.hpp"
 
 namespace lagat {
 namespace {
@@ -41,7 +41,8 @@ std::string make_index(const test::ScratchDir& dir, int count) {
     dir.file("scens/" + id + ".scen", to_movingai_scen(ins, "r.map"));
     index += id + ",maps/r.map,scens/" + id + ".scen,20," + std::to_string(k) + ",test\n";
   }
-  dir.file("scens/blocked.scen", "version 1\n0\tline.map\t5\t1\t0\t0\t4\t0\t4\n0\tline.map\t5\t1\t4\t0\t0\t0\t4\n");
+  dir.file("scens/blocked.scen",
+           "version 1\n0\tline.map\t5\t1\t0\t0\t4\t0\t4\n0\tline.map\t5\t1\t4\t0\t0\t0\t4\n");
   index += "blocked,maps/line.map,scens/blocked.scen,2,0,test\n";
   return dir.file("index.csv", index);
 }
@@ -66,15 +67,16 @@ TEST(ExpertBatch, SolvesValidatesAndWritesTheTable) {
   EXPECT_EQ(s.unsolved, 1);
   EXPECT_EQ(s.errors, 0);
   const CsvTable t = read_csv(dir.path() + "/out/expert.csv");
-  EXPECT_EQ(t.header, (std::vector<std::string>{"id", "solved", "timeout_s", "soc", "soc_lb", "makespan",
-                                                "sum_of_loss", "time_ms"}));
+  EXPECT_EQ(t.header, (std::vector<std::string>{"id", "solved", "timeout_s", "soc", "soc_lb",
+                                                "makespan", "sum_of_loss", "time_ms"}));
   ASSERT_EQ(t.rows.size(), 5u);
   for (size_t r = 0; r < 4; ++r) {
     EXPECT_EQ(t.at(r, "solved"), "1");
     const std::string id = t.at(r, "id");
     const std::string sol = dir.path() + "/out/solutions/" + id + ".txt";
     ASSERT_TRUE(fs::exists(sol));
-    const Instance ins = load_instance(dir.path() + "/maps/r.map", dir.path() + "/scens/" + id + ".scen", 20);
+    const Instance ins =
+        load_instance(dir.path() + "/maps/r.map", dir.path() + "/scens/" + id + ".scen", 20);
     const ResultCheck c = check_result(ins, read_result(sol));
     EXPECT_TRUE(c.valid) << c.problem;
     EXPECT_EQ(std::to_string(c.metrics.soc), t.at(r, "soc"));
@@ -98,12 +100,14 @@ TEST(ExpertBatch, StagedTimeoutsRetryWithTheNextLimit) {
   EXPECT_EQ(t.at(2, "timeout_s"), "3");  // blocked: proven unsolvable at the last stage
 
   // Single instance, library level: unsolved at 0 s, solved at the next limit.
-  const Instance ins = load_instance(dir.path() + "/maps/r.map", dir.path() + "/scens/inst-0.scen", 20);
+  const Instance ins =
+      load_instance(dir.path() + "/maps/r.map", dir.path() + "/scens/inst-0.scen", 20);
   const StagedRun run = run_expert_staged(ins, o.search, 0, {0, 2});
   EXPECT_TRUE(run.run.search.solved());
   EXPECT_EQ(run.timeout_s, 2);
   // Proven unsolvable: later limits are not tried.
-  const Instance blocked = load_instance(dir.path() + "/maps/line.map", dir.path() + "/scens/blocked.scen", 2);
+  const Instance blocked =
+      load_instance(dir.path() + "/maps/line.map", dir.path() + "/scens/blocked.scen", 2);
   const StagedRun none = run_expert_staged(blocked, o.search, 0, {2, 5, 15});
   EXPECT_FALSE(none.run.search.solved());
   EXPECT_TRUE(none.run.search.exhausted);
@@ -121,7 +125,7 @@ TEST(ExpertBatch, ResumeSkipsSolvedAndRedoesMissingOrBroken) {
   const std::string sol2 = dir.path() + "/out/solutions/inst-2.txt";
   const std::string before0 = read_file(sol0);
   const auto time0 = fs::last_write_time(sol0);
-  fs::remove(sol1);                          // as if killed before writing it
+  fs::remove(sol1);                            // as if killed before writing it
   write_file_atomically(sol2, "agents=20\n");  // broken file
   const BatchSummary s = run_expert_batch(o);
   EXPECT_EQ(s.skipped, 2);  // inst-0, and blocked (failed at the last limit)
@@ -129,9 +133,10 @@ TEST(ExpertBatch, ResumeSkipsSolvedAndRedoesMissingOrBroken) {
   EXPECT_EQ(read_file(sol0), before0);
   EXPECT_EQ(fs::last_write_time(sol0), time0);
   EXPECT_TRUE(fs::exists(sol1));
-  EXPECT_TRUE(check_result(load_instance(dir.path() + "/maps/r.map", dir.path() + "/scens/inst-2.scen", 20),
-                           read_result(sol2))
-                  .valid);
+  EXPECT_TRUE(
+      check_result(load_instance(dir.path() + "/maps/r.map", dir.path() + "/scens/inst-2.scen", 20),
+                   read_result(sol2))
+          .valid);
   EXPECT_EQ(read_csv(dir.path() + "/out/expert.csv").rows.size(), 4u);
 }
 
@@ -175,23 +180,27 @@ TEST(ExpertBinary, SingleInstanceWritesAValidResult) {
   make_index(dir, 1);
   const std::string out = dir.path() + "/result.txt";
   std::string log;
-  const int rc = test::run_command(test::bin_dir() + "/expert -m " + dir.path() + "/maps/r.map -i " + dir.path() +
-                                       "/scens/inst-0.scen -N 20 -t 0.5 -s 3 -o " + out + " -v 0",
-                                   &log);
+  const int rc =
+      test::run_command(test::bin_dir() + "/expert -m " + dir.path() + "/maps/r.map -i " +
+                            dir.path() + "/scens/inst-0.scen -N 20 -t 0.5 -s 3 -o " + out + " -v 0",
+                        &log);
   ASSERT_EQ(rc, 0) << log;
-  const Instance ins = load_instance(dir.path() + "/maps/r.map", dir.path() + "/scens/inst-0.scen", 20);
+  const Instance ins =
+      load_instance(dir.path() + "/maps/r.map", dir.path() + "/scens/inst-0.scen", 20);
   const ResultFile r = read_result(out);
   EXPECT_TRUE(check_result(ins, r).valid);
   EXPECT_EQ(*r.find("seed"), "3");
   ASSERT_NE(r.find("num_high_level_node"), nullptr);
   // Unsolvable: result written with solved=0, exit status 3.
-  const int rc2 = test::run_command(test::bin_dir() + "/expert -m " + dir.path() + "/maps/line.map -i " +
-                                        dir.path() + "/scens/blocked.scen -N 2 -t 2 -o " + out + " -v 0",
-                                    &log);
+  const int rc2 =
+      test::run_command(test::bin_dir() + "/expert -m " + dir.path() + "/maps/line.map -i " +
+                            dir.path() + "/scens/blocked.scen -N 2 -t 2 -o " + out + " -v 0",
+                        &log);
   EXPECT_EQ(rc2, 3) << log;
   EXPECT_EQ(*read_result(out).find("solved"), "0");
   // Bad input: one clear line, exit 1.
-  const int rc3 = test::run_command(test::bin_dir() + "/expert -m " + dir.path() + "/nope.map -i x -N 2", &log);
+  const int rc3 =
+      test::run_command(test::bin_dir() + "/expert -m " + dir.path() + "/nope.map -i x -N 2", &log);
   EXPECT_EQ(rc3, 1);
   EXPECT_NE(log.find("nope.map"), std::string::npos) << log;
 }
@@ -209,12 +218,14 @@ TEST(ExpertBinary, KilledBatchResumesWithoutRedoingSolvedInstances) {
     for (const auto& e : fs::directory_iterator(out + "/solutions"))
       if (e.path().extension() == ".txt") done[e.path().string()] = fs::last_write_time(e.path());
   ASSERT_EQ(test::run_command(cmd, &log), 0) << log;
-  for (const auto& [path, time] : done) EXPECT_EQ(fs::last_write_time(path), time) << path << " was redone";
+  for (const auto& [path, time] : done)
+    EXPECT_EQ(fs::last_write_time(path), time) << path << " was redone";
   for (int k = 0; k < 10; ++k) {
     const std::string id = "inst-" + std::to_string(k);
     const std::string sol = out + "/solutions/" + id + ".txt";
     ASSERT_TRUE(fs::exists(sol));
-    EXPECT_TRUE(check_result(load_instance(dir.path() + "/maps/r.map", dir.path() + "/scens/" + id + ".scen", 20),
+    EXPECT_TRUE(check_result(load_instance(dir.path() + "/maps/r.map",
+                                           dir.path() + "/scens/" + id + ".scen", 20),
                              read_result(sol))
                     .valid);
   }

@@ -1,9 +1,10 @@
 // Start/goal placement and the pre-training / target / eval plans.
+#include "lagat/gen/agents.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "lagat/gen/agents.hpp"
 #include "lagat/gen/layouts.hpp"
 #include "lagat/gen/plan.hpp"
 #include "lagat/util/error.hpp"
@@ -15,8 +16,8 @@ std::shared_ptr<const Grid> grid_of(const std::vector<std::string>& rows) {
   std::vector<bool> free_cells;
   for (const auto& r : rows)
     for (char c : r) free_cells.push_back(c == '.');
-  return std::make_shared<const Grid>(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), free_cells,
-                                      "test.map");
+  return std::make_shared<const Grid>(static_cast<int>(rows[0].size()),
+                                      static_cast<int>(rows.size()), free_cells, "test.map");
 }
 
 void expect_valid(const Instance& ins, Placement p) {
@@ -35,9 +36,13 @@ TEST(Placement, ValidOnMazesRandomMapsAndLayouts) {
   const PretrainOptions o;
   for (int t = 0; t < 200; ++t) {
     std::shared_ptr<const Grid> g;
-    if (t % 3 == 0) g = std::make_shared<const Grid>(generate_maze(sample_maze_params(o.maze, rng), rng));
-    else if (t % 3 == 1) g = std::make_shared<const Grid>(generate_random_map(sample_random_map_params(o.random, rng), rng));
-    else g = resolve_map(t % 2 ? "dense-warehouse" : "dense-room").grid;
+    if (t % 3 == 0)
+      g = std::make_shared<const Grid>(generate_maze(sample_maze_params(o.maze, rng), rng));
+    else if (t % 3 == 1)
+      g = std::make_shared<const Grid>(
+          generate_random_map(sample_random_map_params(o.random, rng), rng));
+    else
+      g = resolve_map(t % 2 ? "dense-warehouse" : "dense-room").grid;
     for (Placement p : {Placement::kDisjoint, Placement::kDistinct}) {
       const int n = std::min(32, agent_capacity(*g, p));
       expect_valid(place_agents(g, n, p, rng), p);
@@ -75,7 +80,8 @@ TEST(Placement, DenseWarehouseHolds128AgentsOnlyWithDistinctPlacement) {
 TEST(Placement, SameSeedSamePlacement) {
   const auto g = resolve_map("sparse-warehouse").grid;
   Rng a(7), b(7);
-  const Instance x = place_agents(g, 50, Placement::kDistinct, a), y = place_agents(g, 50, Placement::kDistinct, b);
+  const Instance x = place_agents(g, 50, Placement::kDistinct, a),
+                 y = place_agents(g, 50, Placement::kDistinct, b);
   EXPECT_EQ(x.starts, y.starts);
   EXPECT_EQ(x.goals, y.goals);
 }
@@ -121,7 +127,8 @@ TEST(Plan, PretrainInstancesLandInTheRanges) {
       EXPECT_LE(g.obstacle_ratio(), 0.41);
       EXPECT_EQ(g.width() % 2, 1);
     } else {
-      EXPECT_EQ(g.num_cells() - g.num_vertices(), static_cast<int>(g.num_cells() * g.obstacle_ratio() + 1e-9));
+      EXPECT_EQ(g.num_cells() - g.num_vertices(),
+                static_cast<int>(g.num_cells() * g.obstacle_ratio() + 1e-9));
     }
     EXPECT_GE(g.width(), 17);
     EXPECT_LE(g.width(), 21);

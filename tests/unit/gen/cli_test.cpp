@@ -25,7 +25,8 @@ int gen(const std::string& args, std::string* out = nullptr) {
 std::map<std::string, std::string> tree(const std::string& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read_file(e.path().string());
+    if (e.is_regular_file())
+      files[fs::relative(e.path(), dir).string()] = read_file(e.path().string());
   return files;
 }
 
@@ -45,7 +46,9 @@ TEST(Cli, ShardsTogetherEqualTheUnshardedRun) {
   const std::string full = d.path() + "/full", sharded = d.path() + "/sharded";
   ASSERT_EQ(gen("pretrain --count 25 --seed 3 --out " + full), 0);
   for (int i = 0; i < 3; ++i)
-    ASSERT_EQ(gen("pretrain --count 25 --seed 3 --shard " + std::to_string(i) + "/3 --out " + sharded), 0);
+    ASSERT_EQ(
+        gen("pretrain --count 25 --seed 3 --shard " + std::to_string(i) + "/3 --out " + sharded),
+        0);
   const auto shard1 = read_index(sharded + "/index.shard-1-of-3.csv").rows;
   ASSERT_EQ(shard1.size(), 8u);
   EXPECT_EQ(shard1[0].id, "pretrain-000001");
@@ -64,7 +67,9 @@ TEST(Cli, MergeIndexReportsMissingShardsAndDuplicates) {
   EXPECT_NE(test::run_command(bin() + " merge-index " + d.path(), &out), 0);
   EXPECT_NE(out.find("shards 1 of 2"), std::string::npos) << out;
   const std::string idx = d.path() + "/index.shard-0-of-2.csv";
-  EXPECT_NE(test::run_command(bin() + " merge-index --out " + d.path() + "/m.csv " + idx + " " + idx, &out), 0);
+  EXPECT_NE(test::run_command(
+                bin() + " merge-index --out " + d.path() + "/m.csv " + idx + " " + idx, &out),
+            0);
   EXPECT_NE(out.find("is in both"), std::string::npos) << out;
 }
 
@@ -73,26 +78,30 @@ TEST(Cli, MergeIndexRewritesPathsAcrossDirectories) {
   ASSERT_EQ(gen("pretrain --count 4 --shard 0/2 --out " + d.path() + "/s0"), 0);
   ASSERT_EQ(gen("pretrain --count 4 --shard 1/2 --out " + d.path() + "/s1"), 0);
   std::string out;
-  ASSERT_EQ(test::run_command(bin() + " merge-index --out " + d.path() + "/index.csv " + d.path() +
-                                  "/s0/index.shard-0-of-2.csv " + d.path() + "/s1/index.shard-1-of-2.csv",
-                              &out),
-            0)
+  ASSERT_EQ(
+      test::run_command(bin() + " merge-index --out " + d.path() + "/index.csv " + d.path() +
+                            "/s0/index.shard-0-of-2.csv " + d.path() + "/s1/index.shard-1-of-2.csv",
+                        &out),
+      0)
       << out;
   const auto rows = read_index(d.path() + "/index.csv").rows;
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[1].map, "s1/maps/pretrain-000001.map");
-  EXPECT_NO_THROW(load_instance(d.path() + "/" + rows[1].map, d.path() + "/" + rows[1].scen, rows[1].agents));
+  EXPECT_NO_THROW(
+      load_instance(d.path() + "/" + rows[1].map, d.path() + "/" + rows[1].scen, rows[1].agents));
 }
 
 TEST(Cli, ReRunSkipsCompleteInstancesAndRefusesOtherParameters) {
   test::ScratchDir d;
   ASSERT_EQ(gen("pretrain --count 10 --out " + d.path()), 0);
   const std::string scen = d.path() + "/scens/pretrain-000004.scen";
-  write_file_atomically(scen, read_file(scen) + "");  // untouched content, new inode
+  write_file_atomically(scen, read_file(scen) + "");     // untouched content, new inode
   fs::remove(d.path() + "/scens/pretrain-000007.scen");  // as if killed before this one
   const auto before = fs::last_write_time(scen);
   std::string out;
-  ASSERT_EQ(test::run_command(bin() + " pretrain --count 10 --no-progress --out " + d.path(), &out), 0) << out;
+  ASSERT_EQ(test::run_command(bin() + " pretrain --count 10 --no-progress --out " + d.path(), &out),
+            0)
+      << out;
   EXPECT_NE(out.find("1 generated, 9 already there"), std::string::npos) << out;
   EXPECT_EQ(fs::last_write_time(scen), before);
   EXPECT_TRUE(fs::exists(d.path() + "/scens/pretrain-000007.scen"));
@@ -102,7 +111,9 @@ TEST(Cli, ReRunSkipsCompleteInstancesAndRefusesOtherParameters) {
 
 TEST(Cli, TargetAndEvalOnABuiltinLayout) {
   test::ScratchDir d;
-  ASSERT_EQ(gen("target --map dense-warehouse --count 8 --agents 32,48,64,80 --out " + d.path() + "/t"), 0);
+  ASSERT_EQ(
+      gen("target --map dense-warehouse --count 8 --agents 32,48,64,80 --out " + d.path() + "/t"),
+      0);
   ASSERT_EQ(gen("eval --map dense-warehouse --agents 32,128 --per 3 --out " + d.path() + "/e"), 0);
   const auto t = read_index(d.path() + "/t/index.csv").rows;
   ASSERT_EQ(t.size(), 8u);
@@ -124,7 +135,8 @@ TEST(Cli, TargetAndEvalOnABuiltinLayout) {
 
 TEST(Cli, TargetOnAMapFileAndTooManyAgents) {
   test::ScratchDir d;
-  const std::string map = d.file("small.map", "type octile\nheight 3\nwidth 4\nmap\n....\n.@@.\n....\n");
+  const std::string map =
+      d.file("small.map", "type octile\nheight 3\nwidth 4\nmap\n....\n.@@.\n....\n");
   ASSERT_EQ(gen("target --map " + map + " --count 3 --agents 5 --out " + d.path() + "/ok"), 0);
   EXPECT_EQ(read_file(d.path() + "/ok/maps/small.map"), read_file(map));
   std::string out;
@@ -132,7 +144,8 @@ TEST(Cli, TargetOnAMapFileAndTooManyAgents) {
   EXPECT_NE(out.find("cannot hold 11 agents"), std::string::npos) << out;
   EXPECT_NE(out.find("at most 10"), std::string::npos) << out;
   EXPECT_NE(gen("target --map nowhere.map --out " + d.path() + "/x", &out), 0);
-  EXPECT_NE(out.find("neither a readable map file nor a built-in layout"), std::string::npos) << out;
+  EXPECT_NE(out.find("neither a readable map file nor a built-in layout"), std::string::npos)
+      << out;
 }
 
 TEST(Cli, StatsOfAPretrainRun) {
@@ -152,19 +165,35 @@ TEST(Cli, StatsOfAPretrainRun) {
 TEST(Cli, LayoutCommandsWriteMaps) {
   test::ScratchDir d;
   std::string out;
-  ASSERT_EQ(test::run_command(bin() + " layout warehouse --shelf-length 4 --blocks-per-row 4 --aisle-y 2 "
-                                      "--margin-y 2 --out " + d.path() + "/w.map", &out), 0) << out;
+  ASSERT_EQ(
+      test::run_command(bin() +
+                            " layout warehouse --shelf-length 4 --blocks-per-row 4 --aisle-y 2 "
+                            "--margin-y 2 --out " +
+                            d.path() + "/w.map",
+                        &out),
+      0)
+      << out;
   const Grid w = load_grid(d.path() + "/w.map");
   EXPECT_EQ(w.width(), 23);
   EXPECT_EQ(w.height(), 22);
-  ASSERT_EQ(test::run_command(bin() + " layout rooms --rooms-x 3 --rooms-y 2 --seed 4 --out " + d.path() + "/r.map", &out), 0) << out;
+  ASSERT_EQ(test::run_command(bin() + " layout rooms --rooms-x 3 --rooms-y 2 --seed 4 --out " +
+                                  d.path() + "/r.map",
+                              &out),
+            0)
+      << out;
   EXPECT_EQ(load_grid(d.path() + "/r.map").width(), 17);
-  ASSERT_EQ(test::run_command(bin() + " layout maze --width 20 --height 18 --out " + d.path() + "/m.map", &out), 0) << out;
+  ASSERT_EQ(test::run_command(
+                bin() + " layout maze --width 20 --height 18 --out " + d.path() + "/m.map", &out),
+            0)
+      << out;
   EXPECT_EQ(load_grid(d.path() + "/m.map").width(), 21);
-  ASSERT_EQ(test::run_command(bin() + " layout sparse-warehouse --out " + d.path() + "/s.map", &out), 0) << out;
+  ASSERT_EQ(
+      test::run_command(bin() + " layout sparse-warehouse --out " + d.path() + "/s.map", &out), 0)
+      << out;
   ASSERT_EQ(test::run_command(bin() + " layout list", &out), 0) << out;
   EXPECT_NE(out.find("dense-room"), std::string::npos);
-  EXPECT_NE(test::run_command(bin() + " layout rooms --doors 1,2 --out " + d.path() + "/x.map", &out), 0);
+  EXPECT_NE(
+      test::run_command(bin() + " layout rooms --doors 1,2 --out " + d.path() + "/x.map", &out), 0);
   EXPECT_NE(out.find("door offsets given"), std::string::npos) << out;
 }
 

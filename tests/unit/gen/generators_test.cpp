@@ -122,7 +122,8 @@ TEST(Maze, OneComponentPerSeedWithUnitWallsIsBounded) {
 TEST(Maze, SameSeedSameMap) {
   MazeParams p;
   Rng a(42), b(42), c(43);
-  const auto ga = generate_maze(p, a).rows(), gb = generate_maze(p, b).rows(), gc = generate_maze(p, c).rows();
+  const auto ga = generate_maze(p, a).rows(), gb = generate_maze(p, b).rows(),
+             gc = generate_maze(p, c).rows();
   EXPECT_EQ(ga, gb);
   EXPECT_NE(ga, gc);
 }
@@ -168,7 +169,8 @@ TEST(RandomMap, ExactlyIntWHRatioObstacles) {
 
 TEST(RandomMap, SameSeedSameMapAndRejectsBadRatio) {
   Rng a(5), b(5);
-  EXPECT_EQ(generate_random_map({19, 18, 0.25}, a).rows(), generate_random_map({19, 18, 0.25}, b).rows());
+  EXPECT_EQ(generate_random_map({19, 18, 0.25}, a).rows(),
+            generate_random_map({19, 18, 0.25}, b).rows());
   EXPECT_THROW(generate_random_map({19, 18, 1.0}, a), Error);
   EXPECT_THROW(generate_random_map({0, 18, 0.2}, a), Error);
 }

@@ -1,12 +1,13 @@
 // Algorithm 2 (docs/design.md §7): each of the three conditions, the unguided set, the
 // constraint reset and the reinsertion (reopen), the depth limit.
+#include "lagat/guidance/deadlock_detector.hpp"
+
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <random>
 
 #include "guidance_cases.hpp"
-#include "lagat/guidance/deadlock_detector.hpp"
 #include "lagat/search/hnode.hpp"
 #include "lagat/search/planner.hpp"
 #include "lagat/util/error.hpp"

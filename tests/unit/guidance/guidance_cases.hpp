@@ -56,7 +56,8 @@ inline Instance random_instance(int w, int h, double ratio, int n, uint64_t seed
 class StayModel : public ActionModel {
  public:
   const ObsSpec& observation_spec() const override { return spec_; }
-  std::vector<ActionScores> action_probabilities(int n, const float* obs, const CommGraph& g) const override {
+  std::vector<ActionScores> action_probabilities(int n, const float* obs,
+                                                 const CommGraph& g) const override {
     ++calls;
     last_agents = n;
     last_edges = static_cast<long long>(g.num_edges());
@@ -77,7 +78,8 @@ class StayModel : public ActionModel {
 class CostToGoModel : public ActionModel {
  public:
   const ObsSpec& observation_spec() const override { return spec_; }
-  std::vector<ActionScores> action_probabilities(int n, const float* obs, const CommGraph&) const override {
+  std::vector<ActionScores> action_probabilities(int n, const float* obs,
+                                                 const CommGraph&) const override {
     std::vector<ActionScores> out(n);
     const int s = spec_.side(), r = spec_.fov_radius;
     for (int i = 0; i < n; ++i) {
@@ -86,7 +88,8 @@ class CostToGoModel : public ActionModel {
       const float* blocked = base + ObsSpec::kObstacles * spec_.cells();
       for (int a = 0; a < kNumActions; ++a) {
         const int cell = (r + kActionDy[a]) * s + (r + kActionDx[a]);
-        out[i][a] = blocked[cell] > 0.5f ? 0.0f : 1.0f - 0.1f * ctg[cell] + (a == 0 ? -0.005f : 0.0f);
+        out[i][a] =
+            blocked[cell] > 0.5f ? 0.0f : 1.0f - 0.1f * ctg[cell] + (a == 0 ? -0.005f : 0.0f);
       }
     }
     return out;

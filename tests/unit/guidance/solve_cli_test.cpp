@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "guidance_cases.hpp"
+#include "lagat/guidance/solve_mode.hpp"
 #include "lagat/mapf/grid.hpp"
 #include "lagat/model/model_metadata.hpp"
-#include "lagat/guidance/solve_mode.hpp"
 #include "lagat/search/search_flags.hpp"
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/csv.hpp"
@@ -92,10 +92,10 @@ TEST_F(SolveCli, ExpertNoAllIsSolveModeLacam) {
   if (!std::filesystem::exists(expert_bin)) GTEST_SKIP() << "expert binary not built";
   const std::string a = dir.path() + "/expert.txt", b = dir.path() + "/lacam.txt";
   std::string out;
-  ASSERT_EQ(test::run_command(expert_bin + " --no-all -m " + map + " -i " + scen_a +
-                                  " -N 4 -t 2 -s 3 -o " + a,
-                              &out),
-            0)
+  ASSERT_EQ(
+      test::run_command(
+          expert_bin + " --no-all -m " + map + " -i " + scen_a + " -N 4 -t 2 -s 3 -o " + a, &out),
+      0)
       << out;
   int rc = 0;
   out = run("-m " + map + " -i " + scen_a + " -N 4 -t 2 -s 3 --mode lacam -o " + b, &rc);
@@ -110,16 +110,17 @@ TEST_F(SolveCli, BuiltInMapNamesWorkInExpertAndCheck) {
   if (!std::filesystem::exists(bin + "/expert") || !std::filesystem::exists(bin + "/gen_instances"))
     GTEST_SKIP() << "expert or gen_instances not built";
   std::string out;
-  ASSERT_EQ(test::run_command(bin + "/gen_instances eval --map dense-warehouse --agents 8 --per 1 "
-                                    "--no-progress --out " + dir.path() + "/e",
+  ASSERT_EQ(test::run_command(bin +
+                                  "/gen_instances eval --map dense-warehouse --agents 8 --per 1 "
+                                  "--no-progress --out " +
+                                  dir.path() + "/e",
                               &out),
             0)
       << out;
   const std::string scen = dir.path() + "/e/scens/eval-dense-warehouse-008-000.scen";
   const std::string result = dir.path() + "/dw.txt";
-  ASSERT_EQ(test::run_command(bin + "/expert -m dense-warehouse -i " + scen + " -N 8 -t 0.5 -o " +
-                                  result,
-                              &out),
+  ASSERT_EQ(test::run_command(
+                bin + "/expert -m dense-warehouse -i " + scen + " -N 8 -t 0.5 -o " + result, &out),
             0)
       << out;
   int rc = 0;

@@ -8,12 +8,15 @@ namespace lagat {
 namespace {
 
 std::shared_ptr<const Grid> grid_of(const std::string& body, int w, int h) {
-  return std::make_shared<const Grid>(parse_movingai_map(
-      "type octile\nheight " + std::to_string(h) + "\nwidth " + std::to_string(w) + "\nmap\n" + body, "t.map"));
+  return std::make_shared<const Grid>(parse_movingai_map("type octile\nheight " +
+                                                             std::to_string(h) + "\nwidth " +
+                                                             std::to_string(w) + "\nmap\n" + body,
+                                                         "t.map"));
 }
 
 TEST(DistTable, BfsAroundWalls) {
-  // S at (0,0) must go around the wall to reach (2,0): 0,0 -> 0,1 -> 0,2 -> 1,2 -> 2,2 -> 2,1 -> 2,0
+  // S at (0,0) must go around the wall to reach (2,0): 0,0 -> 0,1 -> 0,2 -> 1,2 -> 2,2 -> 2,1 ->
+  // 2,0
   auto g = grid_of(".@.\n.@.\n...\n", 3, 3);
   DistTable d(g, {g->vertex(2, 0)});
   EXPECT_EQ(d.get(0, g->vertex(2, 0)), 0);
@@ -44,7 +47,8 @@ TEST(DistTable, ConcurrentQueriesAgree) {
   for (auto& th : threads) th.join();
   long long expected = 0;
   for (int i = 0; i < 64; ++i)
-    for (VertexId v = 0; v < g->num_vertices(); v += 13) expected += g->manhattan(v, goals[i]);  // open grid
+    for (VertexId v = 0; v < g->num_vertices(); v += 13)
+      expected += g->manhattan(v, goals[i]);  // open grid
   for (long long s : sums) EXPECT_EQ(s, expected);
 }
 

@@ -13,9 +13,9 @@ const char* kHeader = "id,map,scen,agents,seed,kind\n";
 
 TEST(InstanceIndex, ReadsRowsInFileOrderAndResolvesPaths) {
   test::ScratchDir dir;
-  const std::string path = dir.file(
-      "sub/index.csv", std::string(kHeader) + "b,maps/m.map,scens/b.scen,8,3,eval\n" +
-                           "a,/abs/m.map,scens/a.scen,16,0,target\n");
+  const std::string path =
+      dir.file("sub/index.csv", std::string(kHeader) + "b,maps/m.map,scens/b.scen,8,3,eval\n" +
+                                    "a,/abs/m.map,scens/a.scen,16,0,target\n");
   const InstanceIndex index = read_index(path);
   ASSERT_EQ(index.rows.size(), 2u);
   EXPECT_EQ(index.rows[0].id, "b");
@@ -78,7 +78,8 @@ TEST(InstanceIndex, AMissingColumnIsNamed) {
 TEST(InstanceIndex, WriteSortsByIdAndReadsBack) {
   test::ScratchDir dir;
   const std::string path = dir.path() + "/index.csv";
-  write_index(path, {{"b", "m.map", "b.scen", 2, 7, "k", 0}, {"a", "m.map", "a.scen", 3, 1, "k", 0}});
+  write_index(path,
+              {{"b", "m.map", "b.scen", 2, 7, "k", 0}, {"a", "m.map", "a.scen", 3, 1, "k", 0}});
   const InstanceIndex index = read_index(path);
   ASSERT_EQ(index.rows.size(), 2u);
   EXPECT_EQ(index.rows[0].id, "a");

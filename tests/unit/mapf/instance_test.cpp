@@ -14,8 +14,8 @@ const char* kMap =
     "...@.\n";
 
 std::string scen_line(int sx, int sy, int gx, int gy) {
-  return "0\tm.map\t5\t3\t" + std::to_string(sx) + "\t" + std::to_string(sy) + "\t" + std::to_string(gx) + "\t" +
-         std::to_string(gy) + "\t1\n";
+  return "0\tm.map\t5\t3\t" + std::to_string(sx) + "\t" + std::to_string(sy) + "\t" +
+         std::to_string(gx) + "\t" + std::to_string(gy) + "\t1\n";
 }
 
 struct Files {
@@ -26,7 +26,8 @@ struct Files {
 
 TEST(Instance, LoadsFirstNAgents) {
   Files f;
-  const std::string scen = f.scen(scen_line(0, 0, 2, 2) + scen_line(1, 0, 0, 2) + scen_line(2, 0, 1, 1));
+  const std::string scen =
+      f.scen(scen_line(0, 0, 2, 2) + scen_line(1, 0, 0, 2) + scen_line(2, 0, 1, 1));
   const Instance ins = load_instance(f.map, scen, 2);
   ASSERT_EQ(ins.num_agents(), 2);
   EXPECT_EQ(ins.grid->cell(ins.starts[0]), (Cell{0, 0}));
@@ -42,7 +43,8 @@ TEST(Instance, GoalMayEqualAnotherAgentsStart) {
 TEST(Instance, ReadsMovingAiScenarios) {
   LAGAT_REQUIRE_SHARED();
   const std::string d = test::shared_dir() + "/maps/movingai/";
-  const Instance ins = load_instance(d + "random-32-32-10.map", d + "random-32-32-10-random-1.scen", 400);
+  const Instance ins =
+      load_instance(d + "random-32-32-10.map", d + "random-32-32-10-random-1.scen", 400);
   EXPECT_EQ(ins.num_agents(), 400);
   EXPECT_EQ(ins.grid->cell(ins.starts[0]), (Cell{11, 6}));
   EXPECT_EQ(ins.grid->cell(ins.goals[0]), (Cell{7, 18}));
@@ -61,15 +63,22 @@ void expect_error(const std::string& map, const std::string& scen, int n, const 
 
 TEST(Instance, ClearErrorsForBadScenarios) {
   Files f;
-  expect_error(f.map, f.scen(scen_line(0, 0, 1, 1) + scen_line(7, 0, 1, 2)), 2, "s.scen:3", "off the 5x3 map");
-  expect_error(f.map, f.scen(scen_line(0, 0, 1, 1) + scen_line(3, 0, 1, 2)), 2, "s.scen:3", "on an obstacle");
-  expect_error(f.map, f.scen(scen_line(0, 0, 1, 1) + scen_line(0, 1, 3, 2)), 2, "s.scen:3", "goal (3,2) is on an obstacle");
-  expect_error(f.map, f.scen(scen_line(0, 0, 1, 1) + scen_line(0, 0, 1, 2)), 2, "s.scen:3", "duplicates the start on line 2");
-  expect_error(f.map, f.scen(scen_line(0, 0, 1, 1) + scen_line(0, 1, 1, 1)), 2, "s.scen:3", "duplicates the goal on line 2");
+  expect_error(f.map, f.scen(scen_line(0, 0, 1, 1) + scen_line(7, 0, 1, 2)), 2, "s.scen:3",
+               "off the 5x3 map");
+  expect_error(f.map, f.scen(scen_line(0, 0, 1, 1) + scen_line(3, 0, 1, 2)), 2, "s.scen:3",
+               "on an obstacle");
+  expect_error(f.map, f.scen(scen_line(0, 0, 1, 1) + scen_line(0, 1, 3, 2)), 2, "s.scen:3",
+               "goal (3,2) is on an obstacle");
+  expect_error(f.map, f.scen(scen_line(0, 0, 1, 1) + scen_line(0, 0, 1, 2)), 2, "s.scen:3",
+               "duplicates the start on line 2");
+  expect_error(f.map, f.scen(scen_line(0, 0, 1, 1) + scen_line(0, 1, 1, 1)), 2, "s.scen:3",
+               "duplicates the goal on line 2");
   expect_error(f.map, f.scen(scen_line(0, 0, 4, 1)), 1, "s.scen:2", "unreachable");
-  expect_error(f.map, f.scen(scen_line(0, 0, 1, 1)), 2, "s.scen", "asked for 2 agents, the file has only 1");
+  expect_error(f.map, f.scen(scen_line(0, 0, 1, 1)), 2, "s.scen",
+               "asked for 2 agents, the file has only 1");
   expect_error(f.map, f.scen("0\tm.map\t5\t3\t0\t0\n"), 1, "s.scen:2", "found 6 fields");
-  expect_error(f.map, f.scen("0\tm.map\t5\t3\ta\t0\t1\t1\t1\n"), 1, "s.scen:2", "'a' is not an integer");
+  expect_error(f.map, f.scen("0\tm.map\t5\t3\ta\t0\t1\t1\t1\n"), 1, "s.scen:2",
+               "'a' is not an integer");
   expect_error(f.map, f.scen(""), 0, "s.scen", "no agents");
   expect_error(f.map, f.dir.path() + "/nope.scen", 1, "nope.scen", "cannot open");
 }
@@ -91,7 +100,8 @@ TEST(Instance, CheckInstanceNamesTheAgents) {
 
 TEST(Instance, ScenWriterRoundTrips) {
   Files f;
-  const Instance ins = load_instance(f.map, f.scen(scen_line(0, 0, 2, 2) + scen_line(4, 0, 4, 2)), 2);
+  const Instance ins =
+      load_instance(f.map, f.scen(scen_line(0, 0, 2, 2) + scen_line(4, 0, 4, 2)), 2);
   const std::string text = to_movingai_scen(ins, "m.map");
   EXPECT_NE(text.find("1\tm.map\t5\t3\t0\t0\t2\t2\t4\n"), std::string::npos) << text;
   const Instance back = load_instance(f.map, f.dir.file("t.scen", text), 2);

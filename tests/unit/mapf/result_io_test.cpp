@@ -39,9 +39,11 @@ TEST(ResultIo, MakeResultWritesLacam3FieldsInOrder) {
   const ResultFile r = make_result(ins, to_solution(*ins.grid, cases[0].solution), stats);
   const std::string text = format_result(r);
   EXPECT_EQ(text,
-            "agents=2\nmap_file=ring.map\nsolver=lacam\nsolved=1\nsoc=4\nsoc_lb=4\nmakespan=2\nmakespan_lb=2\n"
+            "agents=2\nmap_file=ring.map\nsolver=lacam\nsolved=1\nsoc=4\nsoc_lb=4\nmakespan="
+            "2\nmakespan_lb=2\n"
             "sum_of_loss=4\nsum_of_loss_lb=4\ncomp_time=12\nseed=7\ncomp_time_initial_solution=3\n"
-            "starts=(0,0),(2,2),\ngoals=(2,0),(0,2),\nsolution=\n0:(0,0),(2,2),\n1:(1,0),(1,2),\n2:(2,0),(0,2),\n");
+            "starts=(0,0),(2,2),\ngoals=(2,0),(0,2),\nsolution=\n0:(0,0),(2,2),\n1:(1,0),(1,2),\n2:"
+            "(2,0),(0,2),\n");
   const std::string out = dir.path() + "/sub/result.txt";
   write_result(out, r);
   EXPECT_EQ(read_file(out), text);
@@ -51,8 +53,8 @@ TEST(ResultIo, MakeResultWritesLacam3FieldsInOrder) {
 TEST(ResultIo, UnsolvedResultHasNoSolutionLines) {
   test::ScratchDir dir;
   const auto cases = test::ring_cases();
-  const Instance ins =
-      load_instance(dir.file("ring.map", test::kRingMap), dir.file("a.scen", test::scen_of(cases[0])), 0);
+  const Instance ins = load_instance(dir.file("ring.map", test::kRingMap),
+                                     dir.file("a.scen", test::scen_of(cases[0])), 0);
   const ResultFile r = make_result(ins, Solution{}, SolveStats{});
   EXPECT_EQ(*r.find("solved"), "0");
   EXPECT_EQ(*r.find("soc_lb"), "4");
@@ -65,8 +67,8 @@ TEST(ResultIo, UnsolvedResultHasNoSolutionLines) {
 TEST(ResultIo, CheckRejectsFalseClaims) {
   test::ScratchDir dir;
   const auto cases = test::ring_cases();
-  const Instance ins =
-      load_instance(dir.file("ring.map", test::kRingMap), dir.file("a.scen", test::scen_of(cases[0])), 0);
+  const Instance ins = load_instance(dir.file("ring.map", test::kRingMap),
+                                     dir.file("a.scen", test::scen_of(cases[0])), 0);
   ResultFile r = test::result_of(cases[0]);
   EXPECT_TRUE(check_result(ins, r).valid);
   r.set("soc", "3");
@@ -75,7 +77,8 @@ TEST(ResultIo, CheckRejectsFalseClaims) {
   EXPECT_NE(c.problem.find("soc=3"), std::string::npos) << c.problem;
 }
 
-void expect_parse_error(const std::string& text, const std::string& where, const std::string& what) {
+void expect_parse_error(const std::string& text, const std::string& where,
+                        const std::string& what) {
   try {
     parse_result(text, "r.txt");
     FAIL() << text;

@@ -32,7 +32,8 @@ TEST_F(SolveCheck, ValidAndEachViolation) {
     } else {
       EXPECT_EQ(rc, 1) << c.name << ": " << out;
       EXPECT_NE(out.find(to_string(c.kind)), std::string::npos) << c.name << ": " << out;
-      EXPECT_NE(out.find("step " + std::to_string(c.step)), std::string::npos) << c.name << ": " << out;
+      EXPECT_NE(out.find("step " + std::to_string(c.step)), std::string::npos)
+          << c.name << ": " << out;
     }
   }
 }
@@ -45,8 +46,9 @@ TEST_F(SolveCheck, AcceptsBothLacam3Fixtures) {
       {"lacam3_random-32-32-10_random-1_N400_t10.txt", "soc_lb="}};
   for (const auto& [name, expect] : fixtures) {
     std::string out;
-    const int rc = test::run_command(solve_bin() + " check -m " + maps + "random-32-32-10.map -i " + maps +
-                                         "random-32-32-10-random-1.scen " + test::shared_dir() + "/fixtures/" + name,
+    const int rc = test::run_command(solve_bin() + " check -m " + maps + "random-32-32-10.map -i " +
+                                         maps + "random-32-32-10-random-1.scen " +
+                                         test::shared_dir() + "/fixtures/" + name,
                                      &out);
     EXPECT_EQ(rc, 0) << name << ": " << out;
     EXPECT_NE(out.find(expect), std::string::npos) << out;
@@ -60,13 +62,20 @@ TEST_F(SolveCheck, MalformedInputIsAClearErrorNotACrash) {
   const std::string bad = dir.file("bad.txt", "agents=2\nsolution=\nfoo\n");
   const std::string bad_map = dir.file("bad.map", "type octile\nheight 2\nwidth 3\nmap\n...\n");
   std::string out;
-  EXPECT_EQ(test::run_command(solve_bin() + " check -m " + map + " -i " + scen + " " + bad, &out), 2);
+  EXPECT_EQ(test::run_command(solve_bin() + " check -m " + map + " -i " + scen + " " + bad, &out),
+            2);
   EXPECT_NE(out.find("bad.txt:3"), std::string::npos) << out;
-  EXPECT_EQ(test::run_command(solve_bin() + " check -m " + bad_map + " -i " + scen + " " + good, &out), 2);
+  EXPECT_EQ(
+      test::run_command(solve_bin() + " check -m " + bad_map + " -i " + scen + " " + good, &out),
+      2);
   EXPECT_NE(out.find("bad.map"), std::string::npos) << out;
-  EXPECT_EQ(test::run_command(solve_bin() + " check -m " + map + " -i " + scen + " -N 5 " + good, &out), 2);
+  EXPECT_EQ(
+      test::run_command(solve_bin() + " check -m " + map + " -i " + scen + " -N 5 " + good, &out),
+      2);
   EXPECT_NE(out.find("only 2"), std::string::npos) << out;
-  EXPECT_NE(test::run_command(solve_bin() + " check -m " + map + " -i " + scen + " missing.txt", &out), 0);
+  EXPECT_NE(
+      test::run_command(solve_bin() + " check -m " + map + " -i " + scen + " missing.txt", &out),
+      0);
 }
 
 }  // namespace

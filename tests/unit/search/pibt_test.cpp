@@ -29,7 +29,8 @@ TEST(Pibt, StepIsCollisionFreeAndMovesTowardGoals) {
   for (int i = 0; i < ins.num_agents(); ++i) prio[i] = i * 0.01f;
   for (int t = 0; t < 300 && from != ins.goals; ++t) {
     // PIBT's dynamic priorities: +1 per step away from the goal, reset at it.
-    for (int i = 0; i < ins.num_agents(); ++i) prio[i] = from[i] != ins.goals[i] ? prio[i] + 1 : prio[i] - int(prio[i]);
+    for (int i = 0; i < ins.num_agents(); ++i)
+      prio[i] = from[i] != ins.goals[i] ? prio[i] + 1 : prio[i] - int(prio[i]);
     std::vector<int> order = identity(ins.num_agents());
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return prio[a] > prio[b]; });
     Config to(ins.num_agents(), kNoVertex);
@@ -78,7 +79,10 @@ TEST(Pibt, SwapSolvesCorridorWithPocket) {
 }
 
 struct StayFirst : Guidance {
-  explicit StayFirst(int n) { scores.assign(n * kNumActions, 0.0f); for (int i = 0; i < n; ++i) scores[i * 5] = 1; }
+  explicit StayFirst(int n) {
+    scores.assign(n * kNumActions, 0.0f);
+    for (int i = 0; i < n; ++i) scores[i * 5] = 1;
+  }
 };
 
 TEST(Pibt, GuidanceOrdersCandidatesUnlessUnguided) {

@@ -13,8 +13,11 @@ TEST(Shortcut, DropsDetoursAndKeepsValidity) {
   const Instance ins = test::instance_of(g, {{0, 0}, {3, 1}}, {{1, 0}, {3, 0}});
   // Agent 0 wanders right and back before stepping to its goal; agent 1 waits.
   const auto v = [&](int x, int y) { return g->vertex(x, y); };
-  const Solution wandering = {{v(0, 0), v(3, 1)}, {v(0, 1), v(3, 1)}, {v(0, 0), v(3, 1)},
-                              {v(1, 0), v(3, 1)}, {v(1, 0), v(3, 0)}};
+  const Solution wandering = {{v(0, 0), v(3, 1)},
+                              {v(0, 1), v(3, 1)},
+                              {v(0, 0), v(3, 1)},
+                              {v(1, 0), v(3, 1)},
+                              {v(1, 0), v(3, 0)}};
   ASSERT_FALSE(find_violation(ins, wandering));
   const Solution s = shortcut(*g, wandering, 8);
   EXPECT_FALSE(find_violation(ins, s));

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "lagat/dataset/trajectory_data.hpp"
-#include "lagat/mapf/instance_index.hpp"
 #include "lagat/mapf/instance.hpp"
+#include "lagat/mapf/instance_index.hpp"
 #include "lagat/mapf/solution.hpp"
 #include "lagat/model/model_config.hpp"
 #include "lagat/util/atomic_file.hpp"

@@ -49,11 +49,11 @@ using TableRow = std::vector<std::string>;
 enum class TaskOutcome { kSkipped, kSolved, kUnsolved };
 
 struct BatchSummary {
-  int tasks = 0;     // tasks of this shard
-  int skipped = 0;   // done by an earlier run
-  int solved = 0;    // solved in this run
-  int unsolved = 0;  // not solved in this run
-  int errors = 0;    // could not be loaded or failed (logged)
+  int tasks = 0;                 // tasks of this shard
+  int skipped = 0;               // done by an earlier run
+  int solved = 0;                // solved in this run
+  int unsolved = 0;              // not solved in this run
+  int errors = 0;                // could not be loaded or failed (logged)
   std::string describe() const;  // "N tasks: s solved, k skipped (done before), ..."
 };
 

@@ -32,7 +32,8 @@ void write_shared_map(const std::string& out_dir, const std::string& rel, const 
 // (0: all cores). Every instance passes check_instance before it is written.
 // per_instance_maps: each instance writes its own map (spec.map) before its scen.
 // Then writes the shard's index (shard_file_name("index", shard)) with one row per owned instance.
-RunSummary write_instances(const std::string& out_dir, const std::vector<InstanceSpec>& plan, const Shard& shard,
-                           int jobs, const MakeInstance& make, bool per_instance_maps, bool progress);
+RunSummary write_instances(const std::string& out_dir, const std::vector<InstanceSpec>& plan,
+                           const Shard& shard, int jobs, const MakeInstance& make,
+                           bool per_instance_maps, bool progress);
 
 }  // namespace lagat::gen

@@ -59,6 +59,7 @@ std::vector<InstanceSpec> eval_plan(const FixedMapOptions& o);
 // all from instance_rng(spec.seed, spec.id). Throws lagat::Error after max_map_draws failures.
 Instance make_pretrain_instance(const InstanceSpec& spec, const PretrainOptions& o);
 // Agents for `spec` on a fixed map, from instance_rng(spec.seed, spec.id).
-Instance make_fixed_map_instance(const InstanceSpec& spec, std::shared_ptr<const Grid> grid, Placement p);
+Instance make_fixed_map_instance(const InstanceSpec& spec, std::shared_ptr<const Grid> grid,
+                                 Placement p);
 
 }  // namespace lagat::gen

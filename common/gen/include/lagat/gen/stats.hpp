@@ -11,8 +11,8 @@ namespace lagat::gen {
 struct InstanceStats {
   static constexpr double kBin = 0.02;  // obstacle-ratio histogram bin width
   long long instances = 0;
-  long long invalid = 0;                // failed to load or failed the instance checks
-  std::vector<std::string> problems;    // the first few of those, with file and reason
+  long long invalid = 0;              // failed to load or failed the instance checks
+  std::vector<std::string> problems;  // the first few of those, with file and reason
   std::map<std::string, long long> by_kind;
   std::map<std::pair<int, int>, long long> by_size;  // (width, height)
   std::map<int, long long> by_agents;

@@ -19,14 +19,14 @@
 namespace lagat {
 
 struct RolloutOptions {
-  int max_steps = 1000;   // steps before giving up
-  bool swap = false;      // lacam3's swap operation inside the shield (CS-PIBT: off)
-  uint64_t seed = 0;      // PIBT priority tie-breakers (and unguided ties)
+  int max_steps = 1000;  // steps before giving up
+  bool swap = false;     // lacam3's swap operation inside the shield (CS-PIBT: off)
+  uint64_t seed = 0;     // PIBT priority tie-breakers (and unguided ties)
   size_t encoder_cache = EncoderCache::kDefaultCapacity;  // ConfigScorer's; 0: none
 };
 
 struct RolloutResult {
-  Solution plan;          // plan[0] = ins.starts, one configuration per step
+  Solution plan;  // plan[0] = ins.starts, one configuration per step
   bool reached_goals = false;
   int steps = 0;
   double elapsed_ms = 0;

@@ -20,9 +20,9 @@
 namespace lagat {
 
 struct DeadlockStats {
-  long long checks = 0;        // new nodes examined
-  long long agents_marked = 0; // additions to unguided sets
-  long long reopened = 0;      // ancestors reset and pushed back on OPEN
+  long long checks = 0;         // new nodes examined
+  long long agents_marked = 0;  // additions to unguided sets
+  long long reopened = 0;       // ancestors reset and pushed back on OPEN
 };
 
 class DeadlockDetector : public NodeHook {

@@ -20,9 +20,9 @@
 namespace lagat {
 
 struct GuidanceStats {
-  long long calls = 0;        // model calls (= guided high-level nodes)
-  double featurise_ms = 0;    // observations + graph
-  double inference_ms = 0;    // model forward passes
+  long long calls = 0;           // model calls (= guided high-level nodes)
+  double featurise_ms = 0;       // observations + graph
+  double inference_ms = 0;       // model forward passes
   long long encoder_hits = 0;    // agents whose encoding came from the EncoderCache
   long long encoder_misses = 0;  // agents the CNN encoded (all of them without a cache)
 };

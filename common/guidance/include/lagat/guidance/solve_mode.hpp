@@ -23,7 +23,7 @@ struct SolveOptions {
   // lagat: unguided LaCAM races the guided search to the first solution (unguided_rival.hpp);
   // --no-fallback: the paper's Algorithm 2 alone
   bool fallback = true;
-  int max_steps = 1000;            // cspibt: step limit
+  int max_steps = 1000;                                   // cspibt: step limit
   size_t encoder_cache = EncoderCache::kDefaultCapacity;  // lagat, cspibt: 0 off (exact)
   // lagat, lacam-star: what picks the answer (SearchConfig::objective; loss = lacam3's)
   Objective objective = SearchConfig{}.objective;

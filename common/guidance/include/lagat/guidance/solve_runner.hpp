@@ -16,15 +16,15 @@
 namespace lagat {
 
 struct SolveRun {
-  SearchResult search;   // search.solution is empty unless it passed find_violation
-  ResultFile result;     // solved=0 when unsolved
-  std::string problem;   // non-empty when a solver returned an invalid solution (a bug)
+  SearchResult search;  // search.solution is empty unless it passed find_violation
+  ResultFile result;    // solved=0 when unsolved
+  std::string problem;  // non-empty when a solver returned an invalid solution (a bug)
   GuidanceStats guidance;
   DeadlockStats deadlock;
 };
 
 // `model` is required by lagat and cspibt (lagat::Error otherwise).
-SolveRun run_solver(const Instance& ins, const SolveOptions& options, const ActionModel* model, int seed,
-                    double time_limit_ms);
+SolveRun run_solver(const Instance& ins, const SolveOptions& options, const ActionModel* model,
+                    int seed, double time_limit_ms);
 
 }  // namespace lagat

@@ -31,9 +31,13 @@ class Grid {
   const std::string& name() const { return name_; }  // file name the grid came from
 
   bool in_bounds(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
-  bool is_free(int x, int y) const { return in_bounds(x, y) && id_of_[y * width_ + x] != kNoVertex; }
+  bool is_free(int x, int y) const {
+    return in_bounds(x, y) && id_of_[y * width_ + x] != kNoVertex;
+  }
   // kNoVertex for blocked or out-of-bounds cells.
-  VertexId vertex(int x, int y) const { return in_bounds(x, y) ? id_of_[y * width_ + x] : kNoVertex; }
+  VertexId vertex(int x, int y) const {
+    return in_bounds(x, y) ? id_of_[y * width_ + x] : kNoVertex;
+  }
   VertexId vertex(const Cell& c) const { return vertex(c.x, c.y); }
   Cell cell(VertexId v) const { return cell_of_[v]; }
   int x(VertexId v) const { return cell_of_[v].x; }

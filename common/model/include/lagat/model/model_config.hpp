@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "lagat/mapf/action.hpp"      // Action, kNumActions: the logits' order
+#include "lagat/mapf/action.hpp"     // Action, kNumActions: the logits' order
 #include "lagat/obs/comm_graph.hpp"  // CommGraph::kEdgeFeatures
 #include "lagat/obs/obs_spec.hpp"    // ObsSpec: R_obs, R_comm, 4 channels
 

@@ -24,7 +24,8 @@ class HNode {
  public:
   // `config` must outlive the node (the explored table owns it). Priorities as
   // PIBT: +1 per step away from the goal, back to the fractional tie-breaker at it.
-  HNode(const Config& config, HNode* parent, int g, int h, const DistTable& dist, std::mt19937_64& rng);
+  HNode(const Config& config, HNode* parent, int g, int h, const DistTable& dist,
+        std::mt19937_64& rng);
 
   const Config& config() const { return *config_; }
   HNode* parent() const { return parent_; }

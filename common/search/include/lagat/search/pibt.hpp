@@ -18,7 +18,7 @@ namespace lagat {
 
 // What orders the candidates at one high-level node.
 struct StepPreference {
-  const Guidance* guidance = nullptr;        // nullptr: default for everyone
+  const Guidance* guidance = nullptr;           // nullptr: default for everyone
   const std::vector<char>* unguided = nullptr;  // agents that ignore `guidance`
   bool guided(int i) const {
     return guidance != nullptr && !(unguided != nullptr && !unguided->empty() && (*unguided)[i]);
@@ -29,12 +29,14 @@ class Pibt {
  public:
   // `scatter` may be nullptr (no space-utilisation hints). Not thread-safe: one
   // Pibt per thread; its random stream is its own.
-  Pibt(const Instance& ins, const DistTable& dist, uint64_t seed, bool swap, const Scatter* scatter);
+  Pibt(const Instance& ins, const DistTable& dist, uint64_t seed, bool swap,
+       const Scatter* scatter);
 
   // Fills `to` (kNoVertex = undecided; other entries are constraints to honour)
   // with a collision-free successor of `from`, planning agents in `order`.
   // Returns false when the constraints conflict or PIBT fails.
-  bool step(const Config& from, Config& to, const std::vector<int>& order, const StepPreference& pref);
+  bool step(const Config& from, Config& to, const std::vector<int>& order,
+            const StepPreference& pref);
 
  private:
   bool plan(int i, const Config& from, Config& to);
@@ -51,7 +53,7 @@ class Pibt {
   bool swap_;
   const Scatter* scatter_;
   StepPreference pref_;
-  std::vector<int> occ_now_, occ_next_;  // vertex -> agent or -1
+  std::vector<int> occ_now_, occ_next_;                  // vertex -> agent or -1
   std::vector<std::array<VertexId, kNumActions>> cand_;  // per agent, sorted candidates
 };
 

@@ -6,9 +6,9 @@
 #include <memory>
 #include <vector>
 
+#include "lagat/mapf/action.hpp"
 #include "lagat/mapf/config.hpp"
 #include "lagat/mapf/grid.hpp"
-#include "lagat/mapf/action.hpp"
 
 namespace lagat {
 
@@ -19,7 +19,9 @@ namespace lagat {
 struct Guidance {
   virtual ~Guidance() = default;
   std::vector<float> scores;  // num_agents * kNumActions, scores[i * 5 + action]
-  float score(int agent, Action a) const { return scores[agent * kNumActions + static_cast<int>(a)]; }
+  float score(int agent, Action a) const {
+    return scores[agent * kNumActions + static_cast<int>(a)];
+  }
 };
 
 class HNode;

@@ -23,7 +23,7 @@ class ScatterCollisions {
  private:
   int goal_collisions_after(VertexId v, int t) const;
   std::vector<std::vector<std::vector<int>>> body_;  // vertex -> time -> agents
-  std::vector<std::vector<int>> last_;               // vertex -> arrival times of paths ending there
+  std::vector<std::vector<int>> last_;  // vertex -> arrival times of paths ending there
   long long collisions_ = 0;
 };
 

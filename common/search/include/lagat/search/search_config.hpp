@@ -16,10 +16,10 @@ struct SearchConfig {
   // greedy and makes far longer plans (docs/search.md; lagat's addition).
   int pibt_num = 0;
   double crowded_density = 0.6;
-  bool scatter = true;          // space-utilisation optimisation (SUO)
-  int scatter_margin = 10;      // SUO allows paths up to dist + margin
-  bool refiner = true;          // anytime improvement helpers (LNS refinement + recursive LaCAM*)
-  int refiner_num = 0;          // helper threads; 0 = one per spare hardware thread (at least 1)
+  bool scatter = true;      // space-utilisation optimisation (SUO)
+  int scatter_margin = 10;  // SUO allows paths up to dist + margin
+  bool refiner = true;      // anytime improvement helpers (LNS refinement + recursive LaCAM*)
+  int refiner_num = 0;      // helper threads; 0 = one per spare hardware thread (at least 1)
   // LNS: agents replanned together (at most), and SIPP's label budget per replanned
   // agent; the defaults are RefinerConfig's (lacam3's 30; 1e6).
   int refiner_group_size = RefinerConfig{}.max_group_size;

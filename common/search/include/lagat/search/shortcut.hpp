@@ -12,7 +12,8 @@
 namespace lagat {
 
 // True when `b` can follow `a` in one step (both collision-free configurations).
-bool is_one_step(const Grid& g, const Config& a, const Config& b, std::vector<int>* occupant_scratch);
+bool is_one_step(const Grid& g, const Config& a, const Config& b,
+                 std::vector<int>* occupant_scratch);
 
 // Greedy: from each kept configuration, jump to the farthest one within `window`
 // steps that is one step away. Returns `plan` unchanged when nothing is skipped.

@@ -10,7 +10,8 @@ namespace lagat {
 // Calls `write(out)`; on success renames the temporary onto `path`, creating
 // parent directories. On any exception the temporary is removed and the
 // exception propagates; `path` is untouched.
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write);
 void write_file_atomically(const std::string& path, const std::string& contents);
 
 // Creates `dir` and its parents; throws lagat::Error on failure.

@@ -14,7 +14,8 @@ class Deadline {
       : start_(std::chrono::steady_clock::now()), limit_ms_(limit_ms) {}
 
   double elapsed_ms() const {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
+        .count();
   }
   double remaining_ms() const { return limit_ms_ - elapsed_ms(); }
   bool expired() const { return elapsed_ms() >= limit_ms_; }
