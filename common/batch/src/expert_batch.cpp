@@ -107,16 +107,8 @@ TaskOutcome ExpertBatch::solve(const BatchTask& task) {
 
 BatchSummary run_expert_batch(const ExpertBatchOptions& o) {
   if (o.timeouts_s.empty()) throw Error("expert: --timeouts is empty");
-  BatchPlan plan;
-  plan.stage = "expert";
-  plan.index_path = o.index_path;
-  plan.out_dir = o.out_dir;
-  plan.table_stem = "expert";
-  plan.header = kHeader;
+  BatchPlan plan("expert", "expert", kHeader, o);
   plan.previous_from_all_tables = true;
-  plan.shard = o.shard;
-  plan.jobs = o.jobs;
-  plan.progress = o.progress;
   BatchRunner runner(plan);
   ensure_directory(o.out_dir + "/solutions");
   spdlog::info("expert: {} instances in shard {} of {}", runner.tasks().size(), o.shard.str(),

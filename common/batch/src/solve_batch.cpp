@@ -130,18 +130,10 @@ TaskOutcome SolveBatch::solve(const BatchTask& task, std::unique_ptr<ActionModel
 
 BatchSummary run_solve_batch(const SolveBatchOptions& o) {
   if (o.solvers.empty()) throw Error("solve: no solver given");
-  BatchPlan plan;
-  plan.stage = "solve";
-  plan.index_path = o.index_path;
-  plan.out_dir = o.out_dir;
-  plan.table_stem = "results";
-  plan.header = kHeader;
+  BatchPlan plan("solve", "results", kHeader, o);
   plan.variants.clear();
   for (const auto& s : o.solvers) plan.variants.push_back(s.name());
   plan.variant_column = kSolver;
-  plan.shard = o.shard;
-  plan.jobs = o.jobs;
-  plan.progress = o.progress;
   BatchRunner runner(plan);
   for (const auto& s : o.solvers) ensure_directory(o.out_dir + "/results/" + s.name());
   spdlog::info("solve: {} runs ({} solvers) in shard {} of {}, {} s each", runner.tasks().size(),

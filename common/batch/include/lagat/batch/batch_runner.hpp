@@ -11,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lagat/mapf/grid_cache.hpp"
@@ -20,10 +21,26 @@
 
 namespace lagat {
 
-struct BatchPlan {
-  std::string stage;       // "expert", "solve": log lines and the progress bar
+// What every batch stage takes from its command line (--index, --out, --jobs,
+// --shard, --no-progress); the stages' options extend it.
+struct BatchInput {
   std::string index_path;  // index.csv (lagat/mapf/instance_index.hpp)
   std::string out_dir;
+  int jobs = 1;  // tasks run at once
+  Shard shard;
+  bool progress = true;
+};
+
+struct BatchPlan : BatchInput {
+  BatchPlan() = default;
+  BatchPlan(std::string stage_name, std::string stem, std::vector<std::string> columns,
+            const BatchInput& input)
+      : BatchInput(input),
+        stage(std::move(stage_name)),
+        table_stem(std::move(stem)),
+        header(std::move(columns)) {}
+
+  std::string stage;       // "expert", "solve": log lines and the progress bar
   std::string table_stem;  // the summary table: <stem>.csv, or <stem>.shard-i-of-N.csv
   std::vector<std::string> header;
   // Tasks per index row, in this order (solve: the solver names); one unnamed by default.
@@ -32,9 +49,6 @@ struct BatchPlan {
   // Earlier rows come from the tables of every shard count (expert: a later unsharded
   // run skips what the array tasks did), not only this shard's own table (solve).
   bool previous_from_all_tables = false;
-  Shard shard;
-  int jobs = 1;
-  bool progress = true;
 };
 
 struct BatchTask {

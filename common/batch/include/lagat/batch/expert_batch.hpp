@@ -16,14 +16,9 @@
 
 namespace lagat {
 
-struct ExpertBatchOptions {
-  std::string index_path;
-  std::string out_dir;
+struct ExpertBatchOptions : BatchInput {  // jobs: instances solved at once
   std::vector<double> timeouts_s{1, 5, 15, 60};
-  int jobs = 1;  // instances solved at once
-  Shard shard;
   SearchConfig search;
-  bool progress = true;
 };
 
 // Throws lagat::Error on a bad index.csv or empty timeouts.

@@ -20,14 +20,9 @@
 
 namespace lagat {
 
-struct SolveBatchOptions {
-  std::string index_path;
-  std::string out_dir;
+struct SolveBatchOptions : BatchInput {  // jobs: runs at once (each worker has its own model)
   std::vector<SolveOptions> solvers;
   double time_limit_s = 30;
-  int jobs = 1;  // instances solved at once (each worker has its own model)
-  Shard shard;
-  bool progress = true;
   // Called once per worker thread when a solver needs a model (nullptr: none given).
   std::function<std::unique_ptr<ActionModel>()> make_model;
   // Written into the result file of every run that uses the model (e.g. which model).
