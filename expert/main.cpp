@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lagat/batch/expert_batch.hpp"
+#include "lagat/cli/stage_flags.hpp"
 #include "lagat/gen/layouts.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/result_io.hpp"
@@ -22,10 +23,9 @@
 namespace {
 
 struct Flags {
-  std::string map, scen, out = "result.txt", index, out_dir, timeouts = "1,5,15,60", shard;
-  int agents = 0, seed = 0, verbose = 1, jobs = 1;
-  double time_limit_s = 3;
-  bool no_progress = false;
+  lagat::InstanceFlags instance;
+  lagat::BatchFlags batch;
+  std::string timeouts = "1,5,15,60";
   lagat::SearchFlags search;
   std::vector<std::pair<CLI::Option*, std::string>> search_options;  // option, SearchConfig field
 };
@@ -115,7 +115,7 @@ lagat::SearchConfig search_config(Flags& f) {
   return lagat::to_search_config(f.search);
 }
 
-int solve_one(const Flags& f, const lagat::SearchConfig& cfg) {
+int solve_one(const lagat::InstanceFlags& f, const lagat::SearchConfig& cfg) {
   const lagat::gen::ResolvedMap map = lagat::gen::resolve_map(f.map);
   lagat::Instance ins = lagat::load_instance(map.grid, f.scen, f.agents);
   ins.map_path = f.map;
@@ -139,12 +139,8 @@ int solve_one(const Flags& f, const lagat::SearchConfig& cfg) {
 
 int solve_batch(const Flags& f, const lagat::SearchConfig& cfg) {
   lagat::ExpertBatchOptions o;
-  o.index_path = f.index;
-  o.out_dir = f.out_dir;
-  o.jobs = f.jobs;
-  o.shard = lagat::parse_shard(f.shard);
+  static_cast<lagat::BatchInput&>(o) = f.batch.input();
   o.search = cfg;
-  o.progress = !f.no_progress;
   o.timeouts_s.clear();
   for (const auto& part : lagat::split(f.timeouts, ',')) {
     const auto v = lagat::parse_double(lagat::trim(part));
@@ -167,39 +163,21 @@ int main(int argc, char** argv) {
       "[--shard i/N]\n"
       "Exit status: 0 solved / batch complete, 3 single instance unsolved, 1 errors."};
   Flags f;
-  app.add_option("-m,--map", f.map,
-                 "MovingAI .map file or a built-in layout name (e.g. dense-warehouse)");
-  app.add_option("-i,--scen", f.scen, "MovingAI .scen file");
-  app.add_option("-N,--num", f.agents, "number of agents (first N of the scen)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("-t,--time_limit_sec", f.time_limit_s, "time limit in seconds")
-      ->capture_default_str();
-  app.add_option("-o,--output", f.out, "result file (lacam3 format)")->capture_default_str();
-  app.add_option("-s,--seed", f.seed, "random seed")->capture_default_str();
-  app.add_option("-v,--verbose", f.verbose, "0 warnings, 1 info, 2 debug")->capture_default_str();
-  app.add_option("--index", f.index, "batch: index.csv of the instances");
-  app.add_option("--out", f.out_dir, "batch: output directory (solutions/, expert.csv)");
+  f.instance.time_limit_s = 3;
+  lagat::add_instance_flags(app, f.instance, "time limit in seconds", "random seed");
+  lagat::add_batch_flags(app, f.batch, "batch: output directory (solutions/, expert.csv)");
   app.add_option("--timeouts", f.timeouts, "batch: staged time limits in seconds")
       ->capture_default_str();
-  app.add_option("--jobs", f.jobs, "batch: instances solved at once")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  app.add_option("--shard", f.shard,
-                 "batch: i/N, this job's share (default: SLURM array variables)");
-  app.add_flag("--no-progress", f.no_progress, "batch: no progress bar");
   add_search_flags(app, f);
   CLI11_PARSE(app, argc, argv);
-  lagat::init_logging(f.verbose);
+  lagat::init_logging(f.instance.verbose);
   try {
     const lagat::SearchConfig cfg = search_config(f);
-    if (!f.index.empty()) {
-      if (f.out_dir.empty()) throw lagat::Error("--index needs --out DIR");
-      return solve_batch(f, cfg);
-    }
-    if (f.map.empty() || f.scen.empty() || f.agents <= 0)
+    if (f.batch.given()) return solve_batch(f, cfg);
+    if (!f.instance.complete())
       throw lagat::Error(
           "give -m MAP -i SCEN -N n (one instance) or --index FILE --out DIR (batch); see --help");
-    return solve_one(f, cfg);
+    return solve_one(f.instance, cfg);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "expert: %s\n", e.what());
     return 1;

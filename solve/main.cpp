@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "lagat/batch/solve_batch.hpp"
+#include "lagat/cli/stage_flags.hpp"
 #include "lagat/gen/layouts.hpp"
 #include "lagat/guidance/solve_runner.hpp"
 #include "lagat/inference/policy.hpp"
@@ -44,13 +45,13 @@ int run_check(const std::string& map, const std::string& scen, int n,
 }
 
 struct Flags {
-  std::string map, scen, out = "result.txt", index, out_dir, shard, modes = "lagat", label;
+  lagat::InstanceFlags instance;
+  lagat::BatchFlags batch;
+  std::string modes = "lagat", label;
   std::string model, models_dir = "models", device = "cpu", backend = "eigen";
   std::string model_choice = "given";  // given, fine-tuned, pre-trained
-  int agents = 0, seed = 0, verbose = 1, jobs = 1, threads = 1;
-  double time_limit_s = 30;
-  bool no_dd = false, no_lns = false, no_fallback = false, no_progress = false,
-       channels_last = true;
+  int threads = 1;
+  bool no_dd = false, no_lns = false, no_fallback = false, channels_last = true;
   lagat::SolveOptions base;
 };
 
@@ -143,9 +144,9 @@ std::unique_ptr<lagat::ActionModel> action_model(std::shared_ptr<const lagat::Po
 
 int solve_one(const Flags& flags, const lagat::SolveOptions& o) {
   Flags f = flags;
-  const lagat::gen::ResolvedMap map = lagat::gen::resolve_map(f.map);
-  lagat::Instance ins = lagat::load_instance(map.grid, f.scen, f.agents);
-  ins.map_path = f.map;
+  const lagat::gen::ResolvedMap map = lagat::gen::resolve_map(f.instance.map);
+  lagat::Instance ins = lagat::load_instance(map.grid, f.instance.scen, f.instance.agents);
+  ins.map_path = f.instance.map;
   std::unique_ptr<lagat::ActionModel> model;
   if (o.needs_model()) {
     pick_model(&f, map.grid.get());
@@ -154,14 +155,15 @@ int solve_one(const Flags& flags, const lagat::SolveOptions& o) {
     model = action_model(policy);
   }
   spdlog::info("solve: {} with {} agents on {}, limit {} s", o.name(), ins.num_agents(), map.name,
-               f.time_limit_s);
-  lagat::SolveRun run = lagat::run_solver(ins, o, model.get(), f.seed, f.time_limit_s * 1000.0);
+               f.instance.time_limit_s);
+  lagat::SolveRun run =
+      lagat::run_solver(ins, o, model.get(), f.instance.seed, f.instance.time_limit_s * 1000.0);
   if (!run.problem.empty()) throw lagat::Error(run.problem);
   if (o.needs_model()) {
     run.result.set("model", f.model);
     run.result.set("model_choice", f.model_choice);
   }
-  lagat::write_result(f.out, run.result);
+  lagat::write_result(f.instance.out, run.result);
   const auto& s = run.search;
   if (o.needs_model())
     spdlog::info(
@@ -171,30 +173,26 @@ int solve_one(const Flags& flags, const lagat::SolveOptions& o) {
         run.guidance.encoder_hits, run.guidance.encoder_hits + run.guidance.encoder_misses);
   if (!s.solved()) {
     spdlog::warn("solve: no solution ({:.0f} ms){}; wrote {}", s.elapsed_ms,
-                 s.exhausted ? ", search space exhausted" : "", f.out);
+                 s.exhausted ? ", search space exhausted" : "", f.instance.out);
     return 3;
   }
   spdlog::info(
       "solve: soc={} (lb {}), first solution at {:.0f} ms (sum_of_loss {}), final sum_of_loss {}; "
       "wrote {}",
       *run.result.find("soc"), *run.result.find("soc_lb"), s.time_initial_ms, s.cost_initial,
-      s.cost, f.out);
+      s.cost, f.instance.out);
   return 0;
 }
 
 int solve_batch(const Flags& flags, const std::vector<lagat::SolveOptions>& s) {
   Flags f = flags;
   lagat::SolveBatchOptions o;
-  o.index_path = f.index;
-  o.out_dir = f.out_dir;
+  static_cast<lagat::BatchInput&>(o) = f.batch.input();
   o.solvers = s;
-  o.time_limit_s = f.time_limit_s;
-  o.jobs = f.jobs;
-  o.shard = lagat::parse_shard(f.shard);
-  o.progress = !f.no_progress;
+  o.time_limit_s = f.instance.time_limit_s;
   if (any_needs_model(s)) {
     if (f.model.empty()) {
-      pick_model(&f, single_grid_of_index(f.index).get());
+      pick_model(&f, single_grid_of_index(f.batch.index).get());
     }
     o.model_fields = {{"model", f.model}, {"model_choice", f.model_choice}};
     // One policy (its weights read once) for every job: a forward pass is const and
@@ -226,17 +224,8 @@ struct CheckCommand {
 };
 
 void add_instance_flags(CLI::App& app, Flags& f) {
-  app.add_option("-m,--map", f.map,
-                 "MovingAI .map file or a built-in layout name (e.g. dense-warehouse)");
-  app.add_option("-i,--scen", f.scen, "MovingAI .scen file");
-  app.add_option("-N,--num", f.agents, "number of agents (first N of the scen)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("-t,--time_limit_sec", f.time_limit_s, "time limit in seconds (per run)")
-      ->capture_default_str();
-  app.add_option("-o,--output", f.out, "result file (lacam3 format)")->capture_default_str();
-  app.add_option("-s,--seed", f.seed, "random seed (batch: the index's seed column)")
-      ->capture_default_str();
-  app.add_option("-v,--verbose", f.verbose, "0 warnings, 1 info, 2 debug")->capture_default_str();
+  lagat::add_instance_flags(app, f.instance, "time limit in seconds (per run)",
+                            "random seed (batch: the index's seed column)");
   app.add_option("--mode", f.modes, "lagat, lacam, lacam-star or cspibt (batch: a comma list)")
       ->capture_default_str();
 }
@@ -295,17 +284,6 @@ void add_solver_flags(CLI::App& app, Flags& f) {
                  "solver name in outputs (e.g. lagat-no-finetune for another model)");
 }
 
-void add_batch_flags(CLI::App& app, Flags& f) {
-  app.add_option("--index", f.index, "batch: index.csv of the instances");
-  app.add_option("--out", f.out_dir, "batch: output directory (results/, results.csv)");
-  app.add_option("--jobs", f.jobs, "batch: instances solved at once")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  app.add_option("--shard", f.shard,
-                 "batch: i/N, this job's share (default: SLURM array variables)");
-  app.add_flag("--no-progress", f.no_progress, "batch: no progress bar");
-}
-
 // The model backend's process-wide settings (threads, allocator), from the flags.
 void set_up_backend(CLI::App& app, Flags* f) {
   // A GPU is libtorch's: --device cuda without --backend picks it.
@@ -322,11 +300,8 @@ void set_up_backend(CLI::App& app, Flags* f) {
 
 int run(const Flags& f) {
   const std::vector<lagat::SolveOptions> s = solvers(f);
-  if (!f.index.empty()) {
-    if (f.out_dir.empty()) throw lagat::Error("--index needs --out DIR");
-    return solve_batch(f, s);
-  }
-  if (f.map.empty() || f.scen.empty() || f.agents <= 0)
+  if (f.batch.given()) return solve_batch(f, s);
+  if (!f.instance.complete())
     throw lagat::Error(
         "give -m MAP -i SCEN -N n (one instance), --index FILE --out DIR (batch) or check; see "
         "--help");
@@ -354,11 +329,11 @@ int main(int argc, char** argv) {
   add_instance_flags(app, f);
   add_model_flags(app, f);
   add_solver_flags(app, f);
-  add_batch_flags(app, f);
+  lagat::add_batch_flags(app, f.batch, "batch: output directory (results/, results.csv)");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*check.cmd) return run_check(check.map, check.scen, check.agents, check.result);
-    lagat::init_logging(f.verbose);
+    lagat::init_logging(f.instance.verbose);
     set_up_backend(app, &f);
     return run(f);
   } catch (const std::exception& e) {

@@ -1,0 +1,64 @@
+#pragma once
+// The command-line flags expert and solve share, registered once: lacam3's
+// single-instance flags (-m -i -N -t -o -s -v) and the batch flags (--index --out
+// --jobs --shard --no-progress). Header-only (CLI11); lagat_cli.
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "lagat/batch/batch_runner.hpp"
+#include "lagat/util/error.hpp"
+#include "lagat/util/shard.hpp"
+
+namespace lagat {
+
+struct InstanceFlags {
+  std::string map, scen, out = "result.txt";
+  int agents = 0, seed = 0, verbose = 1;
+  double time_limit_s = 30;
+  // -m, -i and -N all given (one instance).
+  bool complete() const { return !map.empty() && !scen.empty() && agents > 0; }
+};
+
+inline void add_instance_flags(CLI::App& app, InstanceFlags& f, const std::string& time_help,
+                               const std::string& seed_help) {
+  app.add_option("-m,--map", f.map,
+                 "MovingAI .map file or a built-in layout name (e.g. dense-warehouse)");
+  app.add_option("-i,--scen", f.scen, "MovingAI .scen file");
+  app.add_option("-N,--num", f.agents, "number of agents (first N of the scen)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("-t,--time_limit_sec", f.time_limit_s, time_help)->capture_default_str();
+  app.add_option("-o,--output", f.out, "result file (lacam3 format)")->capture_default_str();
+  app.add_option("-s,--seed", f.seed, seed_help)->capture_default_str();
+  app.add_option("-v,--verbose", f.verbose, "0 warnings, 1 info, 2 debug")->capture_default_str();
+}
+
+struct BatchFlags {
+  std::string index, out_dir, shard;
+  int jobs = 1;
+  bool no_progress = false;
+  bool given() const { return !index.empty(); }
+  // The batch input; throws lagat::Error on --index without --out or a bad --shard.
+  BatchInput input() const {
+    if (out_dir.empty()) throw Error("--index needs --out DIR");
+    BatchInput in;
+    in.index_path = index;
+    in.out_dir = out_dir;
+    in.jobs = jobs;
+    in.shard = parse_shard(shard);
+    in.progress = !no_progress;
+    return in;
+  }
+};
+
+inline void add_batch_flags(CLI::App& app, BatchFlags& f, const std::string& out_help) {
+  app.add_option("--index", f.index, "batch: index.csv of the instances");
+  app.add_option("--out", f.out_dir, out_help);
+  app.add_option("--jobs", f.jobs, "batch: instances solved at once")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--shard", f.shard,
+                 "batch: i/N, this job's share (default: SLURM array variables)");
+  app.add_flag("--no-progress", f.no_progress, "batch: no progress bar");
+}
+
+}  // namespace lagat
