@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
 
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/csv.hpp"
@@ -24,8 +25,8 @@ std::string BatchSummary::describe() const {
 BatchRunner::BatchRunner(BatchPlan plan)
     : plan_(std::move(plan)), last_flush_(std::chrono::steady_clock::now()) {
   if (plan_.variants.empty()) throw Error(plan_.stage + ": nothing to run (no variants)");
-  if (plan_.variants.size() > 1 &&
-      (plan_.variant_column < 0 || plan_.variant_column >= static_cast<int>(plan_.header.size())))
+  if (plan_.variant_column >= static_cast<int>(plan_.header.size()) ||
+      (plan_.variants.size() > 1 && plan_.variant_column < 0))
     throw Error(plan_.stage + ": several variants need a variant column");
   load_tasks();
   load_previous();
@@ -46,14 +47,14 @@ void BatchRunner::load_tasks() {
       t.map_path = index_.map_path(row);
       t.scen_path = index_.scen_path(row);
       t.variant = v;
-      t.key = plan_.variants.size() > 1 ? row.id + "\t" + plan_.variants[v] : row.id;
+      t.key = plan_.variant_column >= 0 ? row.id + "\t" + plan_.variants[v] : row.id;
       tasks_.push_back(std::move(t));
     }
   }
 }
 
 std::string BatchRunner::row_key(const TableRow& row) const {
-  if (plan_.variants.size() <= 1) return row.empty() ? "" : row[0];
+  if (plan_.variant_column < 0) return row.empty() ? "" : row[0];
   return row[0] + "\t" + row[static_cast<size_t>(plan_.variant_column)];
 }
 
@@ -71,13 +72,19 @@ void BatchRunner::load_previous() {
   } else if (fs::exists(table_path())) {
     tables.push_back(table_path());
   }
+  std::set<std::string> task_keys;
+  for (const BatchTask& t : tasks_) task_keys.insert(t.key);
   for (const fs::path& p : tables) {
     try {
       const CsvTable t = read_csv(p.string());
+      const bool own = p == fs::path(table_path());
       for (size_t r = 0; r < t.rows.size(); ++r) {
         TableRow row;
         for (const auto& c : plan_.header) row.push_back(t.has_column(c) ? t.at(r, c) : "");
-        previous_[row_key(row)] = std::move(row);
+        const std::string key = row_key(row);
+        // Rows of its own table that are not this run's (e.g. another solver's) stay in it.
+        if (own && !task_keys.count(key)) kept_.push_back(row);
+        previous_[key] = std::move(row);
       }
     } catch (const Error& e) {
       spdlog::warn("{}: ignoring unreadable {}: {}", plan_.stage, p.string(), e.what());
@@ -118,6 +125,7 @@ void BatchRunner::flush(bool force) {
       auto it = rows_.find(t.key);
       if (it != rows_.end()) out << csv_line(it->second) << "\n";
     }
+    for (const TableRow& row : kept_) out << csv_line(row) << "\n";
   });
 }
 

@@ -68,6 +68,7 @@ void save_model(Magat& model, const std::string& weights_path, const ModelMetada
   m.created_by = info.created_by;
   m.training_data = info.training_data;
   m.metrics = info.metrics;
+  m.target_map = info.target_map;  // the one map it was trained on (solve picks by it)
   torch::serialize::OutputArchive archive;
   write_module_state(*model, archive);
   write_file_atomically(weights_path, [&](std::ostream& out) { archive.save_to(out); });

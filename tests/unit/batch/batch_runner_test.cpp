@@ -86,6 +86,29 @@ TEST(BatchRunner, EarlierRowsComeFromItsOwnTableOrFromEveryShardTable) {
   EXPECT_EQ((*all.previous(all.tasks()[3]))[2], "shard");
 }
 
+// A run with other variants (solve with another --mode) into the same folder keeps the
+// table's rows it does not redo.
+TEST(BatchRunner, RowsOfOtherVariantsStayInTheTable) {
+  test::ScratchDir dir;
+  const std::string index = write_index_of(dir, 2);
+  dir.file("out/table.csv", "id,variant,value\ni0,z,kept\ni0,x,old\n");
+  BatchPlan p = plan_for(index, dir.path() + "/out");
+  p.variants = {"x"};
+  p.variant_column = 1;
+  BatchRunner runner(p);
+  runner.run([&runner] {
+    return [&runner](const BatchTask& t) {
+      runner.record(t, {t.row->id, "x", "new"});
+      return TaskOutcome::kSolved;
+    };
+  });
+  const CsvTable t = read_csv(runner.table_path());
+  ASSERT_EQ(t.rows.size(), 3u);
+  EXPECT_EQ(t.rows[0], (std::vector<std::string>{"i0", "x", "new"}));
+  EXPECT_EQ(t.rows[1], (std::vector<std::string>{"i1", "x", "new"}));
+  EXPECT_EQ(t.rows[2], (std::vector<std::string>{"i0", "z", "kept"}));
+}
+
 TEST(BatchRunner, ABadIndexOrRowIsAClearError) {
   test::ScratchDir dir;
   const std::string bad = dir.file("index.csv", "id,map,scen,agents\na,m.map,a.scen,0\n");

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "guidance_cases.hpp"
@@ -129,6 +130,31 @@ TEST_F(SolveCli, BuiltInMapNamesWorkInExpertAndCheck) {
   out = run("check -m no-such-layout -i " + scen + " -N 8 " + result, &rc);
   EXPECT_EQ(rc, 2) << out;
   EXPECT_NE(out.find("no-such-layout"), std::string::npos) << out;
+}
+
+// Two batch runs with different modes into one folder: the second is not taken for
+// done by the first's failed row, and results.csv keeps both solvers' rows.
+TEST_F(SolveCli, BatchRunsOfOtherModesIntoOneFolderStayApart) {
+  dir.file("b/line.map", "type octile\nheight 1\nwidth 5\nmap\n.....\n");
+  dir.file("b/swap.scen",  // two agents swapping in a corridor: no solution
+           "version 1\n0\tline.map\t5\t1\t0\t0\t4\t0\t4\n0\tline.map\t5\t1\t4\t0\t0\t0\t4\n");
+  const std::string index =
+      dir.file("b/index.csv", "id,map,scen,agents,seed,kind\nswap,line.map,swap.scen,2,0,t\n");
+  const std::string out = dir.path() + "/b/out";
+  int rc = 0;
+  for (const char* mode : {"lacam", "lacam-star"}) {
+    const std::string log =
+        run("--index " + index + " --out " + out + " --mode " + mode + " -t 1 --no-progress", &rc);
+    ASSERT_EQ(rc, 0) << log;
+  }
+  const CsvTable t = read_csv(out + "/results.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  std::set<std::string> solvers;
+  for (size_t r = 0; r < t.rows.size(); ++r) {
+    solvers.insert(t.at(r, "solver"));
+    EXPECT_EQ(t.at(r, "solved"), "0");
+  }
+  EXPECT_EQ(solvers, (std::set<std::string>{"lacam", "lacam-star"}));
 }
 
 TEST_F(SolveCli, BadInputFailsWithAMessage) {

@@ -11,7 +11,9 @@
 #include <random>
 
 #include "lagat/dataset/store.hpp"
+#include "lagat/mapf/grid.hpp"
 #include "lagat/model/model_io.hpp"
+#include "lagat/model/model_metadata.hpp"
 #include "lagat/training/checkpoint.hpp"
 #include "lagat/training/trainer.hpp"
 #include "lagat/util/error.hpp"
@@ -105,6 +107,28 @@ TEST_F(TrainingTest, LearnsTheExpertAndWritesAModel) {
   EXPECT_TRUE(std::filesystem::exists(out + "/checkpoint.pt"));
   // A finished run is not redone.
   EXPECT_TRUE(train_policy(options(data_, out, 16)).skipped);
+}
+
+// A run on one map (fine-tuning) records that map's fingerprint in model.json, so
+// solve picks the model for it (docs/solve.md); a run on several maps records none.
+TEST_F(TrainingTest, ARunOnOneMapRecordsItsFingerprint) {
+  TrajectoryData one = row_walkers(3, 7);
+  for (Episode& e : one.episodes) {  // all three walk the first episode's map
+    const TrajectoryData first = row_walkers(1, 7);
+    e = first.episodes[0];
+    e.map_id = 0;
+  }
+  one.maps.resize(1);
+  for (size_t k = 0; k < one.episodes.size(); ++k)
+    one.episodes[k].instance_id = "one-" + std::to_string(k);
+  const std::string path = dir_.path() + "/one.h5";
+  write_store(path, one);
+  const TrainSummary s = train_policy(options(path, dir_.path() + "/one", 1));
+  const ModelMetadata m = read_model_metadata(metadata_path_for(s.model_path));
+  ASSERT_TRUE(m.target_map.is_object()) << "model.json has no target_map";
+  EXPECT_EQ(m.target_map["fingerprint"], map_fingerprint(*one.maps[0].to_grid()));
+  const TrainSummary many = train_policy(options(data_, dir_.path() + "/many", 1));
+  EXPECT_TRUE(read_model_metadata(metadata_path_for(many.model_path)).target_map.is_null());
 }
 
 TEST_F(TrainingTest, ResumeAfterAnInterruptionContinuesExactly) {

@@ -5,7 +5,8 @@
 // atomically in task order at most every 5 s and at the end), the rows of earlier
 // runs for resuming, a progress bar and the counts. What a task does, how its row
 // reads and when an earlier result counts as done belong to the stage
-// (expert_batch.hpp, solve_batch.hpp).
+// (expert_batch.hpp, solve_batch.hpp). Rows of the table that belong to no task
+// of this run (another solver's, an earlier index's) are kept after this run's.
 #include <chrono>
 #include <functional>
 #include <map>
@@ -45,7 +46,9 @@ struct BatchPlan : BatchInput {
   std::vector<std::string> header;
   // Tasks per index row, in this order (solve: the solver names); one unnamed by default.
   std::vector<std::string> variants{""};
-  int variant_column = -1;  // the header column that holds the variant (with several)
+  // The header column that holds the variant's name (needed with several): rows are then
+  // told apart by (id, variant), so one solver's row never stands for another's.
+  int variant_column = -1;
   // Earlier rows come from the tables of every shard count (expert: a later unsharded
   // run skips what the array tasks did), not only this shard's own table (solve).
   bool previous_from_all_tables = false;
@@ -55,7 +58,7 @@ struct BatchTask {
   const IndexRow* row = nullptr;
   std::string map_path, scen_path;  // resolved against the index's directory
   size_t variant = 0;
-  std::string key;  // the row's id, plus "\t" + the variant's name when there are several
+  std::string key;  // the row's id, plus "\t" + the variant's name with a variant column
 };
 
 using TableRow = std::vector<std::string>;
@@ -102,6 +105,7 @@ class BatchRunner {
   InstanceIndex index_;
   std::vector<BatchTask> tasks_;
   std::map<std::string, TableRow> previous_;
+  std::vector<TableRow> kept_;  // rows of its own table that are not this run's tasks
   std::mutex mu_;
   std::map<std::string, TableRow> rows_;
   std::chrono::steady_clock::time_point last_flush_;
