@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The main job on an embedded default: installs what is missing, builds, makes
 # dense instances on the built-in dense-warehouse layout (our own generator; no
-# external files), solves them with LaGAT (the shipped model
-# models/magat-quick) and with the lacam3-class expert, checks every solution
+# external files), solves them with LaGAT (with the shipped model solve picks for the
+# map: models/dense-warehouse, fine-tuned on it; models/magat-quick on maps without
+# one) and with the lacam3-class expert, checks every solution
 # with `solve check`, and prints a table.
 #   scripts/demo.sh [--map dense-warehouse] [--agents 32,64] [--per 2] [--time 10] [--out demo-out]
 set -euo pipefail
@@ -28,9 +29,9 @@ echo "== instances: $MAP, agents $AGENTS, $PER each"
 # A fresh solve every time: solve batch resumes into an existing folder, which would
 # print the runs of an earlier model.
 rm -rf "$OUT/solve"
-echo "== solving (lagat with models/magat-quick, lacam-star = the expert, lacam = vanilla), ${TIME}s each"
+echo "== solving (lagat with the model solve picks for $MAP, lacam-star = the expert, lacam = vanilla), ${TIME}s each"
 "$B/solve" --index "$OUT/eval/index.csv" --out "$OUT/solve" --mode lagat,lacam-star,lacam \
-  --model models/magat-quick/model.pt -t "$TIME" --jobs 1
+  -t "$TIME" --jobs 1
 
 echo "== checking every solution with 'solve check'"
 checked=0
@@ -59,3 +60,4 @@ for (n, s), rs in sorted(agg.items()):
     f = sum(float(r["first_ms"]) for r in ok) / len(ok) if ok else float("nan")
     print(f"{n:>6} {s:<12} {len(ok):>3}/{len(rs):<3} {q:>8.3f} {f:>9.0f}")
 PY
+echo "lagat's model: $(grep -h '^model_choice=\|^model=' "$OUT"/solve/results/lagat/*.txt 2> /dev/null | sort -u | tr '\n' ' ')"

@@ -10,6 +10,7 @@
 #include "guidance_cases.hpp"
 #include "lagat/guidance/solve_mode.hpp"
 #include "lagat/mapf/grid.hpp"
+#include "lagat/mapf/result_io.hpp"
 #include "lagat/model/model_metadata.hpp"
 #include "lagat/search/search_flags.hpp"
 #include "lagat/util/atomic_file.hpp"
@@ -206,6 +207,45 @@ TEST_F(SolveCli, BatchWritesResultsAndResumes) {
   out = run("--index " + index + " --out " + out_dir + " --mode lacam -t 0.3 --no-progress", &rc);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_NE(out.find("1 solved, 1 skipped"), std::string::npos) << out;
+}
+
+// The shipped fine-tuned model is picked by the map's cells: the built-in name and a
+// .map file with the same grid both get models/dense-warehouse; another map gets the
+// pre-trained default.
+TEST_F(SolveCli, SolvePicksTheShippedDenseWarehouseModel) {
+  namespace fs = std::filesystem;
+  const fs::path models = fs::path(__FILE__).parent_path() / "../../../models";
+  if (!fs::exists(models / "dense-warehouse" / "model.h5")) GTEST_SKIP() << "no shipped model";
+  const std::string bin = test::bin_dir();
+  std::string out;
+  ASSERT_EQ(test::run_command(bin +
+                                  "/gen_instances eval --map dense-warehouse --agents 8 --per 1 "
+                                  "--no-progress --out " +
+                                  dir.path() + "/e",
+                              &out),
+            0)
+      << out;
+  const std::string scen = dir.path() + "/e/scens/eval-dense-warehouse-008-000.scen";
+  const std::string file = dir.path() + "/e/maps/dense-warehouse.map";
+  for (const std::string& m : {std::string("dense-warehouse"), file}) {
+    const std::string result = dir.path() + "/picked.txt";
+    int rc = 0;
+    out = run(
+        "-m " + m + " -i " + scen + " -N 8 -t 1 --models-dir " + models.string() + " -o " + result,
+        &rc);
+    ASSERT_EQ(rc, 0) << out;
+    const ResultFile r = read_result(result);
+    ASSERT_NE(r.find("model_choice"), nullptr);
+    EXPECT_EQ(*r.find("model_choice"), "fine-tuned") << m;
+    EXPECT_NE(r.find("model")->find("dense-warehouse/model.pt"), std::string::npos) << m;
+  }
+  int rc = 0;
+  const std::string other = dir.path() + "/other.txt";
+  out = run(
+      "-m " + map + " -i " + scen_a + " -N 4 -t 1 --models-dir " + models.string() + " -o " + other,
+      &rc);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_EQ(*read_result(other).find("model_choice"), "pre-trained");
 }
 
 TEST_F(SolveCli, ShippedModelModes) {
