@@ -79,7 +79,7 @@ TEST_F(SolveCli, OneInstanceEachSearchMode) {
 std::string solution_of(const std::string& path) {
   std::ifstream f(path);
   std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  const size_t at = text.find("solution=");
+  const size_t at = text.find("\nsolution=");  // the plan's line, not *_initial_solution=
   return at == std::string::npos ? "" : text.substr(at);
 }
 
