@@ -146,7 +146,7 @@ BatchSummary BatchRunner::run(const std::function<Worker()>& make_worker) {
                                             : &BatchSummary::unsolved;
       } catch (const std::exception& e) {
         std::string what = task.row->id;
-        if (plan_.variants.size() > 1) what += " (" + plan_.variants[task.variant] + ")";
+        if (plan_.variant_column >= 0) what += " (" + plan_.variants[task.variant] + ")";
         spdlog::error("{}: {}: {}", plan_.stage, what, e.what());
       }
       {

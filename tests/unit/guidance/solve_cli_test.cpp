@@ -51,6 +51,18 @@ class SolveCli : public ::testing::Test {
   std::string scen_a =
       dir.file("a.scen", scen_text({{0, 0, 7, 6}, {7, 0, 0, 7}, {3, 4, 5, 0}, {0, 7, 7, 0}}));
   std::string scen_b = dir.file("b.scen", scen_text({{1, 0, 6, 6}, {6, 0, 1, 6}, {0, 3, 7, 3}}));
+  // One 8-agent instance on the built-in dense-warehouse (dir/e, gen_instances eval);
+  // its .scen path, or "" after a failure.
+  std::string dense_warehouse_scen() {
+    std::string out;
+    const int rc = test::run_command(test::bin_dir() +
+                                         "/gen_instances eval --map dense-warehouse --agents 8 "
+                                         "--per 1 --no-progress --out " +
+                                         dir.path() + "/e",
+                                     &out);
+    EXPECT_EQ(rc, 0) << out;
+    return rc == 0 ? dir.path() + "/e/scens/eval-dense-warehouse-008-000.scen" : "";
+  }
   std::string run(const std::string& args, int* rc) {
     std::string out;
     *rc = test::run_command(solve_bin() + " " + args, &out);
@@ -112,14 +124,8 @@ TEST_F(SolveCli, BuiltInMapNamesWorkInExpertAndCheck) {
   if (!std::filesystem::exists(bin + "/expert") || !std::filesystem::exists(bin + "/gen_instances"))
     GTEST_SKIP() << "expert or gen_instances not built";
   std::string out;
-  ASSERT_EQ(test::run_command(bin +
-                                  "/gen_instances eval --map dense-warehouse --agents 8 --per 1 "
-                                  "--no-progress --out " +
-                                  dir.path() + "/e",
-                              &out),
-            0)
-      << out;
-  const std::string scen = dir.path() + "/e/scens/eval-dense-warehouse-008-000.scen";
+  const std::string scen = dense_warehouse_scen();
+  ASSERT_FALSE(scen.empty());
   const std::string result = dir.path() + "/dw.txt";
   ASSERT_EQ(test::run_command(
                 bin + "/expert -m dense-warehouse -i " + scen + " -N 8 -t 0.5 -o " + result, &out),
@@ -218,14 +224,8 @@ TEST_F(SolveCli, SolvePicksTheShippedDenseWarehouseModel) {
   if (!fs::exists(models / "dense-warehouse" / "model.h5")) GTEST_SKIP() << "no shipped model";
   const std::string bin = test::bin_dir();
   std::string out;
-  ASSERT_EQ(test::run_command(bin +
-                                  "/gen_instances eval --map dense-warehouse --agents 8 --per 1 "
-                                  "--no-progress --out " +
-                                  dir.path() + "/e",
-                              &out),
-            0)
-      << out;
-  const std::string scen = dir.path() + "/e/scens/eval-dense-warehouse-008-000.scen";
+  const std::string scen = dense_warehouse_scen();
+  ASSERT_FALSE(scen.empty());
   const std::string file = dir.path() + "/e/maps/dense-warehouse.map";
   for (const std::string& m : {std::string("dense-warehouse"), file}) {
     const std::string result = dir.path() + "/picked.txt";
