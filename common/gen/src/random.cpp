@@ -2,22 +2,10 @@
 
 #include <limits>
 
+#include "lagat/util/hash.hpp"
 #include "lagat/util/seed.hpp"
 
 namespace lagat::gen {
-
-namespace {
-
-uint64_t fnv1a(std::string_view s) {
-  uint64_t h = 0xcbf29ce484222325ULL;
-  for (const char c : s) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
-}  // namespace
 
 uint64_t instance_seed(uint64_t run_seed, std::string_view id) {
   return splitmix64(splitmix64(run_seed) ^ fnv1a(id)) >> 33;

@@ -7,6 +7,7 @@
 
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
+#include "lagat/util/hash.hpp"
 #include "lagat/util/strings.hpp"
 
 namespace lagat {
@@ -192,16 +193,11 @@ std::string to_movingai_map(const Grid& g) {
 }
 
 std::string map_fingerprint(const Grid& g) {
-  uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a 64
-  auto mix = [&h](uint8_t byte) {
-    h ^= byte;
-    h *= 0x100000001b3ULL;
-  };
+  std::string cells;
+  cells.reserve(static_cast<size_t>(g.width()) * g.height());
   for (int y = 0; y < g.height(); ++y)
-    for (int x = 0; x < g.width(); ++x) mix(g.is_free(x, y) ? '.' : '@');
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return std::to_string(g.width()) + "x" + std::to_string(g.height()) + "-" + hex;
+    for (int x = 0; x < g.width(); ++x) cells += g.is_free(x, y) ? '.' : '@';
+  return std::to_string(g.width()) + "x" + std::to_string(g.height()) + "-" + hex16(fnv1a(cells));
 }
 
 }  // namespace lagat

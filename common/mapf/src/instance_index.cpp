@@ -7,6 +7,7 @@
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/csv.hpp"
 #include "lagat/util/error.hpp"
+#include "lagat/util/hash.hpp"
 #include "lagat/util/strings.hpp"
 
 namespace fs = std::filesystem;
@@ -99,6 +100,15 @@ bool parse_shard_file_name(const std::string& name, const std::string& stem, Sha
   if (!i || !n || *i < 0 || *n < 2 || *i >= *n || *n > 1'000'000) return false;
   *shard = Shard{static_cast<int>(*i), static_cast<int>(*n)};
   return true;
+}
+
+std::string index_fingerprint(const InstanceIndex& index) {
+  uint64_t h = kFnv1aBasis;
+  for (const IndexRow& r : index.rows)
+    h = fnv1a(r.id + ',' + r.map + ',' + r.scen + ',' + std::to_string(r.agents) + ',' +
+                  std::to_string(r.seed) + '\n',
+              h);
+  return hex16(h);
 }
 
 }  // namespace lagat

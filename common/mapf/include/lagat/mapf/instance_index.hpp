@@ -42,6 +42,10 @@ InstanceIndex read_index(const std::string& path);
 // byte-identical to the unsharded run). Throws lagat::Error on a duplicate id.
 void write_index(const std::string& path, std::vector<IndexRow> rows);
 
+// 16 hex digits over the rows' id, map, scen, agents and seed (what a batch table's
+// settings record, so tables of different indexes are never merged).
+std::string index_fingerprint(const InstanceIndex& index);
+
 // A table of a sharded stage: "<stem>.csv" for 0/1, else "<stem>.shard-<i>-of-<N>.csv"
 // (index, expert, results), so that job-array tasks never write the same file.
 std::string shard_file_name(const std::string& stem, const Shard& shard);

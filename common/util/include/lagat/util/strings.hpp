@@ -8,6 +8,8 @@ namespace lagat {
 
 // Splits on every occurrence of `sep` (empty fields kept).
 std::vector<std::string> split(std::string_view s, char sep);
+// The inverse of split: the parts with `sep` between them.
+std::string join(const std::vector<std::string>& parts, const std::string& sep);
 // Strips ASCII whitespace (and a trailing '\r') from both ends.
 std::string trim(std::string_view s);
 bool starts_with(std::string_view s, std::string_view prefix);
