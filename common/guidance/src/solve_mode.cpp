@@ -41,6 +41,15 @@ std::string SolveOptions::name() const {
   return s;
 }
 
+std::string describe(const SolveOptions& o) {
+  return "kind=" + to_string(o.kind) +
+         " deadlock_detection=" + std::to_string(o.deadlock_detection) +
+         " dd_depth=" + std::to_string(o.dd_depth) + " lns=" + std::to_string(o.lns) +
+         " fallback=" + std::to_string(o.fallback) + " max_steps=" + std::to_string(o.max_steps) +
+         " encoder_cache=" + std::to_string(o.encoder_cache) +
+         " objective=" + lagat::to_string(o.objective);
+}
+
 SearchConfig search_config_for(const SolveOptions& o) {
   switch (o.kind) {
     case SolverKind::kLacam:

@@ -1,5 +1,10 @@
 #include "lagat/search/search_flags.hpp"
 
+#include <charconv>
+#include <sstream>
+#include <string_view>
+#include <type_traits>
+
 #include "lagat/util/error.hpp"
 
 namespace lagat {
@@ -67,25 +72,37 @@ SearchConfig to_search_config(const SearchFlags& f) {
   return c;
 }
 
-bool operator==(const SearchConfig& a, const SearchConfig& b) {
-  return a.star == b.star && a.swap == b.swap && a.multi_thread == b.multi_thread &&
-         a.pibt_num == b.pibt_num && a.crowded_density == b.crowded_density &&
-         a.scatter == b.scatter && a.scatter_margin == b.scatter_margin && a.refiner == b.refiner &&
-         a.refiner_num == b.refiner_num && a.refiner_group_size == b.refiner_group_size &&
-         a.refiner_sipp_max_nodes == b.refiner_sipp_max_nodes &&
-         a.recursive_rate == b.recursive_rate &&
-         a.recursive_time_limit_ms == b.recursive_time_limit_ms &&
-         a.recursive_time_share == b.recursive_time_share &&
-         a.recursive_pibt_num == b.recursive_pibt_num &&
-         a.recursive_adaptive == b.recursive_adaptive &&
-         a.recursive_rate_max == b.recursive_rate_max &&
-         a.random_insert_prob1 == b.random_insert_prob1 &&
-         a.random_insert_prob2 == b.random_insert_prob2 &&
-         a.random_insert_init_node == b.random_insert_init_node && a.objective == b.objective &&
-         a.soc_polish_share == b.soc_polish_share && a.shortcut == b.shortcut &&
-         a.shortcut_window == b.shortcut_window &&
-         a.checkpoints_duration_ms == b.checkpoints_duration_ms && a.depth == b.depth &&
-         a.unguided_rival == b.unguided_rival;
+std::string describe(const SearchConfig& c) {
+  std::ostringstream o;
+  auto put = [&o](const char* name, const auto& v) {
+    using T = std::decay_t<decltype(v)>;
+    o << (o.tellp() > 0 ? " " : "") << name << "=";
+    if constexpr (std::is_same_v<T, Objective>) {
+      o << to_string(v);
+    } else if constexpr (std::is_floating_point_v<T>) {
+      char buf[32];  // the shortest text that reads back as the same double
+      const auto r = std::to_chars(buf, buf + sizeof buf, v);
+      o << std::string_view(buf, static_cast<size_t>(r.ptr - buf));
+    } else {
+      o << v;
+    }
+  };
+  put("star", c.star);
+  put("swap", c.swap);
+  put("multi_thread", c.multi_thread);
+  put("scatter", c.scatter);
+  put("refiner", c.refiner);
+  put("recursive_adaptive", c.recursive_adaptive);
+  put("random_insert_init_node", c.random_insert_init_node);
+  put("shortcut", c.shortcut);
+  put("depth", c.depth);
+  put("unguided_rival", c.unguided_rival);
+#define LAGAT_PUT(f) put(#f, c.f);
+  LAGAT_SEARCH_OPTION_FIELDS(LAGAT_PUT)
+#undef LAGAT_PUT
+  return o.str();
 }
+
+bool operator==(const SearchConfig& a, const SearchConfig& b) { return describe(a) == describe(b); }
 
 }  // namespace lagat

@@ -50,5 +50,21 @@ TEST(SearchFlags, EachSwitchTurnsOneThingOff) {
   EXPECT_EQ(search_option_fields().count("star"), 0u);  // a switch, not an option
 }
 
+TEST(SearchFlags, DescribeNamesEveryFieldExactly) {
+  const SearchConfig c;
+  const std::string d = describe(c);
+  for (const std::string& field : search_option_fields())
+    EXPECT_NE(d.find(" " + field + "="), std::string::npos) << field;
+  EXPECT_EQ(d.rfind("star=1 swap=1 ", 0), 0u) << d;
+  EXPECT_NE(d.find(" crowded_density=0.6 "), std::string::npos) << d;  // shortest exact text
+  SearchConfig other = c;
+  other.recursive_rate += 1e-12;  // equality is exact
+  EXPECT_NE(describe(other), d);
+  EXPECT_FALSE(other == c);
+  other = c;
+  other.objective = Objective::kLoss;
+  EXPECT_NE(describe(other).find(" objective=loss "), std::string::npos);
+}
+
 }  // namespace
 }  // namespace lagat

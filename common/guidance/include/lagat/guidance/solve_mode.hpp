@@ -39,6 +39,9 @@ struct SolveOptions {
 SolverKind parse_solver_kind(const std::string& mode);
 std::string to_string(SolverKind k);
 
+// Every option as "name=value" separated by spaces (a batch table's settings).
+std::string describe(const SolveOptions& o);
+
 // The search switches of a search-based mode (lagat, lacam, lacam-star).
 SearchConfig search_config_for(const SolveOptions& o);
 

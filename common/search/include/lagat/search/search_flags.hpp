@@ -28,6 +28,9 @@ const std::set<std::string>& search_option_fields();
 
 SearchConfig to_search_config(const SearchFlags& flags);
 
+// Every field as "name=value" separated by spaces (doubles exact): what a batch
+// table's settings record, and what equality compares.
+std::string describe(const SearchConfig& c);
 bool operator==(const SearchConfig& a, const SearchConfig& b);
 inline bool operator!=(const SearchConfig& a, const SearchConfig& b) { return !(a == b); }
 
