@@ -152,6 +152,12 @@ int solve_batch(const Flags& f, const lagat::SearchConfig& cfg) {
   return s.errors > 0 ? 1 : 0;
 }
 
+int merge_tables(const lagat::MergeFlags& f) {
+  const lagat::ShardMergeResult r = lagat::merge_expert_tables(f.index, f.out_dir);
+  spdlog::info("expert merge: {}: {} rows from {} shards", r.table_path, r.rows, r.shards);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -161,6 +167,7 @@ int main(int argc, char** argv) {
       "One instance:  expert -m MAP -i SCEN -N n -t SEC -o result.txt [-s seed]\n"
       "Batch:         expert --index DIR/index.csv --out DIR [--timeouts 1,5,15,60] [--jobs J] "
       "[--shard i/N]\n"
+      "Merge shards:  expert merge --index DIR/index.csv --out DIR\n"
       "Exit status: 0 solved / batch complete, 3 single instance unsolved, 1 errors."};
   Flags f;
   f.instance.time_limit_s = 3;
@@ -169,9 +176,12 @@ int main(int argc, char** argv) {
   app.add_option("--timeouts", f.timeouts, "batch: staged time limits in seconds")
       ->capture_default_str();
   add_search_flags(app, f);
+  lagat::MergeFlags merge;
+  lagat::add_merge_command(app, merge, "expert");
   CLI11_PARSE(app, argc, argv);
   lagat::init_logging(f.instance.verbose);
   try {
+    if (merge.given()) return merge_tables(merge);
     const lagat::SearchConfig cfg = search_config(f);
     if (f.batch.given()) return solve_batch(f, cfg);
     if (!f.instance.complete())

@@ -321,6 +321,7 @@ int main(int argc, char** argv) {
       "Batch:        solve --index DIR/index.csv --out DIR --mode lagat,lacam-star,... [--jobs J] "
       "[--shard i/N]\n"
       "Check:        solve check -m MAP -i SCEN -N n RESULT\n"
+      "Merge shards: solve merge --index DIR/index.csv --out DIR\n"
       "Exit status: 0 solved / batch complete, 3 single instance unsolved, 1-2 errors."};
   app.require_subcommand(0, 1);
   CheckCommand check;
@@ -330,9 +331,17 @@ int main(int argc, char** argv) {
   add_model_flags(app, f);
   add_solver_flags(app, f);
   lagat::add_batch_flags(app, f.batch, "batch: output directory (results/, results.csv)");
+  lagat::MergeFlags merge;
+  lagat::add_merge_command(app, merge, "results");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*check.cmd) return run_check(check.map, check.scen, check.agents, check.result);
+    if (merge.given()) {
+      lagat::init_logging(f.instance.verbose);
+      const lagat::ShardMergeResult r = lagat::merge_solve_tables(merge.index, merge.out_dir);
+      spdlog::info("solve merge: {}: {} rows from {} shards", r.table_path, r.rows, r.shards);
+      return 0;
+    }
     lagat::init_logging(f.instance.verbose);
     set_up_backend(app, &f);
     return run(f);

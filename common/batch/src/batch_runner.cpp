@@ -11,6 +11,7 @@
 #include "lagat/util/error.hpp"
 #include "lagat/util/job_pool.hpp"
 #include "lagat/util/progress.hpp"
+#include "lagat/util/strings.hpp"
 
 namespace lagat {
 
@@ -30,6 +31,31 @@ BatchRunner::BatchRunner(BatchPlan plan)
     throw Error(plan_.stage + ": several variants need a variant column");
   load_tasks();
   load_previous();
+  settings_ = {{"stage", plan_.stage},
+               {"index", index_fingerprint(index_)},
+               {"index_rows", std::to_string(index_.rows.size())},
+               {"shard", plan_.shard.str()}};
+  if (plan_.variant_column >= 0) settings_.emplace_back("variants", join(plan_.variants, ","));
+  settings_.insert(settings_.end(), plan_.settings.begin(), plan_.settings.end());
+}
+
+// Warns when the table so far was written with other settings (its rows stay where
+// the stage accepts them on resume), then records this run's.
+void BatchRunner::write_settings_file() const {
+  const std::string path = settings_path(table_path());
+  if (fs::exists(path)) {
+    try {
+      const std::string key = first_difference(read_settings(path), settings_, {});
+      if (!key.empty())
+        spdlog::warn(
+            "{}: {} was written with another {} than this run's; rows of the earlier "
+            "run are kept where their results still check",
+            plan_.stage, table_path(), key);
+    } catch (const Error& e) {
+      spdlog::warn("{}: replacing unreadable {}: {}", plan_.stage, path, e.what());
+    }
+  }
+  write_settings(path, settings_);
 }
 
 std::string BatchRunner::table_path() const {
@@ -131,6 +157,7 @@ void BatchRunner::flush(bool force) {
 
 BatchSummary BatchRunner::run(const std::function<Worker()>& make_worker) {
   ensure_directory(plan_.out_dir);
+  write_settings_file();
   BatchSummary summary;
   summary.tasks = static_cast<int>(tasks_.size());
   std::mutex count_mu;

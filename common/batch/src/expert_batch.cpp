@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <sstream>
 
+#include "lagat/batch/shard_merge.hpp"
 #include "lagat/mapf/result_io.hpp"
 #include "lagat/mapf/solution.hpp"
+#include "lagat/search/search_flags.hpp"
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/strings.hpp"
@@ -109,12 +111,25 @@ BatchSummary run_expert_batch(const ExpertBatchOptions& o) {
   if (o.timeouts_s.empty()) throw Error("expert: --timeouts is empty");
   BatchPlan plan("expert", "expert", kHeader, o);
   plan.previous_from_all_tables = true;
+  std::vector<std::string> limits;
+  for (double t : o.timeouts_s) limits.push_back(fmt_number(t));
+  plan.settings = {{"timeouts", join(limits, ",")}, {"search", describe(o.search)}};
   BatchRunner runner(plan);
   ensure_directory(o.out_dir + "/solutions");
   spdlog::info("expert: {} instances in shard {} of {}", runner.tasks().size(), o.shard.str(),
                o.index_path);
   ExpertBatch batch(o, &runner);
   return runner.run([&] { return [&](const BatchTask& t) { return batch.solve(t); }; });
+}
+
+ShardMergeResult merge_expert_tables(const std::string& index_path, const std::string& out_dir) {
+  ShardMergePlan p;
+  p.stage = "expert";
+  p.index_path = index_path;
+  p.out_dir = out_dir;
+  p.table_stem = "expert";
+  p.header = kHeader;
+  return merge_shard_tables(p);
 }
 
 }  // namespace lagat

@@ -134,6 +134,9 @@ BatchSummary run_solve_batch(const SolveBatchOptions& o) {
   plan.variants.clear();
   for (const auto& s : o.solvers) plan.variants.push_back(s.name());
   plan.variant_column = kSolver;
+  plan.settings = {{"time_limit_s", num(o.time_limit_s)}};
+  for (const auto& s : o.solvers) plan.settings.emplace_back("solver." + s.name(), describe(s));
+  plan.settings.insert(plan.settings.end(), o.model_fields.begin(), o.model_fields.end());
   BatchRunner runner(plan);
   for (const auto& s : o.solvers) ensure_directory(o.out_dir + "/results/" + s.name());
   spdlog::info("solve: {} runs ({} solvers) in shard {} of {}, {} s each", runner.tasks().size(),
@@ -144,6 +147,17 @@ BatchSummary run_solve_batch(const SolveBatchOptions& o) {
     auto model = std::make_shared<std::unique_ptr<ActionModel>>();
     return [&batch, model](const BatchTask& t) { return batch.solve(t, model.get()); };
   });
+}
+
+ShardMergeResult merge_solve_tables(const std::string& index_path, const std::string& out_dir) {
+  ShardMergePlan p;
+  p.stage = "solve";
+  p.index_path = index_path;
+  p.out_dir = out_dir;
+  p.table_stem = "results";
+  p.header = kHeader;
+  p.variant_column = kSolver;
+  return merge_shard_tables(p);
 }
 
 }  // namespace lagat

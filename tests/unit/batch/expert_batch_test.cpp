@@ -234,3 +234,37 @@ TEST(ExpertBinary, KilledBatchResumesWithoutRedoingSolvedInstances) {
 
 }  // namespace
 }  // namespace lagat
+
+namespace lagat {
+namespace {
+
+TEST(ExpertBinary, MergeJoinsTheShardTablesAndRefusesABrokenSet) {
+  test::ScratchDir dir;
+  const std::string index = make_index(dir, 5);
+  const std::string out = dir.path() + "/out";
+  const std::string run = test::bin_dir() + "/expert --index " + index + " --out " + out +
+                          " --no-star --no-multi-thread --no-progress -v 0 --timeouts ";
+  const std::string merge = test::bin_dir() + "/expert merge --index " + index + " --out " + out;
+  std::string log;
+  ASSERT_EQ(test::run_command(run + "0.2 --shard 0/2", &log), 0) << log;
+  EXPECT_EQ(test::run_command(merge, &log), 1);
+  EXPECT_NE(log.find("shard(s) 1 of 2 have no expert table"), std::string::npos) << log;
+  ASSERT_EQ(test::run_command(run + "0.2 --shard 1/2", &log), 0) << log;
+  ASSERT_EQ(test::run_command(merge, &log), 0) << log;
+  EXPECT_NE(log.find("6 rows from 2 shards"), std::string::npos) << log;
+  const CsvTable merged = read_csv(out + "/expert.csv");  // index order, "blocked" unsolved
+  ASSERT_EQ(merged.rows.size(), 6u);
+  for (int k = 0; k < 5; ++k) EXPECT_EQ(merged.rows[k][0], "inst-" + std::to_string(k));
+  EXPECT_EQ(merged.rows[5][0], "blocked");
+  EXPECT_EQ(merged.rows[5][1], "0");
+  // a shard rerun with other limits: its settings differ from shard 0's
+  ASSERT_EQ(test::run_command(run + "0.5 --shard 1/2", &log), 0) << log;
+  EXPECT_EQ(test::run_command(merge, &log), 1);
+  EXPECT_NE(log.find("different settings: timeouts = '0.5' vs '0.2'"), std::string::npos) << log;
+  EXPECT_EQ(test::run_command(test::bin_dir() + "/expert merge --index " + index, &log), 106)
+      << log;  // CLI11's status for a missing required option
+  EXPECT_NE(log.find("--out is required"), std::string::npos) << log;
+}
+
+}  // namespace
+}  // namespace lagat

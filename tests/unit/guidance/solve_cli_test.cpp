@@ -164,6 +164,40 @@ TEST_F(SolveCli, BatchRunsOfOtherModesIntoOneFolderStayApart) {
   EXPECT_EQ(solvers, (std::set<std::string>{"lacam", "lacam-star"}));
 }
 
+TEST_F(SolveCli, MergeJoinsTheShardTablesInTheUnshardedOrder) {
+  const std::string index = dir.file("index.csv",
+                                     "id,map,scen,agents,seed,kind\n"
+                                     "i0,m.map,a.scen,4,1,eval\n"
+                                     "i1,m.map,b.scen,3,2,eval\n"
+                                     "i2,m.map,a.scen,3,3,eval\n");
+  const std::string out_dir = dir.path() + "/out";
+  int rc = 0;
+  for (const char* shard : {"0/2", "1/2"}) {
+    const std::string log =
+        run("--index " + index + " --out " + out_dir +
+                " --mode lacam,lacam-star -t 0.2 --no-progress --shard " + shard,
+            &rc);
+    ASSERT_EQ(rc, 0) << log;
+  }
+  std::string log = run("merge --index " + index + " --out " + out_dir, &rc);
+  ASSERT_EQ(rc, 0) << log;
+  EXPECT_NE(log.find("6 rows from 2 shards"), std::string::npos) << log;
+  const CsvTable t = read_csv(out_dir + "/results.csv");
+  ASSERT_EQ(t.rows.size(), 6u);
+  const std::vector<std::string> order = {"i0 lacam",      "i0 lacam-star", "i1 lacam",
+                                          "i1 lacam-star", "i2 lacam",      "i2 lacam-star"};
+  for (size_t r = 0; r < 6; ++r) EXPECT_EQ(t.at(r, "id") + " " + t.at(r, "solver"), order[r]);
+  // shard 1 rerun with another time limit no longer merges with shard 0
+  log = run("--index " + index + " --out " + out_dir +
+                " --mode lacam,lacam-star -t 0.3 --no-progress --shard 1/2",
+            &rc);
+  ASSERT_EQ(rc, 0) << log;
+  log = run("merge --index " + index + " --out " + out_dir, &rc);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(log.find("different settings: time_limit_s = '0.3' vs '0.2'"), std::string::npos)
+      << log;
+}
+
 TEST_F(SolveCli, BadInputFailsWithAMessage) {
   int rc = 0;
   std::string out = run("-m " + map + " -i " + scen_a + " -N 4 --mode lacam4", &rc);

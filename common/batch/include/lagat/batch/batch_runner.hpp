@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "lagat/batch/batch_settings.hpp"
 #include "lagat/mapf/grid_cache.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/instance_index.hpp"
@@ -52,6 +53,9 @@ struct BatchPlan : BatchInput {
   // Earlier rows come from the tables of every shard count (expert: a later unsharded
   // run skips what the array tasks did), not only this shard's own table (solve).
   bool previous_from_all_tables = false;
+  // What decides the stage's results (expert: limits, search), written with the runner's
+  // own (stage, index, index_rows, shard, variants) to the table's .settings file.
+  BatchSettings settings;
 };
 
 struct BatchTask {
@@ -82,6 +86,8 @@ class BatchRunner {
   const BatchPlan& plan() const { return plan_; }
   const std::vector<BatchTask>& tasks() const { return tasks_; }
   std::string table_path() const;
+  // Everything the table's .settings file records (batch_settings.hpp).
+  const BatchSettings& settings() const { return settings_; }
   // The task's instance (maps loaded once per file and shared).
   Instance load_instance(const BatchTask& task);
   // The row an earlier run wrote for this task, or nullptr.
@@ -98,12 +104,14 @@ class BatchRunner {
  private:
   void load_tasks();
   void load_previous();
+  void write_settings_file() const;
   void flush(bool force);
   std::string row_key(const TableRow& row) const;
 
   BatchPlan plan_;
   InstanceIndex index_;
   std::vector<BatchTask> tasks_;
+  BatchSettings settings_;
   std::map<std::string, TableRow> previous_;
   std::vector<TableRow> kept_;  // rows of its own table that are not this run's tasks
   std::mutex mu_;

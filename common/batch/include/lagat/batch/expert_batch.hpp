@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lagat/batch/batch_runner.hpp"
+#include "lagat/batch/shard_merge.hpp"
 #include "lagat/search/expert_run.hpp"
 #include "lagat/search/search_config.hpp"
 #include "lagat/util/shard.hpp"
@@ -23,5 +24,9 @@ struct ExpertBatchOptions : BatchInput {  // jobs: instances solved at once
 
 // Throws lagat::Error on a bad index.csv or empty timeouts.
 BatchSummary run_expert_batch(const ExpertBatchOptions& opts);
+
+// `expert merge`: out_dir/expert.shard-<i>-of-<N>.csv into out_dir/expert.csv
+// (shard_merge.hpp: refuses missing or duplicated shards and mixed settings).
+ShardMergeResult merge_expert_tables(const std::string& index_path, const std::string& out_dir);
 
 }  // namespace lagat

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "lagat/batch/batch_runner.hpp"
+#include "lagat/batch/shard_merge.hpp"
 #include "lagat/guidance/action_model.hpp"
 #include "lagat/guidance/solve_mode.hpp"
 #include "lagat/util/shard.hpp"
@@ -31,5 +32,9 @@ struct SolveBatchOptions : BatchInput {  // jobs: runs at once (each worker has 
 
 // Throws lagat::Error on a bad index.csv or when no solver is given.
 BatchSummary run_solve_batch(const SolveBatchOptions& opts);
+
+// `solve merge`: out_dir/results.shard-<i>-of-<N>.csv into out_dir/results.csv
+// (shard_merge.hpp), rows in the order an unsharded run writes them.
+ShardMergeResult merge_solve_tables(const std::string& index_path, const std::string& out_dir);
 
 }  // namespace lagat

@@ -1,7 +1,7 @@
 #pragma once
 // The command-line flags expert and solve share, registered once: lacam3's
 // single-instance flags (-m -i -N -t -o -s -v) and the batch flags (--index --out
-// --jobs --shard --no-progress). Header-only (CLI11); lagat_cli.
+// --jobs --shard --no-progress) and the merge command. Header-only (CLI11); lagat_cli.
 #include <CLI/CLI.hpp>
 #include <string>
 
@@ -59,6 +59,26 @@ inline void add_batch_flags(CLI::App& app, BatchFlags& f, const std::string& out
   app.add_option("--shard", f.shard,
                  "batch: i/N, this job's share (default: SLURM array variables)");
   app.add_flag("--no-progress", f.no_progress, "batch: no progress bar");
+}
+
+// `<stage> merge --index FILE --out DIR`: the shard tables of a job array into one
+// (lagat/batch/shard_merge.hpp).
+struct MergeFlags {
+  std::string index, out_dir;
+  CLI::App* command = nullptr;
+  bool given() const { return command != nullptr && command->parsed(); }
+};
+
+inline void add_merge_command(CLI::App& app, MergeFlags& f, const std::string& table) {
+  f.command = app.add_subcommand(
+      "merge", "merge a job array's DIR/" + table + ".shard-<i>-of-<N>.csv into DIR/" + table +
+                   ".csv (refuses missing or duplicated shards and rows of other settings)");
+  f.command->add_option("--index", f.index, "the index.csv the array ran over")
+      ->required()
+      ->check(CLI::ExistingFile);
+  f.command->add_option("--out", f.out_dir, "the array's output directory")
+      ->required()
+      ->check(CLI::ExistingDirectory);
 }
 
 }  // namespace lagat
