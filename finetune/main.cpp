@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "finetune: continue training a pre-trained MAGAT* (model.pt + model.json) on one target "
       "map's "
-      "dataset (dataset pack); same loop, checkpoints and --resume as train"};
+      "dataset (dataset pack); same loop, checkpoints, --resume and exit status as train"};
   lagat::TrainOptions o;
   o.profile = "paper";
   o.epochs = 52;
@@ -45,10 +45,12 @@ int main(int argc, char** argv) {
     o.obs = init.observation;
     lagat::set_torch_threads(x.threads);
     lagat::tune_allocator_for_torch();
+    lagat::install_stop_handlers();  // SIGTERM: keep the checkpoint, exit 75 (resume later)
     const lagat::TrainSummary s = lagat::train_policy(o);
     if (!s.model_path.empty() && !s.skipped)
       spdlog::info("done: {} epochs from {}, model {}", s.epochs_done, o.init_weights,
                    s.model_path);
+    return lagat::exit_status(s);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

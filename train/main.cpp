@@ -45,7 +45,9 @@ int main(int argc, char** argv) {
   CLI::App app{
       "train: pre-train MAGAT* (cross-entropy on expert actions, AdamW, cosine lr, DAgger with "
       "--index) on a dataset packed by `dataset pack`; checkpoints every epoch, --resume continues "
-      "exactly.\n`train export-h5 --model DIR/model.pt` writes model.h5 for an existing model."};
+      "exactly.\n`train export-h5 --model DIR/model.pt` writes model.h5 for an existing model.\n"
+      "Exit status: 0 done (or --stop-after reached), 1 error, 75 stopped by SIGTERM/SIGINT (the "
+      "last epoch's checkpoint is kept: rerun with --resume)."};
   lagat::TrainOptions o;
   lagat::TrainCliExtras x;
   lagat::add_training_options(app, o, x,
@@ -68,9 +70,11 @@ int main(int argc, char** argv) {
     spdlog::info("torch intra-op threads: {}", lagat::torch_threads());
     if (o.dagger.index_path.empty())
       spdlog::warn("no --index: training without DAgger (expert data only)");
+    lagat::install_stop_handlers();  // SIGTERM: keep the checkpoint, exit 75 (resume later)
     const lagat::TrainSummary s = lagat::train_policy(o);
     if (!s.model_path.empty() && !s.skipped)
       spdlog::info("done: {} epochs, model {}", s.epochs_done, s.model_path);
+    return lagat::exit_status(s);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

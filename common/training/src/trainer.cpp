@@ -24,6 +24,7 @@
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/progress.hpp"
+#include "lagat/util/stop_signal.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -280,7 +281,7 @@ class Trainer {
     start_loaders();
     model_->train();
     while (state_.epoch < total_epochs_ &&
-           (o_.stop_after <= 0 || summary_.epochs_this_run < o_.stop_after))
+           (o_.stop_after <= 0 || summary_.epochs_this_run < o_.stop_after) && !stop_requested())
       run_epoch(state_.epoch + 1);
     finish();
     return summary_;
@@ -369,8 +370,11 @@ class Trainer {
         device_.str(), precision_name(compute_type_));
   }
 
+  // A stop signal in the epoch's steps abandons the epoch (its checkpoint is not
+  // written); one during validation or the DAgger round lets the epoch finish.
   void run_epoch(int epoch) {
     EpochRecord r = train_steps(epoch);
+    if (stop_requested()) return;
     validate(&r);
     if (dagger_.enabled() && epoch % dagger_.every == 0 && epoch < total_epochs_)
       dagger_after(epoch, &r);
@@ -399,7 +403,7 @@ class Trainer {
     train_loader_->start_epoch(epoch);
     double lr = o_.lr_max;
     int64_t b = 0;
-    while (train_loader_->next(&batch_)) {
+    while (!stop_requested() && train_loader_->next(&batch_)) {
       const int64_t position = (epoch - 1) * steps_per_epoch + b++;
       if (batch_.num_nodes == 0) continue;
       lr = cosine_lr(position, steps_per_epoch * total_epochs_, o_.lr_max, o_.lr_min);
@@ -466,6 +470,15 @@ class Trainer {
   void finish() {
     summary_.epochs_done = state_.epoch;
     summary_.history = state_.history;
+    if (stop_requested()) {
+      summary_.stopped_by_signal = stop_signal();
+      spdlog::warn("stopped by signal {} in epoch {} (its steps are not kept); {}", stop_signal(),
+                   state_.epoch + 1,
+                   state_.epoch == 0 ? std::string("no epoch was finished: a rerun starts over")
+                                     : ckpt_path_ + " (epoch " + std::to_string(state_.epoch) +
+                                           ") is kept: continue with --resume");
+      return;
+    }
     if (state_.epoch < total_epochs_) {
       spdlog::info("stopped after epoch {} of {}: continue with --resume", state_.epoch,
                    total_epochs_);

@@ -299,5 +299,29 @@ TEST_F(DaggerTrainingTest, AKilledTrainProcessResumesFromItsLastEpoch) {
   EXPECT_TRUE(std::filesystem::exists(out + "/model.pt"));
 }
 
+// What a Slurm time limit does (docs/cluster.md): SIGTERM stops the run at the next
+// batch with exit status 75, the last epoch's checkpoint kept; --resume finishes it.
+TEST_F(DaggerTrainingTest, SigtermStopsWithStatus75AndTheCheckpointResumes) {
+  const std::string train = test::bin_dir() + "/train";
+  if (!std::filesystem::exists(train)) GTEST_SKIP() << "no train binary";
+  const std::string out = dir_.path() + "/stopped";
+  const std::string args =
+      " --data " + h5_ + " --out " + out + " --epochs 6 --batch-size 2 --threads 1 --no-progress";
+  const std::string script = "(" + train + args + " -v 1 2>&1 & pid=$!; while [ ! -s " + out +
+                             "/train.csv ]; do sleep 0.02; done; kill -TERM $pid; wait $pid)";
+  std::string log;
+  const int rc = test::run_command(script, &log);
+  const auto before = read_train_csv(out + "/train.csv");
+  ASSERT_LT(before.size(), 6u) << "the run finished before the signal: make it longer";
+  EXPECT_EQ(rc, 75) << log;
+  EXPECT_NE(log.find("stopped by signal 15 in epoch " + std::to_string(before.size() + 1)),
+            std::string::npos)
+      << log;
+  EXPECT_FALSE(std::filesystem::exists(out + "/model.pt"));
+  ASSERT_EQ(test::run_command(train + args + " -v 1 --resume 2>&1", &log), 0) << log;
+  EXPECT_EQ(read_train_csv(out + "/train.csv").size(), 6u);
+  EXPECT_TRUE(std::filesystem::exists(out + "/model.pt"));
+}
+
 }  // namespace
 }  // namespace lagat

@@ -5,6 +5,8 @@
 #include <string>
 
 #include "lagat/training/train_options.hpp"
+#include "lagat/training/trainer.hpp"
+#include "lagat/util/stop_signal.hpp"
 
 namespace lagat {
 
@@ -65,6 +67,13 @@ inline void add_training_options(CLI::App& app, TrainOptions& o, TrainCliExtras&
       ->check(CLI::PositiveNumber);
   app.add_flag("--no-progress", x.no_progress, "no progress bar");
   app.add_option("-v,--verbose", x.verbosity, "0 warnings, 1 info, 2 debug")->capture_default_str();
+}
+
+// The exit status of train and finetune: 0 done (or stopped by --stop-after),
+// kExitStopped (75) when a stop signal ended the run early (util/stop_signal.hpp).
+inline int exit_status(const TrainSummary& s) {
+  if (s.stopped_by_signal) return kExitStopped;
+  return 0;
 }
 
 }  // namespace lagat

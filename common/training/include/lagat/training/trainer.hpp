@@ -17,7 +17,8 @@ struct TrainSummary {
   int epochs_done = 0;   // completed epochs in out_dir (all runs)
   int epochs_this_run = 0;
   std::vector<EpochRecord> history;
-  std::string model_path;  // out_dir/model.pt once all epochs are done, else empty
+  std::string model_path;     // out_dir/model.pt once all epochs are done, else empty
+  int stopped_by_signal = 0;  // the stop signal (util/stop_signal.hpp) that ended the run early
 };
 
 // Throws lagat::Error on bad data, a device that is not available, a checkpoint

@@ -1,0 +1,15 @@
+#pragma once
+// A graceful stop for long runs (train, finetune): after install_stop_handlers(),
+// SIGTERM and SIGINT (what Slurm sends at a job's time limit or on scancel, and
+// Ctrl-C) only set a flag; the run polls stop_requested() at safe points, keeps
+// its last checkpoint and exits with kExitStopped, so that `--resume` (the next
+// job) continues. A second signal of the same kind ends the process at once.
+namespace lagat {
+
+constexpr int kExitStopped = 75;  // EX_TEMPFAIL: stopped early, resume to finish
+
+void install_stop_handlers();
+bool stop_requested();
+int stop_signal();  // the signal that asked (0: none)
+
+}  // namespace lagat
