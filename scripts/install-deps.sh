@@ -2,6 +2,8 @@
 # Installs the Debian packages lagat needs, only those that are missing.
 # Idempotent; runs as root or through sudo.
 #   scripts/install-deps.sh            build + test dependencies
+#   scripts/install-deps.sh --slurm    also Slurm and munge (scripts/slurm/local-cluster.sh,
+#                                      tests/cluster/slurm_test.sh, which calls it)
 set -euo pipefail
 
 PKGS=(
@@ -12,6 +14,11 @@ PKGS=(
   libgtest-dev
   python3 python3-h5py python3-numpy python3-matplotlib
 )
+case "${1:-}" in
+  --slurm) PKGS=(slurmctld slurmd slurm-client munge) ;;
+  "") ;;
+  *) echo "usage: $0 [--slurm]" >&2; exit 64 ;;
+esac
 
 missing=()
 for p in "${PKGS[@]}"; do

@@ -32,6 +32,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
   add_subdirectory(e2e)
 endif()
 
+# The Slurm cluster pipeline (label cluster) and its dry run, in tests/cluster/.
+add_subdirectory(cluster)
+
 # scripts/report.py (the evaluation report) has its own Python unit tests.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
