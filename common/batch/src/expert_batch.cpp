@@ -123,13 +123,10 @@ BatchSummary run_expert_batch(const ExpertBatchOptions& o) {
 }
 
 ShardMergeResult merge_expert_tables(const std::string& index_path, const std::string& out_dir) {
-  ShardMergePlan p;
-  p.stage = "expert";
-  p.index_path = index_path;
-  p.out_dir = out_dir;
-  p.table_stem = "expert";
-  p.header = kHeader;
-  return merge_shard_tables(p);
+  BatchInput in;
+  in.index_path = index_path;
+  in.out_dir = out_dir;
+  return merge_shard_tables(BatchPlan("expert", "expert", kHeader, in));
 }
 
 }  // namespace lagat

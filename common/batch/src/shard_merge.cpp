@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // The shard tables of one shard count, 0..N-1, all present.
-std::vector<std::string> find_shard_tables(const ShardMergePlan& p) {
+std::vector<std::string> find_shard_tables(const BatchPlan& p) {
   std::map<int, std::set<int>> found;  // N -> shard indices
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(p.out_dir, ec)) {
@@ -51,7 +51,7 @@ std::vector<std::string> find_shard_tables(const ShardMergePlan& p) {
 }
 
 // Every table's settings, checked against shard 0's (all but the shard must agree).
-BatchSettings check_settings(const ShardMergePlan& p, const std::vector<std::string>& tables,
+BatchSettings check_settings(const BatchPlan& p, const std::vector<std::string>& tables,
                              const InstanceIndex& index) {
   BatchSettings first;
   for (size_t i = 0; i < tables.size(); ++i) {
@@ -83,7 +83,7 @@ BatchSettings check_settings(const ShardMergePlan& p, const std::vector<std::str
 
 }  // namespace
 
-ShardMergeResult merge_shard_tables(const ShardMergePlan& p) {
+ShardMergeResult merge_shard_tables(const BatchPlan& p) {
   const InstanceIndex index = read_index(p.index_path);
   const std::vector<std::string> tables = find_shard_tables(p);
   const int n = static_cast<int>(tables.size());

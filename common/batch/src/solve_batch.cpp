@@ -150,14 +150,12 @@ BatchSummary run_solve_batch(const SolveBatchOptions& o) {
 }
 
 ShardMergeResult merge_solve_tables(const std::string& index_path, const std::string& out_dir) {
-  ShardMergePlan p;
-  p.stage = "solve";
-  p.index_path = index_path;
-  p.out_dir = out_dir;
-  p.table_stem = "results";
-  p.header = kHeader;
-  p.variant_column = kSolver;
-  return merge_shard_tables(p);
+  BatchInput in;
+  in.index_path = index_path;
+  in.out_dir = out_dir;
+  BatchPlan plan("solve", "results", kHeader, in);
+  plan.variant_column = kSolver;
+  return merge_shard_tables(plan);
 }
 
 }  // namespace lagat

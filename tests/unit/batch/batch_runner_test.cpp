@@ -11,30 +11,13 @@
 #include "lagat/util/csv.hpp"
 #include "lagat/util/error.hpp"
 #include "test_util.hpp"
+#include "unit/batch/batch_cases.hpp"
 
 namespace lagat {
 namespace {
 
-std::string write_index_of(const test::ScratchDir& dir, int rows) {
-  std::string s = "id,map,scen,agents,seed,kind\n";
-  for (int k = 0; k < rows; ++k)
-    s += "i" + std::to_string(k) + ",maps/m.map,scens/i" + std::to_string(k) + ".scen,4," +
-         std::to_string(k) + ",t\n";
-  return dir.file("index.csv", s);
-}
-
-BatchPlan plan_for(const std::string& index, const std::string& out) {
-  BatchPlan p;
-  p.stage = "test";
-  p.index_path = index;
-  p.out_dir = out;
-  p.table_stem = "table";
-  p.header = {"id", "variant", "value"};
-  p.variants = {"x", "y"};
-  p.variant_column = 1;
-  p.progress = false;
-  return p;
-}
+using test::plan_for;
+using test::write_index_of;
 
 TEST(BatchRunner, RunsEveryTaskOfTheShardAndWritesTheTableInTaskOrder) {
   test::ScratchDir dir;

@@ -13,6 +13,7 @@
 #include "lagat/util/csv.hpp"
 #include "lagat/util/error.hpp"
 #include "test_util.hpp"
+#include "unit/batch/batch_cases.hpp"
 
 namespace lagat {
 namespace {
@@ -23,24 +24,13 @@ namespace fs = std::filesystem;
 struct ArrayFixture {
   const test::ScratchDir& dir;
   std::string name, index, out;
-  explicit ArrayFixture(const test::ScratchDir& d, const std::string& n = "a") : dir(d), name(n) {
-    std::string s = "id,map,scen,agents,seed,kind\n";
-    for (int k = 0; k < 5; ++k)
-      s += "i" + std::to_string(k) + ",m.map,i" + std::to_string(k) + ".scen,4," +
-           std::to_string(k) + ",t\n";
-    index = dir.file(name + "/index.csv", s);
-    out = dir.path() + "/" + name + "/out";
-  }
+  explicit ArrayFixture(const test::ScratchDir& d, const std::string& n = "a")
+      : dir(d),
+        name(n),
+        index(test::write_index_of(d, 5, n + "/")),
+        out(d.path() + "/" + n + "/out") {}
   BatchPlan plan(Shard shard, const std::string& limit = "1") const {
-    BatchPlan p;
-    p.stage = "test";
-    p.index_path = index;
-    p.out_dir = out;
-    p.table_stem = "table";
-    p.header = {"id", "variant", "value"};
-    p.variants = {"x", "y"};
-    p.variant_column = 1;
-    p.progress = false;
+    BatchPlan p = test::plan_for(index, out);
     p.shard = shard;
     p.settings = {{"limit", limit}};
     return p;
@@ -57,16 +47,6 @@ struct ArrayFixture {
       };
     });
   }
-  ShardMergePlan merge_plan() const {
-    ShardMergePlan m;
-    m.stage = "test";
-    m.index_path = index;
-    m.out_dir = out;
-    m.table_stem = "table";
-    m.header = {"id", "variant", "value"};
-    m.variant_column = 1;
-    return m;
-  }
   std::string shard_table(int i, int n) const {
     return out + "/table.shard-" + std::to_string(i) + "-of-" + std::to_string(n) + ".csv";
   }
@@ -74,7 +54,7 @@ struct ArrayFixture {
 
 std::string merge_error(const ArrayFixture& f) {
   try {
-    merge_shard_tables(f.merge_plan());
+    merge_shard_tables(f.plan(Shard{}));
   } catch (const Error& e) {
     return e.what();
   }
@@ -85,7 +65,7 @@ TEST(ShardMerge, ACompleteArrayMergesIntoTheUnshardedRunsTable) {
   test::ScratchDir dir;
   ArrayFixture f(dir);
   for (int i = 0; i < 3; ++i) f.run(Shard{i, 3});
-  const ShardMergeResult r = merge_shard_tables(f.merge_plan());
+  const ShardMergeResult r = merge_shard_tables(f.plan(Shard{}));
   EXPECT_EQ(r.shards, 3);
   EXPECT_EQ(r.rows, 10u);
   const std::string merged = read_file(r.table_path);
@@ -97,7 +77,7 @@ TEST(ShardMerge, ACompleteArrayMergesIntoTheUnshardedRunsTable) {
             "");
   EXPECT_EQ(read_csv(r.table_path).rows[1], (std::vector<std::string>{"i0", "y", "i0y"}));
   // merging again gives the same file
-  merge_shard_tables(f.merge_plan());
+  merge_shard_tables(f.plan(Shard{}));
   EXPECT_EQ(read_file(r.table_path), merged);
 }
 
@@ -148,7 +128,7 @@ TEST(ShardMerge, ShardsOfOtherSettingsOrAnotherIndexAreRefused) {
       << merge_error(f);
   f.run(Shard{1, 2});
   // the shards ran over another index (one row more)
-  dir.file("a/index.csv", read_file(f.index) + "i5,m.map,i5.scen,4,5,t\n");
+  test::write_index_of(dir, 6, "a/");
   EXPECT_NE(merge_error(f).find("written for another index than"), std::string::npos)
       << merge_error(f);
 }

@@ -14,16 +14,9 @@
 #include <string>
 #include <vector>
 
-namespace lagat {
+#include "lagat/batch/batch_runner.hpp"
 
-struct ShardMergePlan {
-  std::string stage;       // "expert", "solve": error messages
-  std::string index_path;  // the index the shards ran over
-  std::string out_dir;     // where the shard tables are and the merged one goes
-  std::string table_stem;  // "expert", "results"
-  std::vector<std::string> header;
-  int variant_column = -1;  // see BatchPlan
-};
+namespace lagat {
 
 struct ShardMergeResult {
   std::string table_path;  // <out_dir>/<stem>.csv
@@ -31,7 +24,9 @@ struct ShardMergeResult {
   size_t rows = 0;
 };
 
-// Throws lagat::Error (naming files and lines) on every case above.
-ShardMergeResult merge_shard_tables(const ShardMergePlan& plan);
+// The stage's plan gives stage, index_path, out_dir, table_stem, header and
+// variant_column (the variants come from the settings). Throws lagat::Error
+// (naming files and lines) on every case above.
+ShardMergeResult merge_shard_tables(const BatchPlan& plan);
 
 }  // namespace lagat
