@@ -11,6 +11,9 @@
 #include "lagat/gen/rooms.hpp"
 #include "lagat/gen/stats.hpp"
 #include "lagat/gen/warehouse.hpp"
+#include "lagat/mapf/instance.hpp"
+#include "lagat/mapf/instance_index.hpp"
+#include "lagat/render/svg.hpp"
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/log.hpp"
@@ -22,7 +25,7 @@ namespace {
 
 // Options shared by the instance-writing subcommands.
 struct RunFlags {
-  std::string out, shard, agents, placement;
+  std::string out, shard, agents, placement, preview;
   uint64_t seed = 0;
   int jobs = 0;
   bool no_progress = false;
@@ -45,6 +48,9 @@ void add_run_flags(CLI::App* c, RunFlags& f, const std::string& agents,
        "disjoint: no goal on any start (POGEMA); distinct: a goal may be another agent's start")
       ->capture_default_str();
   c->add_flag("--no-progress", f.no_progress, "no progress bar");
+  c->add_option("--preview", f.preview,
+                "write an SVG of the first instance's map, starts and goals (look before the "
+                "expert spends hours on it)");
 }
 
 std::pair<double, double> parse_range(const std::string& s, const std::string& what) {
@@ -79,6 +85,24 @@ void report(const gen::RunSummary& s, const std::chrono::steady_clock::time_poin
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   spdlog::info("{} instances: {} generated, {} already there; index {} ({:.2f} s)", s.owned,
                s.generated, s.skipped, s.index_path, secs);
+}
+
+// --preview: the first instance of the index just written, as an SVG.
+void write_preview(const gen::RunSummary& s, const std::string& out) {
+  if (out.empty()) return;
+  const lagat::InstanceIndex index = lagat::read_index(s.index_path);
+  if (index.rows.empty()) throw lagat::Error("--preview: " + s.index_path + " has no instances");
+  const lagat::IndexRow& row = index.rows.front();
+  const lagat::Instance ins =
+      lagat::load_instance(index.map_path(row), index.scen_path(row), row.agents);
+  std::vector<lagat::Cell> starts, goals;
+  for (const lagat::VertexId v : ins.starts) starts.push_back(ins.grid->cell(v));
+  for (const lagat::VertexId v : ins.goals) goals.push_back(ins.grid->cell(v));
+  lagat::SvgOptions o;
+  o.title = row.id + " (" + lagat::basename(row.map) + ", " + std::to_string(ins.grid->width()) +
+            "x" + std::to_string(ins.grid->height()) + ")";
+  lagat::write_file_atomically(out, lagat::render_instance_svg(*ins.grid, starts, goals, o));
+  spdlog::info("preview of {}: {}", row.id, out);
 }
 
 // ---- pretrain -------------------------------------------------------------------------
@@ -129,6 +153,7 @@ int run_pretrain(const PretrainFlags& f) {
       [&](const gen::InstanceSpec& s) { return gen::make_pretrain_instance(s, o); }, true,
       !f.run.no_progress);
   report(sum, t0);
+  write_preview(sum, f.run.preview);
   return 0;
 }
 
@@ -177,6 +202,7 @@ int run_fixed(const FixedFlags& f, bool eval) {
       },
       false, !f.run.no_progress);
   report(sum, t0);
+  write_preview(sum, f.run.preview);
   return 0;
 }
 

@@ -17,6 +17,8 @@
 #include "lagat/mapf/instance_index.hpp"
 #include "lagat/mapf/result_io.hpp"
 #include "lagat/model/model_catalog.hpp"
+#include "lagat/render/svg.hpp"
+#include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/log.hpp"
 #include "lagat/util/strings.hpp"
@@ -50,6 +52,7 @@ struct Flags {
   std::string modes = "lagat", label;
   std::string model, models_dir = "models", device = "cpu", backend = "eigen";
   std::string model_choice = "given";  // given, fine-tuned, pre-trained
+  std::string trace;                   // --trace FILE (one lagat instance)
   int threads = 1;
   bool no_dd = false, no_lns = false, no_fallback = false, channels_last = true;
   lagat::SolveOptions base;
@@ -156,9 +159,15 @@ int solve_one(const Flags& flags, const lagat::SolveOptions& o) {
   }
   spdlog::info("solve: {} with {} agents on {}, limit {} s", o.name(), ins.num_agents(), map.name,
                f.instance.time_limit_s);
+  lagat::SearchTrace trace;
   lagat::SolveRun run =
-      lagat::run_solver(ins, o, model.get(), f.instance.seed, f.instance.time_limit_s * 1000.0);
+      lagat::run_solver(ins, o, model.get(), f.instance.seed, f.instance.time_limit_s * 1000.0,
+                        f.trace.empty() ? nullptr : &trace);
   if (!run.problem.empty()) throw lagat::Error(run.problem);
+  if (!f.trace.empty()) {
+    trace.write_csv(f.trace);
+    spdlog::info("solve: trace of {} high-level node events in {}", trace.rows().size(), f.trace);
+  }
   if (o.needs_model()) {
     run.result.set("model", f.model);
     run.result.set("model_choice", f.model_choice);
@@ -223,6 +232,57 @@ struct CheckCommand {
   }
 };
 
+// `solve render`: an animated SVG of a valid solution (lagat/render/svg.hpp).
+struct RenderCommand {
+  std::string map, scen, result, out = "solution.svg", trace;
+  int agents = 0;
+  double seconds_per_step = 0.3;
+  CLI::App* cmd = nullptr;
+
+  void add(CLI::App& app) {
+    cmd = app.add_subcommand("render",
+                             "write RESULT (a valid solution of the instance) as an animated SVG "
+                             "that opens in any browser offline");
+    cmd->add_option("-m,--map", map, "MovingAI .map file or a built-in layout name")->required();
+    cmd->add_option("-i,--scen", scen, "MovingAI .scen file")->required()->check(CLI::ExistingFile);
+    cmd->add_option("-N,--agents", agents, "number of agents (default: the file's agents=)");
+    cmd->add_option("RESULT", result, "lacam3 result.txt")->required()->check(CLI::ExistingFile);
+    cmd->add_option("-o,--output", out, "SVG file")->capture_default_str();
+    cmd->add_option("--step-seconds", seconds_per_step, "animation seconds per timestep")
+        ->capture_default_str()
+        ->check(CLI::Range(0.01, 60.0));
+    cmd->add_option("--trace", trace,
+                    "a solve --trace file: outline the agents deadlock detection released from "
+                    "guidance")
+        ->check(CLI::ExistingFile);
+  }
+
+  int run() const {
+    const lagat::ResultFile r = lagat::read_result(result);
+    const int n = agents > 0 ? agents : static_cast<int>(r.get_int("agents", result));
+    const lagat::gen::ResolvedMap m = lagat::gen::resolve_map(map);
+    const lagat::Instance ins = lagat::load_instance(m.grid, scen, n);
+    const lagat::ResultCheck c = lagat::check_result(ins, r);
+    if (!c.valid) throw lagat::Error(result + ": not a valid solution: " + c.problem);
+    lagat::SvgOptions o;
+    o.seconds_per_step = seconds_per_step;
+    const std::string* solver = r.find("solver");
+    o.title = m.name + ", " + std::to_string(n) + " agents, soc " + std::to_string(c.metrics.soc) +
+              " (lb " + std::to_string(c.metrics.soc_lb) + ")" + (solver ? ", " + *solver : "");
+    if (!trace.empty()) {
+      o.marked.assign(static_cast<size_t>(n), false);
+      for (const int a : lagat::released_agents(trace))
+        if (a < n) o.marked[static_cast<size_t>(a)] = true;
+      o.marked_label = "released from guidance by deadlock detection";
+    }
+    std::vector<lagat::Cell> goals;
+    for (const lagat::VertexId v : ins.goals) goals.push_back(ins.grid->cell(v));
+    lagat::write_file_atomically(out, lagat::render_solution_svg(*ins.grid, goals, r.solution, o));
+    std::printf("wrote %s: %d agents, %zu timesteps\n", out.c_str(), n, r.solution.size());
+    return 0;
+  }
+};
+
 void add_instance_flags(CLI::App& app, Flags& f) {
   lagat::add_instance_flags(app, f.instance, "time limit in seconds (per run)",
                             "random seed (batch: the index's seed column)");
@@ -270,6 +330,9 @@ void add_solver_flags(CLI::App& app, Flags& f) {
       ->check(CLI::IsMember({"soc", "loss"}))
       ->default_str(lagat::to_string(f.base.objective));
   app.add_flag("--no-dd", f.no_dd, "lagat: no deadlock detection");
+  app.add_option("--trace", f.trace,
+                 "lagat, one instance: write a CSV per guided node and deadlock release (agents "
+                 "guided/unguided, the model's top-move probabilities, depth; docs/solve.md)");
   app.add_flag("--no-lns", f.no_lns, "lagat: no LNS refinement after the first solution");
   app.add_flag("--no-fallback", f.no_fallback,
                "lagat: no unguided LaCAM racing the guided search to the first solution (the "
@@ -300,6 +363,9 @@ void set_up_backend(CLI::App& app, Flags* f) {
 
 int run(const Flags& f) {
   const std::vector<lagat::SolveOptions> s = solvers(f);
+  if (!f.trace.empty() &&
+      (f.batch.given() || s.size() != 1 || s[0].kind != lagat::SolverKind::kLagat))
+    throw lagat::Error("--trace records one lagat run: give -m -i -N and --mode lagat");
   if (f.batch.given()) return solve_batch(f, s);
   if (!f.instance.complete())
     throw lagat::Error(
@@ -321,11 +387,14 @@ int main(int argc, char** argv) {
       "Batch:        solve --index DIR/index.csv --out DIR --mode lagat,lacam-star,... [--jobs J] "
       "[--shard i/N]\n"
       "Check:        solve check -m MAP -i SCEN -N n RESULT\n"
+      "Render:       solve render -m MAP -i SCEN -N n RESULT -o solution.svg\n"
       "Merge shards: solve merge --index DIR/index.csv --out DIR\n"
       "Exit status: 0 solved / batch complete, 3 single instance unsolved, 1-2 errors."};
   app.require_subcommand(0, 1);
   CheckCommand check;
   check.add(app);
+  RenderCommand render;
+  render.add(app);
   Flags f;
   add_instance_flags(app, f);
   add_model_flags(app, f);
@@ -336,6 +405,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*check.cmd) return run_check(check.map, check.scen, check.agents, check.result);
+    if (*render.cmd) return render.run();
     if (merge.given()) {
       lagat::init_logging(f.instance.verbose);
       const lagat::ShardMergeResult r = lagat::merge_solve_tables(merge.index, merge.out_dir);

@@ -49,17 +49,18 @@ int DeadlockDetector::detect(HNode& node, const std::function<void(HNode*)>& reo
   for (int d = 0; d < depth_ && anc != nullptr; ++d, anc = anc->parent()) {
     const Config& q_anc = anc->config();
     occupy(q_anc, &occ_anc_);
-    bool grew = false;
+    released_.clear();
     for (int i = 0; i < n; ++i) {
       if (q_new[i] == goals_[i] || q_new[i] != q_anc[i] || !same_surrounding(q_new[i])) continue;
       if (anc->unguided.empty()) anc->unguided.assign(n, 0);
       if (anc->unguided[i]) continue;
       anc->unguided[i] = 1;
-      grew = true;
+      released_.push_back(i);
       ++stats_.agents_marked;
     }
     release(q_anc, &occ_anc_);
-    if (grew) {
+    if (!released_.empty()) {
+      if (trace_) trace_->on_released(*anc, released_);
       reopen(anc);
       ++reopened;
       ++stats_.reopened;

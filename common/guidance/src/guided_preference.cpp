@@ -55,6 +55,7 @@ GuidedPreference::GuidedPreference(const ActionModel& model, const Instance& ins
 std::shared_ptr<const Guidance> GuidedPreference::guide(const HNode& node) {
   auto g = std::make_shared<Guidance>();
   scorer_.score(node.config(), g.get());
+  if (trace_) trace_->on_guided(node, *g);
   return g;
 }
 

@@ -40,7 +40,7 @@ SearchResult run_cspibt(const Instance& ins, const SolveOptions& o, const Action
 }
 
 SearchResult run_search(const Instance& ins, const SolveOptions& o, const ActionModel* model,
-                        int seed, const Deadline& deadline, SolveRun* run) {
+                        int seed, const Deadline& deadline, SolveRun* run, SearchTrace* trace) {
   const DistTable dist(ins);
   const SearchConfig cfg = search_config_for(o);
   PlannerHooks hooks;
@@ -48,9 +48,11 @@ SearchResult run_search(const Instance& ins, const SolveOptions& o, const Action
   std::unique_ptr<DeadlockDetector> dd;
   if (o.kind == SolverKind::kLagat) {
     pref = std::make_unique<GuidedPreference>(*model, ins, dist, o.encoder_cache);
+    pref->set_trace(trace);
     hooks.preference = pref.get();
     if (o.deadlock_detection) {
       dd = std::make_unique<DeadlockDetector>(*ins.grid, ins.goals, o.dd_depth);
+      dd->set_trace(trace);
       hooks.node_hook = dd.get();
     }
   }
@@ -64,7 +66,7 @@ SearchResult run_search(const Instance& ins, const SolveOptions& o, const Action
 }  // namespace
 
 SolveRun run_solver(const Instance& ins, const SolveOptions& o, const ActionModel* model, int seed,
-                    double time_limit_ms) {
+                    double time_limit_ms, SearchTrace* trace) {
   if (o.needs_model() && model == nullptr)
     throw Error("mode " + to_string(o.kind) + " needs a model (--model)");
   const Deadline deadline(time_limit_ms);
@@ -72,7 +74,7 @@ SolveRun run_solver(const Instance& ins, const SolveOptions& o, const ActionMode
   if (o.kind == SolverKind::kCsPibt) {
     run.search = run_cspibt(ins, o, *model, seed, deadline, &run.guidance);
   } else {
-    run.search = run_search(ins, o, model, seed, deadline, &run);
+    run.search = run_search(ins, o, model, seed, deadline, &run, trace);
   }
   // search.elapsed_ms stays the search's own (until it returned its answer), as
   // the expert counts it: freeing a large search graph afterwards is not counted.

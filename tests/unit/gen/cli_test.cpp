@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <sstream>
 
 #include "lagat/gen/index.hpp"
 #include "lagat/mapf/instance.hpp"
@@ -28,6 +29,35 @@ std::map<std::string, std::string> tree(const std::string& dir) {
     if (e.is_regular_file())
       files[fs::relative(e.path(), dir).string()] = read_file(e.path().string());
   return files;
+}
+
+TEST(Cli, PreviewDrawsTheFirstInstancesStartsAndGoals) {
+  test::ScratchDir dir;
+  const std::string svg = dir.path() + "/preview.svg";
+  std::string log;
+  ASSERT_EQ(gen("eval --map dense-warehouse --agents 24 --per 2 --out " + dir.path() +
+                    "/e --preview " + svg,
+                &log),
+            0)
+      << log;
+  const std::string text = read_file(svg);
+  size_t discs = 0, goals = 0;
+  for (size_t at = text.find("<circle"); at != std::string::npos; at = text.find("<circle", at + 1))
+    ++discs;
+  for (size_t at = text.find("<rect x="); at != std::string::npos;
+       at = text.find("<rect x=", at + 1))
+    ++goals;
+  EXPECT_EQ(discs, 24u);
+  EXPECT_EQ(goals, 24u);
+  EXPECT_NE(text.find("eval-dense-warehouse-024-000 (dense-warehouse.map, 23x16)"),
+            std::string::npos);
+  // the first start of the scen file is agent 0's disc
+  const Instance ins = load_instance(dir.path() + "/e/maps/dense-warehouse.map",
+                                     dir.path() + "/e/scens/eval-dense-warehouse-024-000.scen", 24);
+  const Cell c = ins.grid->cell(ins.starts[0]);
+  std::ostringstream at;
+  at << "translate(" << c.x + 0.5 << " " << c.y + 0.5 << ")\"><circle";
+  EXPECT_NE(text.find(at.str()), std::string::npos) << at.str();
 }
 
 TEST(Cli, SameSeedGivesByteIdenticalOutput) {

@@ -15,6 +15,7 @@
 #include "lagat/search/search_flags.hpp"
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/csv.hpp"
+#include "lagat/util/strings.hpp"
 #include "test_util.hpp"
 
 namespace lagat {
@@ -198,6 +199,41 @@ TEST_F(SolveCli, MergeJoinsTheShardTablesInTheUnshardedOrder) {
       << log;
 }
 
+TEST_F(SolveCli, RenderWritesTheSolutionsPositionsAsAnAnimatedSvg) {
+  const std::string result = dir.path() + "/r.txt", svg = dir.path() + "/r.svg";
+  int rc = 0;
+  std::string log = run("-m " + map + " -i " + scen_a + " -N 4 --mode lacam -o " + result, &rc);
+  ASSERT_EQ(rc, 0) << log;
+  log = run("render -m " + map + " -i " + scen_a + " " + result + " -o " + svg, &rc);
+  ASSERT_EQ(rc, 0) << log;
+  const ResultFile r = read_result(result);
+  const std::string text = read_file(svg);
+  // agent i's key frames are its cells at t = 0..makespan, cell centres
+  size_t at = 0;
+  for (int i = 0; i < 4; ++i) {
+    at = text.find("<animateTransform", at);
+    ASSERT_NE(at, std::string::npos) << "agent " << i;
+    const size_t v = text.find("values=\"", at) + 8;
+    const std::vector<std::string> frames = split(text.substr(v, text.find('"', v) - v), ';');
+    ASSERT_EQ(frames.size(), r.solution.size());
+    for (size_t t = 0; t < frames.size(); ++t) {
+      const Cell c = r.solution[t][static_cast<size_t>(i)];
+      std::ostringstream want;
+      want << c.x + 0.5 << " " << c.y + 0.5;
+      EXPECT_EQ(frames[t], want.str()) << "agent " << i << " t " << t;
+    }
+    ++at;
+  }
+  EXPECT_EQ(text.find("<animateTransform", at), std::string::npos);  // one per agent
+  // not a solution of this instance: refused, nothing written
+  log = run(
+      "render -m " + map + " -i " + scen_b + " -N 3 " + result + " -o " + dir.path() + "/bad.svg",
+      &rc);
+  EXPECT_EQ(rc, 2) << log;
+  EXPECT_NE(log.find("not a valid solution"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() + "/bad.svg"));
+}
+
 TEST_F(SolveCli, BadInputFailsWithAMessage) {
   int rc = 0;
   std::string out = run("-m " + map + " -i " + scen_a + " -N 4 --mode lacam4", &rc);
@@ -280,6 +316,44 @@ TEST_F(SolveCli, SolvePicksTheShippedDenseWarehouseModel) {
       &rc);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_EQ(*read_result(other).find("model_choice"), "pre-trained");
+}
+
+TEST_F(SolveCli, TraceRecordsTheLagatSearchAndRenderOutlinesReleasedAgents) {
+  const std::string model =
+      (std::filesystem::path(__FILE__).parent_path() / "../../../models/magat-quick/model.pt")
+          .string();
+  if (!std::filesystem::exists(model)) GTEST_SKIP() << "no shipped model";
+  const std::string result = dir.path() + "/r.txt", trace = dir.path() + "/trace.csv";
+  int rc = 0;
+  std::string log = run("-m " + map + " -i " + scen_a + " -N 4 -t 2 -o " + result +
+                            " --mode lagat --no-fallback --model " + model + " --trace " + trace,
+                        &rc);
+  ASSERT_EQ(rc, 0) << log;
+  const CsvTable t = read_csv(trace);
+  ASSERT_FALSE(t.rows.empty());
+  EXPECT_EQ(t.header.front(), "event");
+  EXPECT_EQ(t.at(0, "event"), "guide");
+  EXPECT_EQ(t.at(0, "agents"), "4");
+  const double top = std::stod(t.at(0, "top_prob_mean"));
+  EXPECT_GT(top, 0.2);  // at least a uniform policy's 1/5
+  EXPECT_LE(top, 1.0);
+  // a trace naming agents 1 and 3: those two are outlined
+  const std::string fake = dir.file("fake.csv", "event,released\nrelease,1;3\n");
+  log = run("render -m " + map + " -i " + scen_a + " " + result + " --trace " + fake + " -o " +
+                dir.path() + "/r.svg",
+            &rc);
+  ASSERT_EQ(rc, 0) << log;
+  const std::string svg = read_file(dir.path() + "/r.svg");
+  size_t dashed = 0;
+  for (size_t at = svg.find("stroke-dasharray"); at != std::string::npos;
+       at = svg.find("stroke-dasharray", at + 1))
+    ++dashed;
+  EXPECT_EQ(dashed, 2u);
+  EXPECT_NE(svg.find("dashed: released from guidance by deadlock detection"), std::string::npos);
+  // --trace is for one lagat run
+  log = run("-m " + map + " -i " + scen_a + " -N 4 --mode lacam --trace " + trace, &rc);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(log.find("--trace records one lagat run"), std::string::npos) << log;
 }
 
 TEST_F(SolveCli, ShippedModelModes) {

@@ -14,6 +14,7 @@
 #include <functional>
 #include <vector>
 
+#include "lagat/guidance/search_trace.hpp"
 #include "lagat/mapf/grid.hpp"
 #include "lagat/search/planner.hpp"
 
@@ -41,6 +42,8 @@ class DeadlockDetector : public NodeHook {
 
   int depth() const { return depth_; }
   const DeadlockStats& stats() const { return stats_; }
+  // Records every release there (nullptr: none); the trace must outlive the search.
+  void set_trace(SearchTrace* trace) { trace_ = trace; }
 
  private:
   void occupy(const Config& q, std::vector<int>* occ) const;
@@ -52,6 +55,8 @@ class DeadlockDetector : public NodeHook {
   int depth_;
   std::vector<int> occ_new_, occ_anc_;  // vertex -> agent or -1 (all -1 between calls)
   DeadlockStats stats_;
+  SearchTrace* trace_ = nullptr;
+  std::vector<int> released_;  // the agents one release adds
 };
 
 }  // namespace lagat

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lagat/guidance/action_model.hpp"
+#include "lagat/guidance/search_trace.hpp"
 #include "lagat/mapf/dist_table.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/obs/encoder_cache.hpp"
@@ -58,9 +59,12 @@ class GuidedPreference : public PreferenceProvider {
                    size_t encoder_cache = EncoderCache::kDefaultCapacity);
   std::shared_ptr<const Guidance> guide(const HNode& node) override;
   const GuidanceStats& stats() const { return scorer_.stats(); }
+  // Records every guided node there (nullptr: none); the trace must outlive the search.
+  void set_trace(SearchTrace* trace) { trace_ = trace; }
 
  private:
   ConfigScorer scorer_;
+  SearchTrace* trace_ = nullptr;
 };
 
 }  // namespace lagat

@@ -8,6 +8,7 @@
 #include "lagat/guidance/action_model.hpp"
 #include "lagat/guidance/deadlock_detector.hpp"
 #include "lagat/guidance/guided_preference.hpp"
+#include "lagat/guidance/search_trace.hpp"
 #include "lagat/guidance/solve_mode.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/result_io.hpp"
@@ -23,8 +24,9 @@ struct SolveRun {
   DeadlockStats deadlock;
 };
 
-// `model` is required by lagat and cspibt (lagat::Error otherwise).
+// `model` is required by lagat and cspibt (lagat::Error otherwise). With `trace`,
+// lagat records its guided nodes and deadlock releases there (search_trace.hpp).
 SolveRun run_solver(const Instance& ins, const SolveOptions& options, const ActionModel* model,
-                    int seed, double time_limit_ms);
+                    int seed, double time_limit_ms, SearchTrace* trace = nullptr);
 
 }  // namespace lagat
