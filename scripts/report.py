@@ -1,20 +1,26 @@
 #!/usr/bin/env python3
 """Evaluation report from solve's results.csv files (docs/solve.md).
 
-    scripts/report.py OUT_DIR [--csv A.csv B.csv ...]
+    scripts/report.py OUT_DIR [--csv A.csv B.csv ...] [--index EVAL/index.csv --solve BIN/solve]
 
 Reads OUT_DIR/**/results.csv (or the given files), and writes
 OUT_DIR/report.md with, per map and agent count and solver: success rate, mean
 SoC/LB with a 95% confidence interval (over solved instances), first-solution
 and total runtime, first vs final quality; an ablation table as in the paper;
 and plots in OUT_DIR/plots/ (SVG): SoC/LB vs agents per solver, runtime vs
-agents, first vs final quality.
+agents, first vs final quality. With --index and --solve, one solution per map
+(lagat's, else the first solver's, at the largest agent count solved) is
+rendered by `solve render` into OUT_DIR/renders/<map>.svg. OUT_DIR/report.html
+beside report.md holds the same tables with every plot and render inlined: one
+self-contained file that opens offline.
 """
 import argparse
 import csv
 import glob
+import html
 import math
 import os
+import subprocess
 import sys
 from collections import defaultdict
 
@@ -205,12 +211,94 @@ def plots(stats, out_dir):
     return made
 
 
+def pick_solution(rows, mp):
+    """The run to render for map mp: lagat's (else the first solver's) solved run
+    with the most agents, first id; None when nothing was solved."""
+    solved = [r for r in rows if r["map"] == mp and r["solved"] == "1"]
+    if not solved:
+        return None
+    solvers = sorted({r["solver"] for r in solved})
+    prefer = "lagat" if "lagat" in solvers else solvers[0]
+    runs = [r for r in solved if r["solver"] == prefer]
+    return sorted(runs, key=lambda r: (-int(r["agents"]), r["id"]))[0]
+
+
+def renders(rows, index_path, solve_bin, out_dir):
+    """One SVG per map (solve render); [(map, path, caption)]. Failures are reported, not fatal."""
+    with open(index_path, newline="") as fh:
+        index = {r["id"]: r for r in csv.DictReader(fh)}
+    base = os.path.dirname(os.path.abspath(index_path))
+    made = []
+    os.makedirs(os.path.join(out_dir, "renders"), exist_ok=True)
+    for mp in sorted({r["map"] for r in rows}):
+        r = pick_solution(rows, mp)
+        if r is None or r["id"] not in index:
+            continue
+        result = os.path.join(os.path.dirname(r["_file"]), "results", r["solver"], r["id"] + ".txt")
+        row = index[r["id"]]
+        out = os.path.join(out_dir, "renders", mp + ".svg")
+        cmd = [solve_bin, "render", "-m", os.path.join(base, row["map"]), "-i", os.path.join(base, row["scen"]),
+               result, "-o", out]
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode != 0 or not os.path.exists(out):
+            print(f"report: could not render {result}: {(p.stderr or p.stdout).strip()}", file=sys.stderr)
+            continue
+        made.append((mp, out, f"{mp}: {r['solver']}, {r['agents']} agents, {r['id']}, SoC {r['soc']} "
+                              f"(LB {r['soc_lb']})"))
+    return made
+
+
+def md_table_html(md):
+    """Our markdown pipe tables as an HTML table."""
+    lines = [l for l in md.strip().split("\n") if l.startswith("|")]
+    cells = [[c.strip() for c in l.strip("|").split("|")] for l in lines]
+    head, body = cells[0], cells[2:]
+    out = ["<table><tr>" + "".join(f"<th>{html.escape(c)}</th>" for c in head) + "</tr>"]
+    out += ["<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>" for r in body]
+    return "\n".join(out) + "</table>"
+
+
+def inline_svg(path):
+    with open(path) as fh:
+        text = fh.read()
+    start = text.find("<svg")
+    return text[start:] if start >= 0 else ""
+
+
+def write_html(path, intro, sections, plots_made, renders_made):
+    parts = ["<!DOCTYPE html>", "<html><head><meta charset=\"utf-8\"><title>lagat evaluation report</title>",
+             "<style>body{font-family:sans-serif;margin:2em;max-width:90em}table{border-collapse:collapse;"
+             "margin:1em 0}td,th{border:1px solid #ccc;padding:2px 8px;text-align:right}"
+             "figure{display:inline-block;margin:1em}svg{max-width:100%;height:auto}</style></head><body>",
+             "<h1>lagat evaluation report</h1>", f"<p>{html.escape(intro)}</p>"]
+    for title, md in sections:
+        parts += [f"<h2>{html.escape(title)}</h2>", md_table_html(md)]
+    if renders_made:
+        parts.append("<h2>Solutions (click one to pause it)</h2>")
+        parts += [f"<figure>{inline_svg(p)}<figcaption>{html.escape(c)}</figcaption></figure>"
+                  for _, p, c in renders_made]
+    if plots_made:
+        parts.append("<h2>Plots</h2>")
+        parts += [f"<figure>{inline_svg(p)}</figure>" for p in plots_made]
+    parts.append("</body></html>")
+    with open(path + ".tmp", "w") as fh:
+        fh.write("\n".join(parts) + "\n")
+    os.replace(path + ".tmp", path)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("out_dir")
     ap.add_argument("--csv", nargs="*", help="results.csv files (default: OUT_DIR/**/results*.csv)")
+    ap.add_argument("--index", help="the eval index.csv the results ran over (for --solve)")
+    ap.add_argument("--solve", help="the solve binary: render one solution per map (needs --index)")
     a = ap.parse_args()
-    files = a.csv or sorted(glob.glob(os.path.join(a.out_dir, "**", "results*.csv"), recursive=True))
+    if bool(a.index) != bool(a.solve):
+        sys.exit("report: --index and --solve go together")
+    # the merged table of a job array, not also its shard tables
+    files = a.csv or sorted(f for f in glob.glob(os.path.join(a.out_dir, "**", "results*.csv"), recursive=True)
+                            if ".shard-" not in os.path.basename(f) or
+                            not os.path.exists(os.path.join(os.path.dirname(f), "results.csv")))
     if not files:
         sys.exit(f"report: no results.csv under {a.out_dir}")
     try:
@@ -221,19 +309,27 @@ def main():
         sys.exit("report: the results files hold no rows")
     stats = summarise(rows)
     made = plots(stats, a.out_dir)
+    rendered = renders(rows, a.index, a.solve, a.out_dir) if a.solve else []
+    intro = (f"{len(rows)} runs from {len(files)} results file(s). SoC/LB: mean over solved "
+             "instances with a 95% t-interval; loss = sum_of_loss (lacam3's objective); "
+             "runtimes are means in ms.")
+    sections = [("Per map, agent count and solver", table(stats)),
+                ("Ablations (per map and agent count)", ablation_table(stats))]
     with open(os.path.join(a.out_dir, "report.md.tmp"), "w") as f:
-        f.write("# lagat evaluation report\n\n")
-        f.write(f"{len(rows)} runs from {len(files)} results file(s). SoC/LB: mean over solved "
-                "instances with a 95% t-interval; loss = sum_of_loss (lacam3's objective); "
-                "runtimes are means in ms.\n\n")
-        f.write("## Per map, agent count and solver\n\n" + table(stats) + "\n\n")
-        f.write("## Ablations (per map and agent count)\n\n" + ablation_table(stats) + "\n\n")
+        f.write("# lagat evaluation report\n\n" + intro + "\n\n")
+        f.write(f"## {sections[0][0]}\n\n" + sections[0][1] + "\n\n")
+        f.write(f"## {sections[1][0]}\n\n" + sections[1][1] + "\n\n")
         f.write("n/a: that variant was not run (e.g. no pre-trained-only or scratch model given).\n\n")
+        if rendered:
+            f.write("## Solutions\n\n" + "\n\n".join(
+                f"![{c}](renders/{os.path.basename(p)})" for _, p, c in rendered) + "\n\n")
         if made:
             f.write("## Plots\n\n" + "\n".join(f"![{os.path.basename(p)}](plots/{os.path.basename(p)})"
                                                for p in made) + "\n")
     os.replace(os.path.join(a.out_dir, "report.md.tmp"), os.path.join(a.out_dir, "report.md"))
-    print(f"report: wrote {os.path.join(a.out_dir, 'report.md')} and {len(made)} plots")
+    write_html(os.path.join(a.out_dir, "report.html"), intro, sections, made, rendered)
+    print(f"report: wrote {os.path.join(a.out_dir, 'report.md')}, report.html, {len(made)} plots and "
+          f"{len(rendered)} rendered solution(s)")
 
 
 if __name__ == "__main__":

@@ -5,7 +5,8 @@
 # every job runs one target of Makefile.pipeline with the same variables
 # (scripts/slurm/task.sh), so a job does exactly what the local run does for it.
 #
-#   pretrain: gen -> expert (array over SHARDS) -> merge -> pack -> train (GPU if GPUS>0)
+#   pretrain: gen -> expert (array over SHARDS) -> merge -> pack -> train (GPU if GPUS>0),
+#             only with PRETRAIN=1 (or no shipped model): else maps start from PRETRAINED
 #   per map:  target gen -> expert (array) -> merge -> pack -> finetune (after train)
 #             eval gen -> solve (array, after finetune) -> merge -> report
 #
@@ -175,17 +176,23 @@ ranges() {
   echo "$out"
 }  # the non-empty ids, space separated
 
-# ---- pre-training, shared by every map
-submit gen-pretrain "$TIME_GEN" cpu "" "$PRE/instances/index.csv"
-gen=$id
-submit_array expert-pretrain "$TIME_EXPERT" "$gen" "$PRE/expert/expert"
-exp=$id
-submit merge-pretrain "$TIME_MERGE" cpu "$exp" "$PRE/expert/expert.done"
-mrg=$id
-submit pack-pretrain "$TIME_PACK" cpu "$mrg" "$PRE/data.h5"
-pack=$id
-submit train "$TIME_TRAIN" gpu "$pack" "$PRE/model/model.pt"
-train=$id
+# ---- pre-training, shared by every map (only when no shipped model is the base)
+base=$("${MAKE_CMD[@]}" "${make_vars[@]}" MAPS="$MAPS" print-BASE_MODEL)
+train=""
+if [ "$base" = "$PRE/model/model.pt" ]; then
+  submit gen-pretrain "$TIME_GEN" cpu "" "$PRE/instances/index.csv"
+  gen=$id
+  submit_array expert-pretrain "$TIME_EXPERT" "$gen" "$PRE/expert/expert"
+  exp=$id
+  submit merge-pretrain "$TIME_MERGE" cpu "$exp" "$PRE/expert/expert.done"
+  mrg=$id
+  submit pack-pretrain "$TIME_PACK" cpu "$mrg" "$PRE/data.h5"
+  pack=$id
+  submit train "$TIME_TRAIN" gpu "$pack" "$PRE/model/model.pt"
+  train=$id
+else
+  echo "# pre-training: none, every map is fine-tuned from $base (PRETRAIN=1 pre-trains)"
+fi
 
 # ---- per target map
 for m in $MAPS; do

@@ -43,6 +43,12 @@ while :; do
 done
 
 if [ "$warned" = 1 ]; then
+  # make exits at once on SIGTERM; the stage it ran (train saving its state, say) may not
+  # have: wait for the whole process group before the requeue kills what is left of it
+  for _ in $(seq 600); do
+    kill -0 -- "-$child" 2> /dev/null || break
+    sleep 0.1
+  done
   if [ -n "$job" ] && [ "$restarts" -lt "$max" ]; then
     say "requeueing job $job (run $((restarts + 2)) resumes where this one stopped)"
     scontrol requeue "$job" && exit 0

@@ -119,8 +119,10 @@ watch_first() {
       fi
     fi
     if [ -n "$warned" ] && [ -z "$released" ] && [ "$(job_state "$warned")" = PENDING ]; then
-      step "train job $warned was requeued: releasing it now (Slurm waits 2 min otherwise)"
-      scontrol update jobid="$warned" StartTime=now
+      # Slurm holds a requeued job back for about two minutes; 10 s is enough for the node
+      # to clean up its last run (sooner, the restart fails: "Job credential revoked")
+      step "train job $warned was requeued: releasing it in 10 s (Slurm waits 2 min)"
+      scontrol update jobid="$warned" StartTime=now+10
       released=1
     fi
     if [ -z "$killed" ]; then

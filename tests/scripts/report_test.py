@@ -86,6 +86,35 @@ class Command(unittest.TestCase):
             self.assertIn("| m | 64 | lagat | 2/2 | 4.00 ± 12.71 |", text)
             self.assertFalse(os.path.exists(os.path.join(d, "report.md.tmp")))
 
+    def test_renders_one_solution_per_map_into_a_self_contained_html(self):
+        with tempfile.TemporaryDirectory() as d:
+            write(os.path.join(d, "results.csv"),
+                  [row(0, "m", 16, "lagat", True, 300, 100), row(1, "m", 32, "lagat", True, 700, 200),
+                   row(2, "m", 64, "lagat", False, 0, 300), row(3, "m", 64, "lacam", True, 900, 300)])
+            with open(os.path.join(d, "index.csv"), "w") as f:
+                f.write("id,map,scen,agents,seed,kind\n" +
+                        "".join(f"i{k},maps/m.map,scens/i{k}.scen,16,0,eval\n" for k in range(4)))
+            # a stand-in for `solve render` that records its arguments in the SVG
+            fake = os.path.join(d, "fake-solve")
+            with open(fake, "w") as f:
+                f.write("#!/bin/sh\nout=$8\necho \"<svg xmlns='http://www.w3.org/2000/svg'><!-- $* --></svg>\" > $out\n")
+            os.chmod(fake, 0o755)
+            p = subprocess.run([sys.executable, REPORT, d, "--index", os.path.join(d, "index.csv"),
+                                "--solve", fake], capture_output=True, text=True)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with open(os.path.join(d, "renders", "m.svg")) as f:
+                svg = f.read()
+            # lagat's solved run with the most agents: i1 (32 agents), its result file
+            self.assertIn(os.path.join(d, "results", "lagat", "i1.txt"), svg)
+            self.assertIn(os.path.join(d, "scens", "i1.scen"), svg)
+            with open(os.path.join(d, "report.md")) as f:
+                self.assertIn("](renders/m.svg)", f.read())
+            with open(os.path.join(d, "report.html")) as f:
+                page = f.read()
+            self.assertIn("<svg xmlns='http://www.w3.org/2000/svg'><!--", page)  # inlined
+            self.assertIn("<td>m</td><td>32</td><td>lagat</td>", page)
+            self.assertNotIn("src=", page)  # nothing to fetch
+
     def test_bad_input_names_file_and_line_and_keeps_the_old_report(self):
         with tempfile.TemporaryDirectory() as d:
             old = os.path.join(d, "report.md")

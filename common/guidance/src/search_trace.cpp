@@ -41,8 +41,8 @@ TraceRow SearchTrace::base(const std::string& event, const HNode& node) const {
   r.agents = static_cast<int>(node.config().size());
   r.unguided = unguided_count(node);
   r.guided = r.agents - r.unguided;
-  r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_)
-             .count();
+  r.ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
   return r;
 }
 
@@ -88,8 +88,7 @@ void SearchTrace::write_csv(const std::string& path) const {
                        std::to_string(r.g), std::to_string(r.agents), std::to_string(r.guided),
                        std::to_string(r.unguided), guide ? num(r.top_prob_mean) : "",
                        guide ? num(r.top_prob_min) : "",
-                       guide ? std::to_string(r.low_confidence) : "", join(ids, ";"),
-                       num(r.ms)})
+                       guide ? std::to_string(r.low_confidence) : "", join(ids, ";"), num(r.ms)})
           << "\n";
     }
   });

@@ -17,11 +17,20 @@ std::string escape_xml(const std::string& s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -34,12 +43,18 @@ std::string hsl_hex(double hue) {
   const double hp = hue / 60.0;
   const double x = c * (1 - std::fabs(std::fmod(hp, 2.0) - 1));
   double r = 0, g = 0, b = 0;
-  if (hp < 1) r = c, g = x;
-  else if (hp < 2) r = x, g = c;
-  else if (hp < 3) g = c, b = x;
-  else if (hp < 4) g = x, b = c;
-  else if (hp < 5) r = x, b = c;
-  else r = c, b = x;
+  if (hp < 1)
+    r = c, g = x;
+  else if (hp < 2)
+    r = x, g = c;
+  else if (hp < 3)
+    g = c, b = x;
+  else if (hp < 4)
+    g = x, b = c;
+  else if (hp < 5)
+    r = x, b = c;
+  else
+    r = c, b = x;
   const double m = l - c / 2;
   char hex[8];
   std::snprintf(hex, sizeof hex, "#%02x%02x%02x", static_cast<int>((r + m) * 255 + 0.5),
@@ -62,8 +77,7 @@ std::string num(double v) {
 
 // <svg> opening, background and obstacles (one path), in map units.
 void open_svg(std::ostream& o, const Grid& g, const SvgOptions& opt) {
-  const int px = opt.cell_px > 0 ? opt.cell_px
-                                 : std::max(4, 720 / std::max(g.width(), g.height()));
+  const int px = opt.cell_px > 0 ? opt.cell_px : std::max(4, 720 / std::max(g.width(), g.height()));
   const double h = g.height() + kHeader;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " << g.width() << " " << num(h)
@@ -72,7 +86,8 @@ void open_svg(std::ostream& o, const Grid& g, const SvgOptions& opt) {
     << "<rect width=\"" << g.width() << "\" height=\"" << num(h) << "\" fill=\"#ffffff\"/>\n"
     << "<g transform=\"translate(0 " << kHeader << ")\">\n"
     << "<rect width=\"" << g.width() << "\" height=\"" << g.height()
-    << "\" fill=\"#f4f4f4\" stroke=\"#bbbbbb\" stroke-width=\"0.04\"/>\n<path fill=\"#3a3a3a\" d=\"";
+    << "\" fill=\"#f4f4f4\" stroke=\"#bbbbbb\" stroke-width=\"0.04\"/>\n<path fill=\"#3a3a3a\" "
+       "d=\"";
   for (int y = 0; y < g.height(); ++y)
     for (int x = 0; x < g.width();) {
       if (g.is_free(x, y)) {
@@ -178,7 +193,8 @@ std::string render_solution_svg(const Grid& grid, const std::vector<Cell>& goals
     const double b = makespan > 0 ? std::min(1.0, (t + 0.5) / makespan) : 1.0;
     std::string values = "hidden;visible;hidden", times = "0;" + num(a) + ";" + num(b);
     if (a <= 0) values = "visible;hidden", times = "0;" + num(b);
-    if (b >= 1) values = a <= 0 ? "visible" : "hidden;visible", times = a <= 0 ? "0" : "0;" + num(a);
+    if (b >= 1)
+      values = a <= 0 ? "visible" : "hidden;visible", times = a <= 0 ? "0" : "0;" + num(a);
     o << "<text x=\"" << num(grid.width() - 0.2) << "\" y=\"1.4\" text-anchor=\"end\" "
       << "visibility=\"" << (t == 0 ? "visible" : "hidden") << "\">t = " << t << " / " << makespan
       << "<animate attributeName=\"visibility\" calcMode=\"discrete\" " << timing << " values=\""

@@ -37,9 +37,8 @@ std::vector<std::vector<std::string>> key_frames(const std::string& svg) {
 
 bool well_formed_xml(const test::ScratchDir& dir, const std::string& svg, std::string* log) {
   const std::string path = dir.file("p.svg", svg);
-  return test::run_command("python3 -c \"import xml.etree.ElementTree as E; E.parse('" + path +
-                               "')\"",
-                           log) == 0;
+  return test::run_command(
+             "python3 -c \"import xml.etree.ElementTree as E; E.parse('" + path + "')\"", log) == 0;
 }
 
 TEST(Svg, ASolutionHasOneMovingAgentPerAgentWithAKeyFramePerStep) {

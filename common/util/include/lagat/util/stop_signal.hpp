@@ -3,7 +3,8 @@
 // SIGTERM and SIGINT (what Slurm sends at a job's time limit or on scancel, and
 // Ctrl-C) only set a flag; the run polls stop_requested() at safe points, keeps
 // its last checkpoint and exits with kExitStopped, so that `--resume` (the next
-// job) continues. A second signal of the same kind ends the process at once.
+// job) continues. A signal 2 s or more after the first ends the process at once (one
+// sooner is the same request passed on twice, e.g. by a process group and by make).
 namespace lagat {
 
 constexpr int kExitStopped = 75;  // EX_TEMPFAIL: stopped early, resume to finish
