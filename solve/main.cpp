@@ -28,19 +28,46 @@
 
 namespace {
 
-int run_check(const std::string& map, const std::string& scen, int n,
-              const std::string& result_path) {
-  const lagat::ResultFile r = lagat::read_result(result_path);
-  if (n <= 0) n = static_cast<int>(r.get_int("agents", result_path));
-  const lagat::Instance ins = lagat::load_instance(lagat::gen::resolve_map(map).grid, scen, n);
-  const lagat::ResultCheck c = lagat::check_result(ins, r);
+// What `solve check` and `solve render` read: -m MAP -i SCEN [-N n] RESULT, loaded and
+// checked (the instance's agents: -N, else the result's agents=).
+struct CheckedResult {
+  std::string map, scen, result;
+  int agents = 0;
+
+  void add_options(CLI::App* cmd) {
+    cmd->add_option("-m,--map", map, "MovingAI .map file or a built-in layout name")->required();
+    cmd->add_option("-i,--scen", scen, "MovingAI .scen file")->required()->check(CLI::ExistingFile);
+    cmd->add_option("-N,--agents", agents, "number of agents (default: the file's agents=)");
+    cmd->add_option("RESULT", result, "lacam3 result.txt")->required()->check(CLI::ExistingFile);
+  }
+
+  struct Loaded {
+    lagat::ResultFile file;
+    lagat::gen::ResolvedMap map;
+    lagat::Instance instance;
+    lagat::ResultCheck check;
+  };
+  Loaded load() const {
+    Loaded l;
+    l.file = lagat::read_result(result);
+    const int n = agents > 0 ? agents : static_cast<int>(l.file.get_int("agents", result));
+    l.map = lagat::gen::resolve_map(map);
+    l.instance = lagat::load_instance(l.map.grid, scen, n);
+    l.check = lagat::check_result(l.instance, l.file);
+    return l;
+  }
+};
+
+int run_check(const CheckedResult& in) {
+  const CheckedResult::Loaded l = in.load();
+  const lagat::ResultCheck& c = l.check;
   if (!c.valid) {
-    std::printf("invalid: %s: %s\n", result_path.c_str(), c.problem.c_str());
+    std::printf("invalid: %s: %s\n", in.result.c_str(), c.problem.c_str());
     return 1;
   }
   std::printf(
       "valid: agents=%d soc=%d soc_lb=%d soc/lb=%.3f makespan=%d makespan_lb=%d sum_of_loss=%d\n",
-      ins.num_agents(), c.metrics.soc, c.metrics.soc_lb,
+      l.instance.num_agents(), c.metrics.soc, c.metrics.soc_lb,
       c.metrics.soc_lb > 0 ? static_cast<double>(c.metrics.soc) / c.metrics.soc_lb : 1.0,
       c.metrics.makespan, c.metrics.makespan_lb, c.metrics.sum_of_loss);
   return 0;
@@ -217,25 +244,21 @@ int solve_batch(const Flags& flags, const std::vector<lagat::SolveOptions>& s) {
 
 // `solve check -m MAP -i SCEN [-N n] RESULT`.
 struct CheckCommand {
-  std::string map, scen, result;
-  int agents = 0;
+  CheckedResult in;
   CLI::App* cmd = nullptr;
 
   void add(CLI::App& app) {
     cmd = app.add_subcommand("check",
                              "exit 0 iff RESULT is a valid solution of the instance; exit 1 with "
                              "the first violation otherwise");
-    cmd->add_option("-m,--map", map, "MovingAI .map file or a built-in layout name")->required();
-    cmd->add_option("-i,--scen", scen, "MovingAI .scen file")->required()->check(CLI::ExistingFile);
-    cmd->add_option("-N,--agents", agents, "number of agents (default: the file's agents=)");
-    cmd->add_option("RESULT", result, "lacam3 result.txt")->required()->check(CLI::ExistingFile);
+    in.add_options(cmd);
   }
 };
 
 // `solve render`: an animated SVG of a valid solution (lagat/render/svg.hpp).
 struct RenderCommand {
-  std::string map, scen, result, out = "solution.svg", trace;
-  int agents = 0;
+  CheckedResult in;
+  std::string out = "solution.svg", trace;
   double seconds_per_step = 0.3;
   CLI::App* cmd = nullptr;
 
@@ -243,10 +266,7 @@ struct RenderCommand {
     cmd = app.add_subcommand("render",
                              "write RESULT (a valid solution of the instance) as an animated SVG "
                              "that opens in any browser offline");
-    cmd->add_option("-m,--map", map, "MovingAI .map file or a built-in layout name")->required();
-    cmd->add_option("-i,--scen", scen, "MovingAI .scen file")->required()->check(CLI::ExistingFile);
-    cmd->add_option("-N,--agents", agents, "number of agents (default: the file's agents=)");
-    cmd->add_option("RESULT", result, "lacam3 result.txt")->required()->check(CLI::ExistingFile);
+    in.add_options(cmd);
     cmd->add_option("-o,--output", out, "SVG file")->capture_default_str();
     cmd->add_option("--step-seconds", seconds_per_step, "animation seconds per timestep")
         ->capture_default_str()
@@ -258,12 +278,13 @@ struct RenderCommand {
   }
 
   int run() const {
-    const lagat::ResultFile r = lagat::read_result(result);
-    const int n = agents > 0 ? agents : static_cast<int>(r.get_int("agents", result));
-    const lagat::gen::ResolvedMap m = lagat::gen::resolve_map(map);
-    const lagat::Instance ins = lagat::load_instance(m.grid, scen, n);
-    const lagat::ResultCheck c = lagat::check_result(ins, r);
-    if (!c.valid) throw lagat::Error(result + ": not a valid solution: " + c.problem);
+    const CheckedResult::Loaded l = in.load();
+    const lagat::ResultFile& r = l.file;
+    const lagat::gen::ResolvedMap& m = l.map;
+    const lagat::Instance& ins = l.instance;
+    const lagat::ResultCheck& c = l.check;
+    const int n = ins.num_agents();
+    if (!c.valid) throw lagat::Error(in.result + ": not a valid solution: " + c.problem);
     lagat::SvgOptions o;
     o.seconds_per_step = seconds_per_step;
     const std::string* solver = r.find("solver");
@@ -404,7 +425,7 @@ int main(int argc, char** argv) {
   lagat::add_merge_command(app, merge, "results");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*check.cmd) return run_check(check.map, check.scen, check.agents, check.result);
+    if (*check.cmd) return run_check(check.in);
     if (*render.cmd) return render.run();
     if (merge.given()) {
       lagat::init_logging(f.instance.verbose);
