@@ -144,7 +144,8 @@ int solve_batch(const Flags& f, const lagat::SearchConfig& cfg) {
   o.timeouts_s.clear();
   for (const auto& part : lagat::split(f.timeouts, ',')) {
     const auto v = lagat::parse_double(lagat::trim(part));
-    if (!v || *v < 0) throw lagat::Error("--timeouts: '" + part + "' is not a number of seconds");
+    if (!v || *v <= 0)
+      throw lagat::Error("--timeouts: '" + part + "' is not a positive number of seconds");
     o.timeouts_s.push_back(*v);
   }
   const lagat::BatchSummary s = lagat::run_expert_batch(o);

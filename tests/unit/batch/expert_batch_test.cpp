@@ -268,3 +268,30 @@ TEST(ExpertBinary, MergeJoinsTheShardTablesAndRefusesABrokenSet) {
 
 }  // namespace
 }  // namespace lagat
+
+namespace lagat {
+namespace {
+
+TEST(ExpertBinary, NonPositiveTimeLimitsAreRefused) {
+  test::ScratchDir dir;
+  const std::string index = make_index(dir, 1);
+  const std::string one = test::bin_dir() + "/expert -m " + dir.path() + "/maps/r.map -i " +
+                          dir.path() + "/scens/inst-0.scen -N 4 -o " + dir.path() + "/r.txt -t ";
+  std::string log;
+  for (const char* t : {"-1", "0", "x"}) {
+    EXPECT_NE(test::run_command(one + t, &log), 0) << t;
+    EXPECT_NE(log.find(std::string("must be a positive number of seconds, got '") + t + "'"),
+              std::string::npos)
+        << log;
+  }
+  EXPECT_FALSE(fs::exists(dir.path() + "/r.txt"));
+  EXPECT_EQ(test::run_command(test::bin_dir() + "/expert --index " + index + " --out " +
+                                  dir.path() + "/out --timeouts 1,0",
+                              &log),
+            1);
+  EXPECT_NE(log.find("--timeouts: '0' is not a positive number of seconds"), std::string::npos)
+      << log;
+}
+
+}  // namespace
+}  // namespace lagat

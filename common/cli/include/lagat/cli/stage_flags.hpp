@@ -3,6 +3,7 @@
 // single-instance flags (-m -i -N -t -o -s -v) and the batch flags (--index --out
 // --jobs --shard --no-progress) and the merge command. Header-only (CLI11); lagat_cli.
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <string>
 
 #include "lagat/batch/batch_runner.hpp"
@@ -10,6 +11,19 @@
 #include "lagat/util/shard.hpp"
 
 namespace lagat {
+
+// A time limit: a positive number of seconds (CLI11's PositiveNumber prints DBL_MAX).
+inline CLI::Validator positive_seconds() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !(v > 0))
+          return "must be a positive number of seconds, got '" + text + "'";
+        return "";
+      },
+      "SECONDS>0");
+}
 
 struct InstanceFlags {
   std::string map, scen, out = "result.txt";
@@ -26,7 +40,9 @@ inline void add_instance_flags(CLI::App& app, InstanceFlags& f, const std::strin
   app.add_option("-i,--scen", f.scen, "MovingAI .scen file");
   app.add_option("-N,--num", f.agents, "number of agents (first N of the scen)")
       ->check(CLI::PositiveNumber);
-  app.add_option("-t,--time_limit_sec", f.time_limit_s, time_help)->capture_default_str();
+  app.add_option("-t,--time_limit_sec", f.time_limit_s, time_help)
+      ->capture_default_str()
+      ->check(positive_seconds());
   app.add_option("-o,--output", f.out, "result file (lacam3 format)")->capture_default_str();
   app.add_option("-s,--seed", f.seed, seed_help)->capture_default_str();
   app.add_option("-v,--verbose", f.verbose, "0 warnings, 1 info, 2 debug")->capture_default_str();
