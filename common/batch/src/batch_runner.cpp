@@ -40,17 +40,23 @@ BatchRunner::BatchRunner(BatchPlan plan)
 }
 
 // Warns when the table so far was written with other settings (its rows stay where
-// the stage accepts them on resume), then records this run's.
+// the stage accepts them on resume), then records this run's. Runs of other solvers
+// into the same folder are expected (their solvers, options and model differ).
 void BatchRunner::write_settings_file() const {
   const std::string path = settings_path(table_path());
   if (fs::exists(path)) {
     try {
-      const std::string key = first_difference(read_settings(path), settings_, {});
-      if (!key.empty())
-        spdlog::warn(
-            "{}: {} was written with another {} than this run's; rows of the earlier "
-            "run are kept where their results still check",
-            plan_.stage, table_path(), key);
+      const BatchSettings before = read_settings(path);
+      for (const auto& [key, value] : settings_) {
+        if (key == "variants" || key.rfind("solver.", 0) == 0 || key.rfind("model", 0) == 0)
+          continue;
+        const std::string* old = find_setting(before, key);
+        if (old && *old != value)
+          spdlog::warn(
+              "{}: {} was written with {} = '{}', this run has '{}'; rows of the earlier "
+              "run are kept where their results still check",
+              plan_.stage, table_path(), key, *old, value);
+      }
     } catch (const Error& e) {
       spdlog::warn("{}: replacing unreadable {}: {}", plan_.stage, path, e.what());
     }

@@ -54,15 +54,16 @@ class SolveCli : public ::testing::Test {
   std::string scen_b = dir.file("b.scen", scen_text({{1, 0, 6, 6}, {6, 0, 1, 6}, {0, 3, 7, 3}}));
   // One 8-agent instance on the built-in dense-warehouse (dir/e, gen_instances eval);
   // its .scen path, or "" after a failure.
-  std::string dense_warehouse_scen() {
+  // One 8-agent instance on a built-in layout (dir/<layout>, gen_instances eval); its .scen
+  // path, or "" after a failure.
+  std::string eval_scen(const std::string& layout = "dense-warehouse") {
     std::string out;
-    const int rc = test::run_command(test::bin_dir() +
-                                         "/gen_instances eval --map dense-warehouse --agents 8 "
-                                         "--per 1 --no-progress --out " +
-                                         dir.path() + "/e",
+    const int rc = test::run_command(test::bin_dir() + "/gen_instances eval --map " + layout +
+                                         " --agents 8 --per 1 --no-progress --out " + dir.path() +
+                                         "/" + layout,
                                      &out);
     EXPECT_EQ(rc, 0) << out;
-    return rc == 0 ? dir.path() + "/e/scens/eval-dense-warehouse-008-000.scen" : "";
+    return rc == 0 ? dir.path() + "/" + layout + "/scens/eval-" + layout + "-008-000.scen" : "";
   }
   std::string run(const std::string& args, int* rc) {
     std::string out;
@@ -125,7 +126,7 @@ TEST_F(SolveCli, BuiltInMapNamesWorkInExpertAndCheck) {
   if (!std::filesystem::exists(bin + "/expert") || !std::filesystem::exists(bin + "/gen_instances"))
     GTEST_SKIP() << "expert or gen_instances not built";
   std::string out;
-  const std::string scen = dense_warehouse_scen();
+  const std::string scen = eval_scen();
   ASSERT_FALSE(scen.empty());
   const std::string result = dir.path() + "/dw.txt";
   ASSERT_EQ(test::run_command(
@@ -288,30 +289,33 @@ TEST_F(SolveCli, BatchWritesResultsAndResumes) {
 // The shipped fine-tuned model is picked by the map's cells: the built-in name and a
 // .map file with the same grid both get models/dense-warehouse; another map gets the
 // pre-trained default.
-TEST_F(SolveCli, SolvePicksTheShippedDenseWarehouseModel) {
+TEST_F(SolveCli, SolvePicksTheShippedFineTunedModels) {
   namespace fs = std::filesystem;
   const fs::path models = fs::path(__FILE__).parent_path() / "../../../models";
-  if (!fs::exists(models / "dense-warehouse" / "model.h5")) GTEST_SKIP() << "no shipped model";
-  const std::string bin = test::bin_dir();
-  std::string out;
-  const std::string scen = dense_warehouse_scen();
-  ASSERT_FALSE(scen.empty());
-  const std::string file = dir.path() + "/e/maps/dense-warehouse.map";
-  for (const std::string& m : {std::string("dense-warehouse"), file}) {
-    const std::string result = dir.path() + "/picked.txt";
-    int rc = 0;
-    out = run(
-        "-m " + m + " -i " + scen + " -N 8 -t 1 --models-dir " + models.string() + " -o " + result,
-        &rc);
-    ASSERT_EQ(rc, 0) << out;
-    const ResultFile r = read_result(result);
-    ASSERT_NE(r.find("model_choice"), nullptr);
-    EXPECT_EQ(*r.find("model_choice"), "fine-tuned") << m;
-    EXPECT_NE(r.find("model")->find("dense-warehouse/model.pt"), std::string::npos) << m;
+  int shipped = 0;
+  for (const std::string layout : {"dense-warehouse", "dense-room"}) {
+    if (!fs::exists(models / layout / "model.h5")) continue;
+    ++shipped;
+    const std::string scen = eval_scen(layout);
+    ASSERT_FALSE(scen.empty());
+    const std::string file = dir.path() + "/" + layout + "/maps/" + layout + ".map";
+    for (const std::string& m : {layout, file}) {
+      const std::string result = dir.path() + "/picked.txt";
+      int rc = 0;
+      const std::string out = run("-m " + m + " -i " + scen + " -N 8 -t 1 --models-dir " +
+                                      models.string() + " -o " + result,
+                                  &rc);
+      ASSERT_EQ(rc, 0) << out;
+      const ResultFile r = read_result(result);
+      ASSERT_NE(r.find("model_choice"), nullptr);
+      EXPECT_EQ(*r.find("model_choice"), "fine-tuned") << m;
+      EXPECT_NE(r.find("model")->find(layout + "/model.pt"), std::string::npos) << m;
+    }
   }
+  if (shipped == 0) GTEST_SKIP() << "no shipped fine-tuned model";
   int rc = 0;
   const std::string other = dir.path() + "/other.txt";
-  out = run(
+  const std::string out = run(
       "-m " + map + " -i " + scen_a + " -N 4 -t 1 --models-dir " + models.string() + " -o " + other,
       &rc);
   ASSERT_EQ(rc, 0) << out;
