@@ -184,6 +184,11 @@ int run_fixed(const FixedFlags& f, bool eval) {
                          std::to_string(m.grid->num_vertices()) + " free cells) cannot hold " +
                          std::to_string(a) + " agents with " + gen::placement_name(o.placement) +
                          " placement: at most " + std::to_string(cap));
+  if (m.grid->num_components() > 1)
+    spdlog::warn(
+        "map {} has {} disconnected areas of free cells: each agent's start and goal "
+        "are placed in the same area (no agent has to cross between them)",
+        f.map, m.grid->num_components());
   const auto plan = eval ? gen::eval_plan(o) : gen::target_plan(o);
   const lagat::Shard shard = lagat::parse_shard(f.run.shard);
   std::ostringstream params;

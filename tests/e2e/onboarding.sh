@@ -4,7 +4,7 @@
 # from the shipped pre-trained model (no pre-training): target instances, expert,
 # pack, fine-tune, eval instances, solve, report, two maps side by side. A make
 # killed midway resumes without redoing finished expert instances; a map that cannot
-# be onboarded fails at the first stage, naming the map.
+# be onboarded (too small, not a map file) fails at the first stage, naming the map.
 # usage: onboarding.sh REPO BIN_DIR WORK_DIR
 set -euo pipefail
 REPO=$(cd "$1" && pwd)
@@ -83,4 +83,7 @@ grep -q 'closet.map (4x4, 14 free cells) cannot hold 20 agents' "$W/make3.log" |
   fail "no clear error for closet.map: $(tail -3 "$W/make3.log")"
 [ ! -e "$W/runs/closet/target-expert" ] || fail "the expert ran on closet.map"
 [ $(($(date +%s) - start)) -lt 30 ] || fail "closet.map took more than 30 s to fail"
+printf 'hello, not a map\n' > "$W/maps/notes.map"
+if "${MAKE[@]}" MAPS="$W/maps/notes.map" > "$W/make4.log" 2>&1; then fail "notes.map was onboarded"; fi
+grep -q "notes.map:1: " "$W/make4.log" || fail "no file:line error for notes.map: $(tail -3 "$W/make4.log")"
 echo "onboarding: passed"
