@@ -5,8 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
-
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/strings.hpp"
@@ -29,9 +27,11 @@ size_t count(const std::string& s, const std::string& what) {
 // The values="..." of every animateTransform, in document order.
 std::vector<std::vector<std::string>> key_frames(const std::string& svg) {
   std::vector<std::vector<std::string>> out;
-  const std::regex re("<animateTransform[^>]* values=\"([^\"]*)\"");
-  for (std::sregex_iterator it(svg.begin(), svg.end(), re), end; it != end; ++it)
-    out.push_back(split((*it)[1].str(), ';'));
+  for (size_t at = svg.find("<animateTransform"); at != std::string::npos;
+       at = svg.find("<animateTransform", at + 1)) {
+    const size_t v = svg.find(" values=\"", at) + 9;
+    out.push_back(split(svg.substr(v, svg.find('"', v) - v), ';'));
+  }
   return out;
 }
 
