@@ -95,13 +95,12 @@ void write_preview(const gen::RunSummary& s, const std::string& out) {
   const lagat::IndexRow& row = index.rows.front();
   const lagat::Instance ins =
       lagat::load_instance(index.map_path(row), index.scen_path(row), row.agents);
-  std::vector<lagat::Cell> starts, goals;
-  for (const lagat::VertexId v : ins.starts) starts.push_back(ins.grid->cell(v));
-  for (const lagat::VertexId v : ins.goals) goals.push_back(ins.grid->cell(v));
   lagat::SvgOptions o;
   o.title = row.id + " (" + lagat::basename(row.map) + ", " + std::to_string(ins.grid->width()) +
             "x" + std::to_string(ins.grid->height()) + ")";
-  lagat::write_file_atomically(out, lagat::render_instance_svg(*ins.grid, starts, goals, o));
+  lagat::write_file_atomically(
+      out, lagat::render_instance_svg(*ins.grid, lagat::cells_of(*ins.grid, ins.starts),
+                                      lagat::cells_of(*ins.grid, ins.goals), o));
   spdlog::info("preview of {}: {}", row.id, out);
 }
 
@@ -401,7 +400,7 @@ struct MergeCommand {
       if (files.size() != 1)
         throw lagat::Error("merge-index: give one DIR, or --out with index files");
       target = files[0] + "/index.csv";
-      files = gen::shard_index_files(files[0]);
+      files = lagat::shard_file_set(files[0], "index");
     }
     const size_t n = gen::merge_index(files, target);
     std::printf("%s: %zu instances from %zu index files\n", target.c_str(), n, files.size());

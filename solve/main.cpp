@@ -296,9 +296,9 @@ struct RenderCommand {
         if (a < n) o.marked[static_cast<size_t>(a)] = true;
       o.marked_label = "released from guidance by deadlock detection";
     }
-    std::vector<lagat::Cell> goals;
-    for (const lagat::VertexId v : ins.goals) goals.push_back(ins.grid->cell(v));
-    lagat::write_file_atomically(out, lagat::render_solution_svg(*ins.grid, goals, r.solution, o));
+    lagat::write_file_atomically(
+        out, lagat::render_solution_svg(*ins.grid, lagat::cells_of(*ins.grid, ins.goals),
+                                        r.solution, o));
     std::printf("wrote %s: %d agents, %zu timesteps\n", out.c_str(), n, r.solution.size());
     return 0;
   }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
-#include <set>
 
 #include "lagat/batch/batch_settings.hpp"
 #include "lagat/mapf/instance_index.hpp"
@@ -17,38 +16,6 @@ namespace lagat {
 namespace fs = std::filesystem;
 
 namespace {
-
-// The shard tables of one shard count, 0..N-1, all present.
-std::vector<std::string> find_shard_tables(const BatchPlan& p) {
-  std::map<int, std::set<int>> found;  // N -> shard indices
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(p.out_dir, ec)) {
-    Shard s;
-    if (parse_shard_file_name(e.path().filename().string(), p.table_stem, &s))
-      found[s.count].insert(s.index);
-  }
-  if (ec) throw Error(p.out_dir + ": cannot list the folder: " + ec.message());
-  const std::string pattern = p.table_stem + ".shard-<i>-of-<N>.csv";
-  if (found.empty()) throw Error(p.out_dir + ": no " + pattern + " tables to merge");
-  if (found.size() > 1) {
-    std::string counts;
-    for (const auto& [n, shards] : found)
-      counts += (counts.empty() ? "" : ", ") + std::to_string(n);
-    throw Error(p.out_dir + ": " + pattern + " tables of several shard counts N (" + counts +
-                "): remove the stale ones");
-  }
-  const auto& [n, have] = *found.begin();
-  std::string missing;
-  for (int i = 0; i < n; ++i)
-    if (!have.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
-  if (!missing.empty())
-    throw Error(p.out_dir + ": shard(s) " + missing + " of " + std::to_string(n) + " have no " +
-                p.table_stem + " table (not run yet, or still queued)");
-  std::vector<std::string> tables;
-  for (int i = 0; i < n; ++i)
-    tables.push_back((fs::path(p.out_dir) / shard_file_name(p.table_stem, Shard{i, n})).string());
-  return tables;
-}
 
 // Every table's settings, checked against shard 0's (all but the shard must agree).
 BatchSettings check_settings(const BatchPlan& p, const std::vector<std::string>& tables,
@@ -85,7 +52,7 @@ BatchSettings check_settings(const BatchPlan& p, const std::vector<std::string>&
 
 ShardMergeResult merge_shard_tables(const BatchPlan& p) {
   const InstanceIndex index = read_index(p.index_path);
-  const std::vector<std::string> tables = find_shard_tables(p);
+  const std::vector<std::string> tables = shard_file_set(p.out_dir, p.table_stem);
   const int n = static_cast<int>(tables.size());
   BatchSettings settings = check_settings(p, tables, index);
 

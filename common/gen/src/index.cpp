@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <map>
-#include <set>
 
 #include "lagat/util/error.hpp"
 
@@ -36,32 +35,6 @@ size_t merge_index(const std::vector<std::string>& inputs, const std::string& ou
   const size_t n = all.size();
   write_index(out_path, std::move(all));
   return n;
-}
-
-std::vector<std::string> shard_index_files(const std::string& dir) {
-  std::map<int, std::set<int>> found;  // N -> shard indices
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    Shard s;
-    if (parse_shard_file_name(e.path().filename().string(), "index", &s))
-      found[s.count].insert(s.index);
-  }
-  if (ec) throw Error(dir + ": cannot list directory: " + ec.message());
-  if (found.empty()) throw Error(dir + ": no index.shard-<i>-of-<N>.csv files to merge");
-  if (found.size() > 1)
-    throw Error(dir + ": shard indexes of different shard counts N; remove the stale ones");
-  const int n = found.begin()->first;
-  std::string missing;
-  for (int i = 0; i < n; ++i)
-    if (!found.begin()->second.count(i))
-      missing += (missing.empty() ? "" : ", ") + std::to_string(i);
-  if (!missing.empty())
-    throw Error(dir + ": shards " + missing + " of " + std::to_string(n) +
-                " have no index yet (not run or not finished)");
-  std::vector<std::string> files;
-  for (int i = 0; i < n; ++i)
-    files.push_back((fs::path(dir) / shard_file_name("index", Shard{i, n})).string());
-  return files;
 }
 
 }  // namespace lagat::gen

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <unordered_set>
 
 #include "lagat/util/atomic_file.hpp"
@@ -100,6 +102,38 @@ bool parse_shard_file_name(const std::string& name, const std::string& stem, Sha
   if (!i || !n || *i < 0 || *n < 2 || *i >= *n || *n > 1'000'000) return false;
   *shard = Shard{static_cast<int>(*i), static_cast<int>(*n)};
   return true;
+}
+
+std::vector<std::string> shard_file_set(const std::string& dir, const std::string& stem) {
+  namespace fs = std::filesystem;
+  std::map<int, std::set<int>> found;  // N -> shard indices
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    Shard s;
+    if (parse_shard_file_name(e.path().filename().string(), stem, &s))
+      found[s.count].insert(s.index);
+  }
+  if (ec) throw Error(dir + ": cannot list the folder: " + ec.message());
+  const std::string pattern = stem + ".shard-<i>-of-<N>.csv";
+  if (found.empty()) throw Error(dir + ": no " + pattern + " files to merge");
+  if (found.size() > 1) {
+    std::string counts;
+    for (const auto& [n, shards] : found)
+      counts += (counts.empty() ? "" : ", ") + std::to_string(n);
+    throw Error(dir + ": " + pattern + " files of several shard counts N (" + counts +
+                "): remove the stale ones");
+  }
+  const auto& [n, have] = *found.begin();
+  std::string missing;
+  for (int i = 0; i < n; ++i)
+    if (!have.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+  if (!missing.empty())
+    throw Error(dir + ": shards " + missing + " of " + std::to_string(n) + " have no " + stem +
+                " file (not run yet, still queued or not finished)");
+  std::vector<std::string> files;
+  for (int i = 0; i < n; ++i)
+    files.push_back((fs::path(dir) / shard_file_name(stem, Shard{i, n})).string());
+  return files;
 }
 
 std::string index_fingerprint(const InstanceIndex& index) {

@@ -51,13 +51,6 @@ void append_cells(std::string& out, const std::vector<Cell>& cells) {
   }
 }
 
-std::vector<Cell> cells_of(const Grid& g, const Config& c) {
-  std::vector<Cell> out;
-  out.reserve(c.size());
-  for (VertexId v : c) out.push_back(g.cell(v));
-  return out;
-}
-
 // "(x,y),(x,y),..." with an optional trailing comma.
 std::vector<Cell> parse_cells(const std::string& s, const std::string& origin, int lineno) {
   std::vector<Cell> out;

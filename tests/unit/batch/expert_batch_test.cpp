@@ -248,7 +248,7 @@ TEST(ExpertBinary, MergeJoinsTheShardTablesAndRefusesABrokenSet) {
   std::string log;
   ASSERT_EQ(test::run_command(run + "0.2 --shard 0/2", &log), 0) << log;
   EXPECT_EQ(test::run_command(merge, &log), 1);
-  EXPECT_NE(log.find("shard(s) 1 of 2 have no expert table"), std::string::npos) << log;
+  EXPECT_NE(log.find("shards 1 of 2 have no expert file"), std::string::npos) << log;
   ASSERT_EQ(test::run_command(run + "0.2 --shard 1/2", &log), 0) << log;
   ASSERT_EQ(test::run_command(merge, &log), 0) << log;
   EXPECT_NE(log.find("6 rows from 2 shards"), std::string::npos) << log;

@@ -86,7 +86,7 @@ TEST(ShardMerge, AMissingShardOrSeveralShardCountsAreRefused) {
   ArrayFixture f(dir);
   f.run(Shard{0, 3});
   f.run(Shard{2, 3});
-  EXPECT_NE(merge_error(f).find("shard(s) 1 of 3 have no table table"), std::string::npos)
+  EXPECT_NE(merge_error(f).find("shards 1 of 3 have no table file"), std::string::npos)
       << merge_error(f);
   f.run(Shard{1, 3});
   f.run(Shard{0, 2});
@@ -98,7 +98,7 @@ TEST(ShardMerge, AMissingShardOrSeveralShardCountsAreRefused) {
   EXPECT_NE(merge_error(none).find("cannot list the folder"), std::string::npos)
       << merge_error(none);
   fs::create_directories(none.out);
-  EXPECT_NE(merge_error(none).find("no table.shard-<i>-of-<N>.csv tables"), std::string::npos)
+  EXPECT_NE(merge_error(none).find("no table.shard-<i>-of-<N>.csv files"), std::string::npos)
       << merge_error(none);
 }
 

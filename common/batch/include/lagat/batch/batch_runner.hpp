@@ -86,8 +86,6 @@ class BatchRunner {
   const BatchPlan& plan() const { return plan_; }
   const std::vector<BatchTask>& tasks() const { return tasks_; }
   std::string table_path() const;
-  // Everything the table's .settings file records (batch_settings.hpp).
-  const BatchSettings& settings() const { return settings_; }
   // The task's instance (maps loaded once per file and shared).
   Instance load_instance(const BatchTask& task);
   // The row an earlier run wrote for this task, or nullptr.
@@ -111,7 +109,7 @@ class BatchRunner {
   BatchPlan plan_;
   InstanceIndex index_;
   std::vector<BatchTask> tasks_;
-  BatchSettings settings_;
+  BatchSettings settings_;  // everything the table's .settings file records
   std::map<std::string, TableRow> previous_;
   std::vector<TableRow> kept_;  // rows of its own table that are not this run's tasks
   std::mutex mu_;

@@ -12,8 +12,5 @@ namespace lagat::gen {
 // rewritten relative to out_path's directory). Throws on duplicate ids. Returns the
 // number of rows.
 size_t merge_index(const std::vector<std::string>& inputs, const std::string& out_path);
-// The shard indexes of `dir` (index.shard-*-of-N.csv); throws lagat::Error naming the
-// missing shards when 0..N-1 are not all there, or when none are.
-std::vector<std::string> shard_index_files(const std::string& dir);
 
 }  // namespace lagat::gen

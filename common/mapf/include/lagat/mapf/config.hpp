@@ -11,6 +11,14 @@ namespace lagat {
 using Config = std::vector<VertexId>;
 using Solution = std::vector<Config>;
 
+// The cells of a configuration's vertices, agent by agent.
+inline std::vector<Cell> cells_of(const Grid& g, const Config& c) {
+  std::vector<Cell> out;
+  out.reserve(c.size());
+  for (VertexId v : c) out.push_back(g.cell(v));
+  return out;
+}
+
 struct ConfigHash {
   size_t operator()(const Config& c) const noexcept {
     // 64-bit mix per element (splitmix64 finaliser), order-sensitive.

@@ -51,5 +51,10 @@ std::string index_fingerprint(const InstanceIndex& index);
 std::string shard_file_name(const std::string& stem, const Shard& shard);
 // The inverse: true and (i, N) when `name` is "<stem>.shard-<i>-of-<N>.csv".
 bool parse_shard_file_name(const std::string& name, const std::string& stem, Shard* shard);
+// The complete set DIR/<stem>.shard-<i>-of-<N>.csv, i = 0..N-1 (what a job array
+// wrote; gen_instances merge-index, expert merge and solve merge join it). Throws
+// lagat::Error when DIR cannot be listed, holds no such file, holds files of several
+// shard counts N, or misses a shard (naming them).
+std::vector<std::string> shard_file_set(const std::string& dir, const std::string& stem);
 
 }  // namespace lagat
