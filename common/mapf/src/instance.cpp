@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "lagat/mapf/dist_table.hpp"
+#include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/strings.hpp"
 
@@ -40,8 +41,12 @@ void check_instance(const Instance& ins, const std::string& origin) {
 }
 
 Instance load_instance(std::shared_ptr<const Grid> grid, const std::string& scen_path, int n) {
-  std::ifstream in(scen_path);
-  if (!in) throw Error(scen_path + ": cannot open for reading");
+  return parse_scen(std::move(grid), read_file(scen_path), scen_path, n);
+}
+
+Instance parse_scen(std::shared_ptr<const Grid> grid, const std::string& text,
+                    const std::string& scen_path, int n) {
+  std::istringstream in(text);
   const Grid& g = *grid;
   Instance ins;
   ins.grid = grid;
@@ -65,6 +70,12 @@ Instance load_instance(std::shared_ptr<const Grid> grid, const std::string& scen
       throw ParseError(scen_path, lineno,
                        "expected 'bucket map width height sx sy gx gy optimal', found " +
                            std::to_string(f.size()) + " fields");
+    const auto w = parse_int(f[2]), h = parse_int(f[3]);
+    if (!w || !h || *w != g.width() || *h != g.height())
+      throw ParseError(scen_path, lineno,
+                       "the scen is for a " + f[2] + "x" + f[3] + " map, but map " + g.name() +
+                           " is " + std::to_string(g.width()) + "x" + std::to_string(g.height()) +
+                           " (wrong map for this scen?)");
     int v[4];
     for (int k = 0; k < 4; ++k) {
       const auto p = parse_int(f[4 + k]);

@@ -57,8 +57,10 @@ IndexRow read_row(const CsvTable& t, size_t i, std::unordered_set<std::string>* 
 std::string InstanceIndex::map_path(const IndexRow& r) const { return resolve(dir, r.map); }
 std::string InstanceIndex::scen_path(const IndexRow& r) const { return resolve(dir, r.scen); }
 
-InstanceIndex read_index(const std::string& path) {
-  const CsvTable t = read_csv(path);
+InstanceIndex read_index(const std::string& path) { return index_from_table(read_csv(path)); }
+
+InstanceIndex index_from_table(const CsvTable& t) {
+  const std::string& path = t.path;
   for (const char* c : {"id", "map", "scen", "agents"}) t.column(c);  // throws when absent
   InstanceIndex index;
   index.path = path;

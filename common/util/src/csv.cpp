@@ -1,7 +1,8 @@
 #include "lagat/util/csv.hpp"
 
-#include <fstream>
+#include <sstream>
 
+#include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/strings.hpp"
 
@@ -39,11 +40,13 @@ double CsvTable::double_at(size_t row, const std::string& name) const {
   return *v;
 }
 
-CsvTable read_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open for reading");
+CsvTable read_csv(const std::string& path) { return parse_csv(read_file(path), path); }
+
+CsvTable parse_csv(const std::string& text, const std::string& origin) {
+  const std::string& path = origin;
+  std::istringstream in(text);
   CsvTable t;
-  t.path = path;
+  t.path = origin;
   std::string line;
   int lineno = 0;
   while (std::getline(in, line)) {

@@ -29,6 +29,9 @@ void check_instance(const Instance& ins, const std::string& origin);
 // Throws ParseError (file, line) for malformed lines, starts/goals off the map
 // or on obstacles, duplicates, unreachable goals, and n larger than the file.
 Instance load_instance(std::shared_ptr<const Grid> grid, const std::string& scen_path, int n);
+// The same on .scen text already read; `origin` names it in errors.
+Instance parse_scen(std::shared_ptr<const Grid> grid, const std::string& text,
+                    const std::string& origin, int n);
 Instance load_instance(const std::string& map_path, const std::string& scen_path, int n);
 
 // MovingAI .scen text: 'version 1', then 'bucket map W H sx sy gx gy optimal'

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "lagat/util/csv.hpp"
 #include "lagat/util/shard.hpp"
 
 namespace lagat {
@@ -37,6 +38,8 @@ struct InstanceIndex {
 };
 
 InstanceIndex read_index(const std::string& path);
+// The same rules on a table already read (its path names it in errors).
+InstanceIndex index_from_table(const CsvTable& table);
 
 // Sorted by id, written atomically (so a sharded run merged with merge_index is
 // byte-identical to the unsharded run). Throws lagat::Error on a duplicate id.

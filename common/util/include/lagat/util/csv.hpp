@@ -23,6 +23,8 @@ struct CsvTable {
 
 // Throws ParseError with file and line on a ragged row or unreadable file.
 CsvTable read_csv(const std::string& path);
+// The same rules on text already read; `origin` names it in errors.
+CsvTable parse_csv(const std::string& text, const std::string& origin);
 std::string csv_line(const std::vector<std::string>& fields);
 
 }  // namespace lagat
