@@ -75,6 +75,20 @@ void ModelConfig::validate(const ObsSpec& obs) const {
       if (x <= 0) return false;
     return true;
   };
+  // Far beyond any MAGAT* (the paper's widths are <= 128), and small enough that
+  // the parameter count of a model.json cannot overflow or take minutes to list.
+  constexpr int kMaxWidth = 1 << 16, kMaxLayers = 64;
+  auto bounded = [](const std::vector<int>& v) {
+    for (int x : v)
+      if (x > kMaxWidth) return false;
+    return v.size() <= static_cast<size_t>(kMaxLayers);
+  };
+  if (!bounded(conv_channels) || !bounded(decoder_hidden) || node_features > kMaxWidth ||
+      edge_hidden > kMaxWidth || edge_features > kMaxWidth || gat_layers > kMaxLayers)
+    throw Error("model config: more than " + std::to_string(kMaxLayers) +
+                " layers or widths above " + std::to_string(kMaxWidth));
+  if (obs.fov_radius > 64 || obs.comm_radius > 1 << 16)
+    throw Error("observation spec: " + lagat::describe(obs) + " is far beyond any usable one");
   if (conv_channels.empty() || !positive(conv_channels))
     throw Error("model config: conv_channels must be a non-empty list of positive widths");
   if (!positive(decoder_hidden)) throw Error("model config: decoder widths must be positive");

@@ -1,6 +1,10 @@
 #include "lagat/model/model_metadata.hpp"
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
+#include <type_traits>
 
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
@@ -99,16 +103,53 @@ json to_json(const ModelMetadata& m) {
 
 namespace {
 
+// Strict conversions: nlohmann's get<int>() casts a float or an out-of-range
+// integer (undefined behaviour for 1e34; found by fuzzing), so each type checks
+// the JSON value first and returns false when it does not fit.
+template <typename T>
+bool convert(const json& v, T* out) {
+  if constexpr (std::is_same_v<T, json>) {
+    *out = v;
+    return true;
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    if (!v.is_string()) return false;
+    *out = v.get<std::string>();
+    return true;
+  } else if constexpr (std::is_integral_v<T>) {
+    if (!v.is_number_integer()) return false;
+    if (v.is_number_unsigned() && v.get<uint64_t>() > static_cast<uint64_t>(INT64_MAX))
+      return false;
+    const int64_t x = v.get<int64_t>();
+    if (x < std::numeric_limits<T>::min() || x > std::numeric_limits<T>::max()) return false;
+    *out = static_cast<T>(x);
+    return true;
+  } else if constexpr (std::is_floating_point_v<T>) {
+    if (!v.is_number()) return false;
+    const double x = v.get<double>();
+    if (!std::isfinite(x) || std::fabs(x) > std::numeric_limits<T>::max()) return false;
+    *out = static_cast<T>(x);
+    return true;
+  } else {  // std::vector<U>
+    if (!v.is_array()) return false;
+    out->clear();
+    for (const json& e : v) {
+      typename T::value_type x{};
+      if (!convert(e, &x)) return false;
+      out->push_back(x);
+    }
+    return true;
+  }
+}
+
 // j[key] converted to T, or an Error naming the file and the field.
 template <typename T>
 T field(const json& j, const char* key, const std::string& source, const std::string& where) {
   if (!j.is_object() || !j.contains(key))
     throw Error(source + ": missing field \"" + where + key + "\"");
-  try {
-    return j.at(key).get<T>();
-  } catch (const json::exception&) {
-    throw Error(source + ": field \"" + where + key + "\" has the wrong type");
-  }
+  T out{};
+  if (!convert(j.at(key), &out))
+    throw Error(source + ": field \"" + where + key + "\" has the wrong type or is out of range");
+  return out;
 }
 
 }  // namespace
@@ -145,7 +186,7 @@ ModelMetadata model_metadata_from_json(const json& j, const std::string& source)
   if (!j.is_object()) throw Error(source + ": not a JSON object");
   ModelMetadata m;
   m.format_version = field<int>(j, "format_version", source, "");
-  m.created_by = j.value("created_by", std::string());
+  if (j.contains("created_by")) m.created_by = field<std::string>(j, "created_by", source, "");
   m.architecture = model_config_from_json(field<json>(j, "architecture", source, ""), source);
   m.observation = obs_spec_from_json(field<json>(j, "observation", source, ""), source);
   m.action_order = field<std::vector<std::string>>(j, "action_order", source, "");
@@ -174,11 +215,14 @@ std::string metadata_path_for(const std::string& weights_path) {
 }
 
 ModelMetadata read_model_metadata(const std::string& json_path) {
-  const std::string text = read_file(json_path);
+  return parse_model_metadata(read_file(json_path), json_path);
+}
+
+ModelMetadata parse_model_metadata(const std::string& text, const std::string& json_path) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
     throw ParseError(json_path, 0, std::string("not valid JSON: ") + e.what());
   }
   return model_metadata_from_json(j, json_path);
@@ -210,11 +254,15 @@ ModelMetadata read_checked_metadata(const std::string& model_path,
   const std::string json = metadata_path_for(model_path);
   ModelMetadata m = read_model_metadata(json);
   check_model_metadata(m, expected, json);
+  check_parameter_count(m, json);
+  return m;
+}
+
+void check_parameter_count(const ModelMetadata& m, const std::string& source) {
   const int64_t count = parameter_count(magat_parameter_shapes(m.architecture, m.observation));
   if (count != m.parameter_count)
-    throw Error(json + ": parameter_count " + std::to_string(m.parameter_count) +
+    throw Error(source + ": parameter_count " + std::to_string(m.parameter_count) +
                 " does not match its architecture (" + std::to_string(count) + ")");
-  return m;
 }
 
 }  // namespace lagat

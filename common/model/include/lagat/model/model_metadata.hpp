@@ -57,6 +57,8 @@ std::string model_file_for(const std::string& model_path, const std::string& ext
 // model.json beside model.pt: "DIR/model.pt" -> "DIR/model.json" (DIR -> DIR/model.json).
 std::string metadata_path_for(const std::string& weights_path);
 ModelMetadata read_model_metadata(const std::string& json_path);  // throws ParseError/Error
+// The same on JSON text already read; `source` names it in errors.
+ModelMetadata parse_model_metadata(const std::string& text, const std::string& source);
 void write_model_metadata(const std::string& json_path, const ModelMetadata& m);  // atomic
 
 // What a caller requires of a model file; unset fields are not checked.
@@ -71,6 +73,10 @@ struct ModelExpectation {
 // asked) a different architecture.
 void check_model_metadata(const ModelMetadata& m, const ModelExpectation& expected,
                           const std::string& source);
+
+// Throws lagat::Error "<source>: parameter_count ..." when m.parameter_count is not
+// the count of its architecture's tensors.
+void check_parameter_count(const ModelMetadata& m, const std::string& source);
 
 // model.json of the model at `model_path` (DIR/model.pt, DIR/model.h5 or DIR),
 // checked against `expected` and its parameter_count against its architecture:
