@@ -31,7 +31,7 @@ def main():
     path = args[0]
     expect = int(args[args.index("--expect-episodes") + 1]) if "--expect-episodes" in args else None
     with h5py.File(path, "r") as f:
-        if int(f.attrs["format_version"][0]) != 1:
+        if int(f.attrs["format_version"][0]) != 2:
             fail("format_version %s" % f.attrs["format_version"])
         n_maps, n_cells, n_eps, n_slots, n_pos = (int(x) for x in f.attrs["committed"])
         cells = f["maps/cells"][:n_cells]

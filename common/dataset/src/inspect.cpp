@@ -61,6 +61,8 @@ std::string inspect_store(const std::string& path, int max_maps) {
   o << "source_commit   " << info.source_commit << "\n";
   o << "size            " << info.file_bytes << " bytes ("
     << fmt("%.2f", info.file_bytes / 1048576.0) << " MiB)\n";
+  o << "content         " << data.content_digest()
+    << " (digest of the maps and episodes: equal for stores with the same data)\n";
   o << "maps            " << data.maps.size() << "\n";
   o << "episodes        " << data.episodes.size();
   long long dagger = 0, unknown_timeout = 0;

@@ -32,6 +32,7 @@ namespace {
 
 constexpr hsize_t kSmallChunk = 4096;     // per-map and per-episode columns
 constexpr hsize_t kLargeChunk = 1 << 16;  // cells, agent slots, positions
+constexpr hsize_t kStringChunk = 1024;    // names (h5::kStringBytes each)
 
 struct Column {
   const char* name;
@@ -40,13 +41,13 @@ struct Column {
 };
 
 constexpr Column kColumns[] = {
-    {"maps/name", Type::kString, kSmallChunk},
+    {"maps/name", Type::kString, kStringChunk},
     {"maps/width", Type::kI32, kSmallChunk},
     {"maps/height", Type::kI32, kSmallChunk},
     {"maps/cell_offset", Type::kI64, kSmallChunk},
     {"maps/cells", Type::kU8, kLargeChunk},
-    {"episodes/instance_id", Type::kString, kSmallChunk},
-    {"episodes/kind", Type::kString, kSmallChunk},
+    {"episodes/instance_id", Type::kString, kStringChunk},
+    {"episodes/kind", Type::kString, kStringChunk},
     {"episodes/map_id", Type::kI32, kSmallChunk},
     {"episodes/num_agents", Type::kI32, kSmallChunk},
     {"episodes/makespan", Type::kI32, kSmallChunk},
@@ -79,10 +80,9 @@ void init_layout(h5::File& f) {
 StoreCounts read_committed(const h5::File& f) {
   const auto version = f.read_attr_i64s("format_version");
   if (version.size() != 1) throw Error(f.path() + ": bad format_version attribute");
-  if (version[0] > kStoreFormatVersion || version[0] < 1)
+  if (version[0] != kStoreFormatVersion)
     throw Error(f.path() + ": format_version " + std::to_string(version[0]) +
-                " is not supported (this build reads 1.." + std::to_string(kStoreFormatVersion) +
-                ")");
+                " is not supported (this build reads " + std::to_string(kStoreFormatVersion) + ")");
   const auto c = f.read_attr_i64s("committed");
   if (c.size() != 5) throw Error(f.path() + ": bad committed attribute");
   StoreCounts out;

@@ -1,6 +1,10 @@
 #include "lagat/dataset/trajectory_data.hpp"
 
+#include <cmath>
+#include <string_view>
+
 #include "lagat/util/error.hpp"
+#include "lagat/util/hash.hpp"
 
 namespace lagat {
 
@@ -40,6 +44,42 @@ Episode Episode::from_solution(const Solution& sol, const Config& goals) {
     }
   }
   return e;
+}
+
+namespace {
+
+template <typename T>
+uint64_t hash_pod(const T& v, uint64_t h) {
+  return fnv1a(std::string_view(reinterpret_cast<const char*>(&v), sizeof v), h);
+}
+
+template <typename T>
+uint64_t hash_vector(const std::vector<T>& v, uint64_t h) {
+  h = hash_pod(static_cast<uint64_t>(v.size()), h);
+  return fnv1a(std::string_view(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T)), h);
+}
+
+uint64_t hash_string(const std::string& s, uint64_t h) {
+  return fnv1a(s, hash_pod(static_cast<uint64_t>(s.size()), h));
+}
+
+}  // namespace
+
+std::string TrajectoryData::content_digest() const {
+  uint64_t h = kFnv1aBasis;
+  for (const StoredMap& m : maps) {
+    h = hash_string(m.name, h);
+    h = hash_pod(m.width, hash_pod(m.height, h));
+    h = hash_vector(m.blocked, h);
+  }
+  for (const Episode& e : episodes) {
+    h = hash_string(e.instance_id, hash_string(e.kind, h));
+    h = hash_pod(e.map_id, hash_pod(e.soc, hash_pod(e.soc_lb, h)));
+    const double t = std::isnan(e.timeout_s) ? -1.0 : e.timeout_s;  // one NaN bit pattern
+    h = hash_pod(t, hash_pod(static_cast<uint8_t>(e.source), h));
+    h = hash_vector(e.goals, hash_vector(e.positions, h));
+  }
+  return hex16(h);
 }
 
 long long TrajectoryData::num_agent_steps() const {

@@ -16,11 +16,35 @@ void quiet_hdf5() {
   std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
 }
 
-Handle string_type() {
+// Variable-length strings: only for reading attributes of older files (their
+// bytes live in HDF5's global heap, which libhdf5 1.10 reads unsafely from a
+// damaged file). Everything written is fixed-length.
+Handle variable_string_type() {
   Handle t(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(t.get(), H5T_VARIABLE);
   H5Tset_cset(t.get(), H5T_CSET_UTF8);
   return t;
+}
+
+// A NUL-padded UTF-8 string of `bytes` bytes, stored inline (in the chunk or the
+// object header, both covered by HDF5's checksums or deflate's).
+Handle fixed_string_type(size_t bytes) {
+  Handle t(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(t.get(), bytes);
+  H5Tset_strpad(t.get(), H5T_STR_NULLPAD);
+  H5Tset_cset(t.get(), H5T_CSET_UTF8);
+  return t;
+}
+
+// Files are written in the HDF5 1.8 format: superblock v2 and v2 object
+// headers, whose metadata carry checksums, so that a damaged file is refused by
+// libhdf5 instead of being misread. Not 1.10's (superblock v3): its
+// file-consistency flags leave a file whose writer was killed unopenable until
+// h5clear runs, and a killed append must leave a readable file.
+Handle access_properties() {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V18);
+  return fapl;
 }
 
 // An element type as stored in the file (little-endian, fixed size) and in
@@ -75,24 +99,37 @@ File File::create(const std::string& path) {
   quiet_hdf5();
   File f;
   f.path_ = path;
-  f.file_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  const Handle fapl = access_properties();
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+  H5Pset_obj_track_times(fcpl.get(), false);  // the root group: no timestamps either
+  f.file_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
   if (!f.file_.valid()) f.fail("cannot create the file");
   return f;
 }
 
-File File::open(const std::string& path, bool writable) {
+File File::open(const std::string& path, bool writable, bool legacy) {
   quiet_hdf5();
   File f;
   f.path_ = path;
+  f.allow_variable_strings_ = legacy;
   if (H5Fis_hdf5(path.c_str()) <= 0) f.fail("not an HDF5 file (or unreadable)");
   f.file_ = Handle(H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT),
                    H5Fclose);
   if (!f.file_.valid()) f.fail(writable ? "cannot open for writing" : "cannot open");
+  if (!legacy) {
+    H5F_info2_t info;
+    if (H5Fget_info2(f.id(), &info) < 0 || info.super.version < 2)
+      f.fail(
+          "written in the HDF5 format before 1.8 (no metadata checksums): not a file of "
+          "this lagat version");
+  }
   return f;
 }
 
 void File::create_group(const std::string& name) {
-  Handle g(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  H5Pset_obj_track_times(gcpl.get(), false);  // reproducible files: no timestamps
+  Handle g(H5Gcreate2(id(), name.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose);
   if (!g.valid()) fail("cannot create group " + name);
 }
 
@@ -100,13 +137,15 @@ void File::create_column(const std::string& name, Type type, hsize_t chunk) {
   const hsize_t zero = 0, unlimited = H5S_UNLIMITED;
   Handle space(H5Screate_simple(1, &zero, &unlimited), H5Sclose);
   Handle props(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_obj_track_times(props.get(), false);  // reproducible files: no timestamps
   H5Pset_chunk(props.get(), 1, &chunk);
   Handle str;
   hid_t ftype = file_type(type);
   if (type == Type::kString) {
-    str = string_type();
+    str = fixed_string_type(kStringBytes);
     ftype = str.get();
-  } else if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
+  }
+  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) {
     H5Pset_shuffle(props.get());
     H5Pset_deflate(props.get(), 4);
   }
@@ -148,7 +187,7 @@ RowTransfer row_transfer(hid_t d, Type type, hsize_t offset, hsize_t count) {
   t.memory_space = Handle(H5Screate_simple(1, &count, nullptr), H5Sclose);
   t.memory = memory_type(type);
   if (type == Type::kString) {
-    t.string_memory_type = string_type();
+    t.string_memory_type = fixed_string_type(kStringBytes);
     t.memory = t.string_memory_type.get();
   }
   return t;
@@ -170,9 +209,14 @@ void File::write_rows(const std::string& name, Type type, hsize_t offset, hsize_
 
 void File::write_strings(const std::string& name, hsize_t offset,
                          const std::vector<std::string>& rows) {
-  std::vector<const char*> ptrs(rows.size());
-  for (size_t k = 0; k < rows.size(); ++k) ptrs[k] = rows[k].c_str();
-  write_rows(name, Type::kString, offset, rows.size(), ptrs.data());
+  std::vector<char> bytes(rows.size() * kStringBytes, '\0');
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k].size() >= kStringBytes || rows[k].find('\0') != std::string::npos)
+      fail(name + ": '" + rows[k].substr(0, 40) + "...' does not fit " +
+           std::to_string(kStringBytes - 1) + " bytes without NUL");
+    std::copy(rows[k].begin(), rows[k].end(), bytes.begin() + k * kStringBytes);
+  }
+  write_rows(name, Type::kString, offset, rows.size(), bytes.data());
 }
 
 void File::read_rows(const std::string& name, Type type, hsize_t offset, hsize_t count,
@@ -182,11 +226,15 @@ void File::read_rows(const std::string& name, Type type, hsize_t offset, hsize_t
   if (extent(name) < offset + count) fail(name + " holds fewer rows than committed");
   if (count == 0) return;
   const RowTransfer t = row_transfer(d.get(), type, offset, count);
-  if (type != Type::kString) {
+  {
     Handle ft(H5Dget_type(d.get()), H5Tclose);
     if (H5Tget_class(ft.get()) != H5Tget_class(t.memory) ||
-        H5Tget_size(ft.get()) != H5Tget_size(t.memory))
-      fail(name + " has an unexpected element type");
+        H5Tget_size(ft.get()) != H5Tget_size(t.memory) ||
+        (type == Type::kString && H5Tis_variable_str(ft.get()) != 0))
+      fail(name + " has an unexpected element type" +
+           (type == Type::kString
+                ? std::string(" (not strings of ") + std::to_string(kStringBytes) + " bytes)"
+                : std::string()));
   }
   if (H5Dread(d.get(), t.memory, t.memory_space.get(), t.file_space.get(), H5P_DEFAULT, data) < 0)
     fail("cannot read " + name);
@@ -194,12 +242,12 @@ void File::read_rows(const std::string& name, Type type, hsize_t offset, hsize_t
 
 std::vector<std::string> File::read_strings(const std::string& name, hsize_t offset,
                                             hsize_t count) const {
-  std::vector<char*> ptrs(count, nullptr);
-  read_rows(name, Type::kString, offset, count, ptrs.data());
+  std::vector<char> bytes(count * kStringBytes, '\0');
+  read_rows(name, Type::kString, offset, count, bytes.data());
   std::vector<std::string> out(count);
   for (hsize_t k = 0; k < count; ++k) {
-    if (ptrs[k]) out[k] = ptrs[k];
-    H5free_memory(ptrs[k]);
+    const char* p = bytes.data() + k * kStringBytes;
+    out[k].assign(p, std::find(p, p + kStringBytes, '\0'));
   }
   return out;
 }
@@ -208,7 +256,9 @@ void File::write_array(const std::string& name, Type type, const std::vector<hsi
                        const void* data) {
   if (type == Type::kString) fail("write_array takes numbers, not strings (" + name + ")");
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
-  Handle d(H5Dcreate2(id(), name.c_str(), file_type(type), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_obj_track_times(dcpl.get(), false);  // reproducible files: no timestamps
+  Handle d(H5Dcreate2(id(), name.c_str(), file_type(type), space.get(), H5P_DEFAULT, dcpl.get(),
                       H5P_DEFAULT),
            H5Dclose);
   if (!d.valid()) fail("cannot create dataset " + name);
@@ -283,7 +333,8 @@ std::vector<long long> File::read_attr_i64s(const std::string& name) const {
   Handle a(H5Aopen(id(), name.c_str(), H5P_DEFAULT), H5Aclose);
   Handle space(H5Aget_space(a.get()), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
-  std::vector<long long> v(n < 0 ? 0 : n);
+  if (n < 0 || n > (1 << 20)) fail("attribute " + name + " has a bad size");
+  std::vector<long long> v(static_cast<size_t>(n));
   Handle t(H5Aget_type(a.get()), H5Tclose);
   if (H5Tget_class(t.get()) != H5T_INTEGER || H5Aread(a.get(), H5T_NATIVE_LLONG, v.data()) < 0)
     fail("cannot read attribute " + name);
@@ -292,12 +343,12 @@ std::vector<long long> File::read_attr_i64s(const std::string& name) const {
 
 void File::write_attr_string(const std::string& name, const std::string& value) {
   if (H5Aexists(id(), name.c_str()) > 0) H5Adelete(id(), name.c_str());
-  Handle t = string_type();
+  Handle t = fixed_string_type(value.size() + 1);
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle a(H5Acreate2(id(), name.c_str(), t.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
            H5Aclose);
-  const char* p = value.c_str();
-  if (!a.valid() || H5Awrite(a.get(), t.get(), &p) < 0) fail("cannot write attribute " + name);
+  if (!a.valid() || H5Awrite(a.get(), t.get(), value.c_str()) < 0)
+    fail("cannot write attribute " + name);
 }
 
 std::string File::read_attr_string(const std::string& name) const {
@@ -306,7 +357,8 @@ std::string File::read_attr_string(const std::string& name) const {
   Handle ft(H5Aget_type(a.get()), H5Tclose);
   if (H5Tget_class(ft.get()) != H5T_STRING) fail("attribute " + name + " is not a string");
   if (H5Tis_variable_str(ft.get()) > 0) {
-    Handle t = string_type();
+    if (!allow_variable_strings_) fail("attribute " + name + " is a variable-length string");
+    Handle t = variable_string_type();
     char* p = nullptr;
     if (H5Aread(a.get(), t.get(), &p) < 0) fail("cannot read attribute " + name);
     std::string s = p ? p : "";

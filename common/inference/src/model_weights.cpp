@@ -105,7 +105,8 @@ ModelWeights read_model_weights(const std::string& path, const ModelMetadata& m)
                 ": not found (the Eigen backend reads the weights from model.h5: write it "
                 "with `train export-h5 --model <model.pt>`, or use --backend torch)");
   const std::lock_guard<std::mutex> lock(hdf5_mutex());
-  h5::File f = h5::File::open(path, /*writable=*/false);
+  // Shipped model.h5 files of earlier versions are in the older HDF5 format.
+  h5::File f = h5::File::open(path, /*writable=*/false, /*legacy=*/true);
   if (!f.has_attr("format") || f.read_attr_string("format") != kWeightsFormat)
     throw Error(path + ": not a lagat model weights file (no format=\"" +
                 std::string(kWeightsFormat) + "\" attribute)");

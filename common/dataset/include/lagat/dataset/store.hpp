@@ -13,7 +13,9 @@
 
 namespace lagat {
 
-constexpr int kStoreFormatVersion = 1;
+// 2: HDF5 1.10 format (checksummed metadata), fixed-length strings. Files of
+// format 1 (variable-length strings) are refused: repack them (dataset pack).
+constexpr int kStoreFormatVersion = 2;
 
 // committed[k]: rows of each kind that are part of the file.
 enum StoreCount : int { kMaps = 0, kMapCells = 1, kEpisodes = 2, kAgentSlots = 3, kPositions = 4 };

@@ -65,7 +65,10 @@ struct TrajectoryData {
   std::vector<StoredMap> maps;
   std::vector<Episode> episodes;
 
-  long long num_agent_steps() const;     // sum of n * T: training samples (agent-observations)
+  long long num_agent_steps() const;  // sum of n * T: training samples (agent-observations)
+  // 16 hex digits of FNV-1a 64 over every map and episode field, in order: equal
+  // for two stores that hold the same data (whatever their HDF5 layout or size).
+  std::string content_digest() const;
   long long num_configurations() const;  // sum of T: (configuration, next configuration) pairs
 };
 

@@ -35,12 +35,20 @@ class Handle {
 };
 
 // Element types as stored in the file (little-endian, fixed size) and in memory.
+// kString columns hold NUL-padded UTF-8 strings of kStringBytes bytes (at most
+// kStringBytes - 1 characters).
 enum class Type { kU8, kI16, kI32, kI64, kF32, kF64, kString };
+constexpr size_t kStringBytes = 256;
 
 class File {
  public:
+  // New files use the HDF5 1.8 format (checksummed metadata) and store every
+  // string inline, so a damaged file is refused rather than misread.
   static File create(const std::string& path);  // truncates
-  static File open(const std::string& path, bool writable);
+  // Refuses files in the older HDF5 format; `legacy` opens them (and reads their
+  // variable-length string attributes), for files of earlier lagat versions
+  // whose content the caller trusts (model.h5).
+  static File open(const std::string& path, bool writable, bool legacy = false);
   const std::string& path() const { return path_; }
   hid_t id() const { return file_.get(); }
 
@@ -79,6 +87,7 @@ class File {
   [[noreturn]] void fail(const std::string& what) const;
   std::string path_;
   Handle file_;
+  bool allow_variable_strings_ = false;
 };
 
 }  // namespace lagat::h5
