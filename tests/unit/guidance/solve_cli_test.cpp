@@ -293,7 +293,7 @@ TEST_F(SolveCli, SolvePicksTheShippedFineTunedModels) {
   namespace fs = std::filesystem;
   const fs::path models = fs::path(__FILE__).parent_path() / "../../../models";
   int shipped = 0;
-  for (const std::string layout : {"dense-warehouse", "dense-room"}) {
+  for (const std::string layout : {"dense-warehouse", "dense-room", "dense-maze"}) {
     if (!fs::exists(models / layout / "model.h5")) continue;
     ++shipped;
     const std::string scen = eval_scen(layout);
