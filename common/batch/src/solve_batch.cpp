@@ -33,12 +33,6 @@ const std::vector<std::string> kHeader = {"id",
                                           "time_limit_s"};
 enum Column { kSolver = 3, kSolved = 4, kTimeLimit = 12 };
 
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
 double field(const ResultFile& r, const char* key) {
   const std::string* v = r.find(key);
   return v ? parse_double(*v).value_or(-1) : -1;
@@ -72,10 +66,10 @@ TableRow SolveBatch::row(const BatchTask& task, bool solved, const Metrics& m, d
           std::to_string(m.soc_lb),
           std::to_string(solved ? m.makespan : 0),
           std::to_string(solved ? m.sum_of_loss : 0),
-          num(solved ? std::round(first_ms) : -1),
-          num(solved ? first_loss : -1),
-          num(std::round(final_ms)),
-          num(o_.time_limit_s)};
+          format_number(solved ? std::round(first_ms) : -1),
+          format_number(solved ? first_loss : -1),
+          format_number(std::round(final_ms)),
+          format_number(o_.time_limit_s)};
 }
 
 // A valid result file, or a failure within a limit at least as long before: done.
@@ -134,7 +128,7 @@ BatchSummary run_solve_batch(const SolveBatchOptions& o) {
   plan.variants.clear();
   for (const auto& s : o.solvers) plan.variants.push_back(s.name());
   plan.variant_column = kSolver;
-  plan.settings = {{"time_limit_s", num(o.time_limit_s)}};
+  plan.settings = {{"time_limit_s", format_number(o.time_limit_s)}};
   for (const auto& s : o.solvers) plan.settings.emplace_back("solver." + s.name(), describe(s));
   plan.settings.insert(plan.settings.end(), o.model_fields.begin(), o.model_fields.end());
   BatchRunner runner(plan);

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "lagat/h5/h5_file.hpp"
+#include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 
 namespace lagat {
@@ -76,7 +77,7 @@ std::string weights_path_for(const std::string& model_path) {
 
 void write_model_weights(const std::string& path, const ModelMetadata& m, const ModelWeights& w) {
   const std::lock_guard<std::mutex> lock(hdf5_mutex());
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = temporary_path(path);
   std::error_code ec;
   if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path(), ec);
   try {

@@ -1,7 +1,10 @@
 #include "lagat/util/atomic_file.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
@@ -18,18 +21,72 @@ void ensure_directory(const std::string& dir) {
   if (ec) throw Error(dir + ": cannot create directory: " + ec.message());
 }
 
+namespace {
+
+const std::string& host_name() {
+  static const std::string name = [] {
+    char buf[256] = {};
+    if (::gethostname(buf, sizeof buf - 1) != 0 || buf[0] == '\0') return std::string("host");
+    std::string h(buf);
+    for (char& c : h)
+      if (c == '/' || c == '-') c = '_';  // '-' separates the pid
+    return h;
+  }();
+  return name;
+}
+
+// The pid of a temporary of this host ("<name>.tmp.<host>-<pid>"), or -1.
+long temporary_pid(const std::string& name) {
+  const std::string mark = ".tmp." + host_name() + "-";
+  const size_t at = name.rfind(mark);
+  if (at == std::string::npos) return -1;
+  const std::string digits = name.substr(at + mark.size());
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+  return std::stol(digits);
+}
+
+}  // namespace
+
+std::string temporary_path(const std::string& path) {
+  return path + ".tmp." + host_name() + "-" + std::to_string(::getpid());
+}
+
+int remove_stale_temporaries(const std::string& dir, bool recursive) {
+  int removed = 0;
+  std::error_code ec;
+  auto visit = [&](const fs::directory_entry& e) {
+    const long pid = temporary_pid(e.path().filename().string());
+    if (pid <= 0 || pid == ::getpid()) return;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM) return;  // still running
+    std::error_code rm;
+    if (fs::remove_all(e.path(), rm) > 0) ++removed;
+  };
+  if (!fs::is_directory(dir, ec)) return 0;
+  if (recursive) {
+    for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+      visit(*it);
+  } else {
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) visit(*it);
+  }
+  return removed;
+}
+
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write) {
   const fs::path target(path);
   if (target.has_parent_path()) ensure_directory(target.parent_path().string());
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = temporary_path(path);
   try {
     {
+      errno = 0;
       std::ofstream out(tmp, std::ios::out | std::ios::trunc | std::ios::binary);
-      if (!out) throw Error(tmp + ": cannot open for writing");
+      if (!out)
+        throw Error(path + ": cannot write (temporary " + tmp + ": " + std::strerror(errno) + ")");
       write(out);
       out.flush();
-      if (!out) throw Error(tmp + ": write failed (disk full?)");
+      if (!out)
+        throw Error(path + ": write failed (" + (errno ? std::strerror(errno) : "disk full?") +
+                    "); the previous file, if any, is untouched");
     }
     std::error_code ec;
     fs::rename(tmp, target, ec);

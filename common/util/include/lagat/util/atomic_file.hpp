@@ -1,6 +1,7 @@
 #pragma once
-// Crash-safe output: write everything to "<path>.tmp.<pid>", then rename over
-// <path>. A killed job leaves either the old file or the complete new one.
+// Crash-safe output: write everything to "<path>.tmp.<host>-<pid>", then rename
+// over <path>. A killed job leaves either the old file or the complete new one,
+// and a temporary that every stage removes when it runs again on that folder.
 #include <fstream>
 #include <functional>
 #include <string>
@@ -13,6 +14,15 @@ namespace lagat {
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write);
 void write_file_atomically(const std::string& path, const std::string& contents);
+
+// "<path>.tmp.<host>-<pid>": this process's temporary for `path`.
+std::string temporary_path(const std::string& path);
+
+// Removes the temporaries ("*.tmp.<host>-<pid>") that processes of this host left
+// in `dir` (and below, when `recursive`) when they were killed: those whose pid is
+// no longer running. Temporaries of other hosts (a shared file system) and of
+// running processes are kept. Returns how many were removed; never throws.
+int remove_stale_temporaries(const std::string& dir, bool recursive = false);
 
 // Creates `dir` and its parents; throws lagat::Error on failure.
 void ensure_directory(const std::string& dir);

@@ -15,6 +15,8 @@ std::string trim(std::string_view s);
 bool starts_with(std::string_view s, std::string_view prefix);
 // Whole-string integer / floating parses; nullopt on any junk or overflow.
 std::optional<long long> parse_int(std::string_view s);
+// A number as std::ostream prints it ("1", "0.5", "1e-06"): table and file fields.
+std::string format_number(double v);
 std::optional<double> parse_double(std::string_view s);
 // Comma-separated list of integers ("16,24,32"); throws lagat::Error naming `what`.
 std::vector<int> parse_int_list(std::string_view s, const std::string& what);
