@@ -4,10 +4,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iterator>
 
 #include "lagat/h5/h5_file.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/solution.hpp"
+#include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 
 #if __has_include("lagat_source_commit.h")
@@ -78,6 +80,8 @@ void init_layout(h5::File& f) {
 }
 
 StoreCounts read_committed(const h5::File& f) {
+  if (!f.has_attr("committed") || !f.has_attr("format_version"))
+    throw Error(f.path() + ": not a lagat dataset (no 'committed' attribute; a model.h5?)");
   const auto version = f.read_attr_i64s("format_version");
   if (version.size() != 1) throw Error(f.path() + ": bad format_version attribute");
   if (version[0] != kStoreFormatVersion)
@@ -335,7 +339,8 @@ void create_store_if_absent(const std::string& path) {
 void write_store(const std::string& path, const TrajectoryData& data) {
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  remove_stale_temporaries(target.has_parent_path() ? target.parent_path().string() : ".");
+  const std::string tmp = temporary_path(path);
   try {
     {
       h5::File f = h5::File::create(tmp);
@@ -351,9 +356,34 @@ void write_store(const std::string& path, const TrajectoryData& data) {
   }
 }
 
+namespace {
+
+// An in-place append on a file system that fills up cannot be undone: libhdf5
+// may already have moved chunks and their index when a write fails. So it is
+// refused unless the free space holds twice the additions' raw bytes plus room
+// to relocate one chunk of every column (compression only makes it smaller).
+void check_free_space(const std::string& path, const TrajectoryData& add) {
+  std::uintmax_t raw = 0;
+  for (const StoredMap& m : add.maps) raw += m.blocked.size() + h5::kStringBytes + 32;
+  for (const Episode& e : add.episodes)
+    raw += 2 * h5::kStringBytes + 64 + 2 * (e.positions.size() + 2 * e.goals.size());
+  const std::uintmax_t chunks = std::size(kColumns) * (kStringChunk * h5::kStringBytes);
+  const std::uintmax_t need = 2 * raw + 2 * chunks;
+  std::error_code ec;
+  const fs::path dir = fs::absolute(fs::path(path), ec).parent_path();
+  const fs::space_info space = fs::space(dir, ec);
+  if (ec || space.available >= need) return;
+  auto mib = [](std::uintmax_t b) { return std::to_string(b / (1024 * 1024)) + " MiB"; };
+  throw Error(path + ": not enough free space to append safely (" + mib(space.available) +
+              " free, up to " + mib(need) + " needed); the store is untouched");
+}
+
+}  // namespace
+
 void append_store(const std::string& path, const TrajectoryData& add,
                   const AppendOptions& options) {
   validate_additions(path, add);
+  check_free_space(path, add);
   h5::File f = h5::File::open(path, true);
   const StoreCounts c = read_committed(f);
   // The stored maps, then add's new ones (MapIndex deduplicates by name and cells).

@@ -1,6 +1,8 @@
 #include "lagat/h5/h5_file.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <memory>
 #include <mutex>
 
@@ -25,6 +27,9 @@ Handle variable_string_type() {
   H5Tset_cset(t.get(), H5T_CSET_UTF8);
   return t;
 }
+
+// ": <strerror>" after a failed HDF5 call that did I/O (libhdf5 leaves errno set).
+std::string io_reason() { return errno ? std::string(": ") + std::strerror(errno) : std::string(); }
 
 // A NUL-padded UTF-8 string of `bytes` bytes, stored inline (in the chunk or the
 // object header, both covered by HDF5's checksums or deflate's).
@@ -102,8 +107,11 @@ File File::create(const std::string& path) {
   const Handle fapl = access_properties();
   Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
   H5Pset_obj_track_times(fcpl.get(), false);  // the root group: no timestamps either
+  errno = 0;
   f.file_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
-  if (!f.file_.valid()) f.fail("cannot create the file");
+  if (!f.file_.valid())
+    f.fail(std::string("cannot create the file") +
+           (errno ? std::string(": ") + std::strerror(errno) : ""));
   return f;
 }
 
@@ -120,8 +128,8 @@ File File::open(const std::string& path, bool writable, bool legacy) {
     H5F_info2_t info;
     if (H5Fget_info2(f.id(), &info) < 0 || info.super.version < 2)
       f.fail(
-          "written in the HDF5 format before 1.8 (no metadata checksums): not a file of "
-          "this lagat version");
+          "in the HDF5 format before 1.8 (no metadata checksums), which lagat reads only for "
+          "shipped models (a dataset of an earlier version? pack it again with dataset pack)");
   }
   return f;
 }
@@ -203,8 +211,12 @@ void File::write_rows(const std::string& name, Type type, hsize_t offset, hsize_
   if (H5Dset_extent(d.get(), &size) < 0) fail("cannot extend " + name);
   if (count == 0) return;
   const RowTransfer t = row_transfer(d.get(), type, offset, count);
+  errno = 0;
   if (H5Dwrite(d.get(), t.memory, t.memory_space.get(), t.file_space.get(), H5P_DEFAULT, data) < 0)
-    fail("cannot write " + name);
+    fail("cannot write " + name + io_reason());
+  // Closing writes the dataset's cached chunks: its failure (a full disk) is a
+  // failed write, not something for a destructor to drop.
+  if (H5Dclose(d.release()) < 0) fail("cannot write " + name + io_reason());
 }
 
 void File::write_strings(const std::string& name, hsize_t offset,
@@ -262,8 +274,10 @@ void File::write_array(const std::string& name, Type type, const std::vector<hsi
                       H5P_DEFAULT),
            H5Dclose);
   if (!d.valid()) fail("cannot create dataset " + name);
+  errno = 0;
   if (H5Dwrite(d.get(), memory_type(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-    fail("cannot write " + name);
+    fail("cannot write " + name + io_reason());
+  if (H5Dclose(d.release()) < 0) fail("cannot write " + name + io_reason());
 }
 
 bool File::has_dataset(const std::string& name) const {
@@ -373,12 +387,14 @@ std::string File::read_attr_string(const std::string& name) const {
 bool File::has_attr(const std::string& name) const { return H5Aexists(id(), name.c_str()) > 0; }
 
 void File::flush() {
-  if (H5Fflush(id(), H5F_SCOPE_GLOBAL) < 0) fail("cannot flush");
+  errno = 0;
+  if (H5Fflush(id(), H5F_SCOPE_GLOBAL) < 0) fail("cannot flush" + io_reason());
 }
 
 void File::close() {
+  errno = 0;
   const hid_t f = file_.release();
-  if (f >= 0 && H5Fclose(f) < 0) fail("cannot close");
+  if (f >= 0 && H5Fclose(f) < 0) fail("cannot close" + io_reason());
 }
 
 }  // namespace lagat::h5
