@@ -24,22 +24,16 @@ const std::vector<std::string> kHeader = {"id",     "solved",   "timeout_s",   "
                                           "soc_lb", "makespan", "sum_of_loss", "time_ms"};
 enum Column { kId, kSolved, kTimeout };
 
-std::string fmt_number(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
 TableRow make_row(const std::string& id, bool solved, double timeout_s, const Metrics& m,
                   double time_ms) {
   return {id,
           solved ? "1" : "0",
-          fmt_number(timeout_s),
+          format_number(timeout_s),
           std::to_string(solved ? m.soc : 0),
           std::to_string(m.soc_lb),
           std::to_string(solved ? m.makespan : 0),
           std::to_string(solved ? m.sum_of_loss : 0),
-          fmt_number(std::round(time_ms))};
+          format_number(std::round(time_ms))};
 }
 
 class ExpertBatch {
@@ -66,10 +60,15 @@ bool ExpertBatch::try_resume(const BatchTask& task, const Instance& ins) {
       const ResultFile r = read_result(path);
       const ResultCheck check = check_result(ins, r);
       if (check.valid) {
-        const double timeout = prev ? parse_double((*prev)[kTimeout]).value_or(0) : 0;
-        const std::string* t = r.find("comp_time");
+        // The stage and time from the file (written with it), else the table's row.
+        const std::string* file_timeout = r.find("timeout_s");
+        const std::string* file_ms = r.find("staged_time_ms");
+        const std::string* comp = r.find("comp_time");
+        double timeout = prev ? parse_double((*prev)[kTimeout]).value_or(0) : 0;
+        if (file_timeout) timeout = parse_double(*file_timeout).value_or(timeout);
+        const std::string* ms = file_ms ? file_ms : comp;
         runner_.record(task, make_row(task.row->id, true, timeout, check.metrics,
-                                      t ? parse_double(*t).value_or(0) : 0));
+                                      ms ? parse_double(*ms).value_or(0) : 0));
         return true;
       }
       spdlog::warn("expert: {} is not a valid solution ({}), solving again", path, check.problem);
@@ -112,7 +111,7 @@ BatchSummary run_expert_batch(const ExpertBatchOptions& o) {
   BatchPlan plan("expert", "expert", kHeader, o);
   plan.previous_from_all_tables = true;
   std::vector<std::string> limits;
-  for (double t : o.timeouts_s) limits.push_back(fmt_number(t));
+  for (double t : o.timeouts_s) limits.push_back(format_number(t));
   plan.settings = {{"timeouts", join(limits, ",")}, {"search", describe(o.search)}};
   BatchRunner runner(plan);
   ensure_directory(o.out_dir + "/solutions");

@@ -2,8 +2,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cmath>
+
 #include "lagat/mapf/solution.hpp"
 #include "lagat/search/planner.hpp"
+#include "lagat/util/strings.hpp"
 
 namespace lagat {
 
@@ -31,8 +34,13 @@ StagedRun run_expert_staged(const Instance& ins, const SearchConfig& cfg, int se
     staged.run = run_expert(ins, cfg, seed, limit * 1000.0);
     staged.timeout_s = limit;
     staged.total_ms += staged.run.search.elapsed_ms;
-    if (staged.run.search.solved() || staged.run.search.exhausted || !staged.run.problem.empty())
+    if (staged.run.search.solved() || staged.run.search.exhausted || !staged.run.problem.empty()) {
+      // The stage that produced the answer, in the file itself: a batch killed
+      // between writing it and its table row rebuilds the row from it.
+      staged.run.result.set("timeout_s", format_number(limit));
+      staged.run.result.set("staged_time_ms", format_number(std::round(staged.total_ms)));
       break;
+    }
     spdlog::debug("expert: no solution within {} s, retrying with the next limit", limit);
   }
   return staged;
