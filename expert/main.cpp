@@ -60,13 +60,13 @@ void add_search_flags(CLI::App& app, Flags& f) {
   app.add_flag("--no-refiner", s.no_refiner, "no LNS refinement / recursive LaCAM* helpers");
   add_search_option(app, f, "--refiner-num", c.refiner_num, "refiner_num",
                     "helper threads (0: spare hardware threads)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(lagat::nonnegative());
   add_search_option(app, f, "--refiner-group-size", c.refiner_group_size, "refiner_group_size",
                     "LNS: most agents replanned in one step")
-      ->check(CLI::PositiveNumber);
+      ->check(lagat::positive());
   add_search_option(app, f, "--refiner-sipp-max-nodes", c.refiner_sipp_max_nodes,
                     "refiner_sipp_max_nodes", "LNS: SIPP label budget per agent")
-      ->check(CLI::PositiveNumber);
+      ->check(lagat::positive());
   auto* objective =
       app.add_option_function<std::string>(
              "--objective", [&c](const std::string& v) { c.objective = lagat::parse_objective(v); },

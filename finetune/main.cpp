@@ -4,6 +4,8 @@
 // The loop, checkpoints, --resume, train.csv and model.pt + model.json are the
 // train stage's (lagat::train_policy); only the start differs: the weights of
 // --init, whose architecture and observation spec the new model keeps.
+#include <c10/util/Exception.h>
+
 #include <CLI/CLI.hpp>
 
 #include "lagat/model/model_metadata.hpp"
@@ -31,7 +33,7 @@ int main(int argc, char** argv) {
       "index.csv of the target instances: turns DAgger on (the paper: every "
       "4 epochs, 500 instances)");
   app.add_option("--epochs", o.epochs, "epochs (the paper's 52)")
-      ->check(CLI::PositiveNumber)
+      ->check(lagat::positive())
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -51,6 +53,9 @@ int main(int argc, char** argv) {
       spdlog::info("done: {} epochs from {}, model {}", s.epochs_done, o.init_weights,
                    s.model_path);
     return lagat::exit_status(s);
+  } catch (const c10::Error& e) {  // libtorch's own message, without its C++ backtrace
+    spdlog::error("{}", e.what_without_backtrace());
+    return 1;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

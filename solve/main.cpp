@@ -331,7 +331,7 @@ void add_model_flags(CLI::App& app, Flags& f) {
                  "model inference threads (eigen: agent chunks; torch: intra-op; 0: all cores; 1 "
                  "leaves the other core to the search's helpers)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(lagat::nonnegative());
   app.add_option("--channels-last", f.channels_last,
                  "torch backend: NHWC convolutions (faster on CPU, docs/model.md)")
       ->capture_default_str();
@@ -339,7 +339,7 @@ void add_model_flags(CLI::App& app, Flags& f) {
                  "lagat, cspibt: agents' CNN encodings kept per search, reused when an agent's "
                  "observation recurs (exact; 0: off)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(lagat::nonnegative());
 }
 
 void add_solver_flags(CLI::App& app, Flags& f) {
@@ -363,7 +363,7 @@ void add_solver_flags(CLI::App& app, Flags& f) {
       ->check(CLI::Range(1, 64));
   app.add_option("--max-steps", f.base.max_steps, "cspibt: step limit")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(lagat::positive());
   app.add_option("--label", f.label,
                  "solver name in outputs (e.g. lagat-no-finetune for another model)");
 }

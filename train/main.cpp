@@ -6,6 +6,8 @@
 // Writes DIR/model.pt + model.h5 + model.json when all epochs are done,
 // DIR/checkpoint.pt and DIR/train.csv after every epoch.
 //   train export-h5 --model DIR/model.pt   writes DIR/model.h5 for an existing model
+#include <c10/util/Exception.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstring>
@@ -58,8 +60,7 @@ int main(int argc, char** argv) {
                  "epochs, DAgger 500 every 4)")
       ->check(CLI::IsMember({"quick", "paper"}))
       ->capture_default_str();
-  app.add_option("--epochs", o.epochs, "epochs (default: the profile's)")
-      ->check(CLI::PositiveNumber);
+  app.add_option("--epochs", o.epochs, "epochs (default: the profile's)")->check(lagat::positive());
   CLI11_PARSE(app, argc, argv);
 
   lagat::init_logging(x.verbosity);
@@ -75,6 +76,9 @@ int main(int argc, char** argv) {
     if (!s.model_path.empty() && !s.skipped)
       spdlog::info("done: {} epochs, model {}", s.epochs_done, s.model_path);
     return lagat::exit_status(s);
+  } catch (const c10::Error& e) {  // libtorch's own message, without its C++ backtrace
+    spdlog::error("{}", e.what_without_backtrace());
+    return 1;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

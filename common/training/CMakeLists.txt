@@ -8,7 +8,8 @@ add_library(lagat_training
   src/checkpoint.cpp src/dagger.cpp src/train_log.cpp src/train_options.cpp src/train_step.cpp
   src/trainer.cpp)
 target_include_directories(lagat_training PUBLIC include)
-target_link_libraries(lagat_training PUBLIC lagat_model lagat_dataset lagat_guidance lagat_search)
+target_link_libraries(lagat_training PUBLIC lagat_model lagat_dataset lagat_guidance lagat_search
+                      lagat_cli_checks)
 
 # DAgger round benchmark (bench/dagger_bench.cpp), built with the library it measures.
 if(EXISTS ${PROJECT_SOURCE_DIR}/bench/dagger_bench.cpp)

@@ -7,23 +7,11 @@
 #include <string>
 
 #include "lagat/batch/batch_runner.hpp"
+#include "lagat/cli/validators.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/shard.hpp"
 
 namespace lagat {
-
-// A time limit: a positive number of seconds (CLI11's PositiveNumber prints DBL_MAX).
-inline CLI::Validator positive_seconds() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (end == text.c_str() || *end != '\0' || !(v > 0))
-          return "must be a positive number of seconds, got '" + text + "'";
-        return "";
-      },
-      "SECONDS>0");
-}
 
 struct InstanceFlags {
   std::string map, scen, out = "result.txt";
@@ -39,7 +27,7 @@ inline void add_instance_flags(CLI::App& app, InstanceFlags& f, const std::strin
                  "MovingAI .map file or a built-in layout name (e.g. dense-warehouse)");
   app.add_option("-i,--scen", f.scen, "MovingAI .scen file");
   app.add_option("-N,--num", f.agents, "number of agents (first N of the scen)")
-      ->check(CLI::PositiveNumber);
+      ->check(lagat::positive());
   app.add_option("-t,--time_limit_sec", f.time_limit_s, time_help)
       ->capture_default_str()
       ->check(positive_seconds());
@@ -71,7 +59,7 @@ inline void add_batch_flags(CLI::App& app, BatchFlags& f, const std::string& out
   app.add_option("--out", f.out_dir, out_help);
   app.add_option("--jobs", f.jobs, "batch: instances solved at once")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(lagat::positive());
   app.add_option("--shard", f.shard,
                  "batch: i/N, this job's share (default: SLURM array variables)");
   app.add_flag("--no-progress", f.no_progress, "batch: no progress bar");

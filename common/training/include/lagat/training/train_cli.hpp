@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "lagat/cli/validators.hpp"
 #include "lagat/training/train_options.hpp"
 #include "lagat/training/trainer.hpp"
 #include "lagat/util/stop_signal.hpp"
@@ -27,12 +28,17 @@ inline void add_training_options(CLI::App& app, TrainOptions& o, TrainCliExtras&
   app.add_option("--index", o.dagger.index_path, index_help)->check(CLI::ExistingFile);
   app.add_option("--out", o.out_dir, "output directory")->required();
   app.add_option("--batch-size", o.batch_size, "configurations per batch")
-      ->check(CLI::PositiveNumber)
+      ->check(lagat::positive())
       ->capture_default_str();
   app.add_option("--lr", o.lr_max, "initial learning rate (cosine to --lr-min)")
+      ->check(lagat::positive())
       ->capture_default_str();
-  app.add_option("--lr-min", o.lr_min, "final learning rate")->capture_default_str();
-  app.add_option("--weight-decay", o.weight_decay, "AdamW weight decay")->capture_default_str();
+  app.add_option("--lr-min", o.lr_min, "final learning rate")
+      ->check(lagat::nonnegative())
+      ->capture_default_str();
+  app.add_option("--weight-decay", o.weight_decay, "AdamW weight decay")
+      ->check(lagat::nonnegative())
+      ->capture_default_str();
   app.add_option("--val-fraction", o.validation_fraction, "episodes held out for validation")
       ->check(CLI::Range(0.0, 0.9))
       ->capture_default_str();
@@ -47,24 +53,24 @@ inline void add_training_options(CLI::App& app, TrainOptions& o, TrainCliExtras&
   app.add_flag("--resume", o.resume, "continue from DIR/checkpoint.pt");
   app.add_option("--stop-after", o.stop_after,
                  "run at most this many epochs now, then stop (resume later; for job time limits)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(lagat::nonnegative());
   app.add_option("-s,--seed", o.seed, "seed (initial weights, validation split, shuffling, DAgger)")
       ->capture_default_str();
   app.add_option("--dagger-every", o.dagger.every,
                  "DAgger round after every E epochs (default: the profile's; quick 2, paper 4)")
-      ->check(CLI::PositiveNumber);
+      ->check(lagat::positive());
   app.add_option("--dagger-instances", o.dagger.instances,
                  "training instances rolled out per DAgger round (default: quick 100, paper 500)")
-      ->check(CLI::PositiveNumber);
+      ->check(lagat::positive());
   app.add_option("--dagger-step-factor", o.dagger.step_factor,
                  "CS-PIBT rollout step limit = this x the expert's makespan")
-      ->check(CLI::PositiveNumber)
+      ->check(lagat::positive())
       ->capture_default_str();
   app.add_option("--dagger-timeouts", o.dagger.expert_timeouts_s,
                  "staged expert limits (s) from a failed rollout's end (default: quick 1,5; paper "
                  "1,5,15,60)")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(lagat::positive());
   app.add_flag("--no-progress", x.no_progress, "no progress bar");
   app.add_option("-v,--verbose", x.verbosity, "0 warnings, 1 info, 2 debug")->capture_default_str();
 }
