@@ -8,6 +8,7 @@ set -euo pipefail
 
 PKGS=(
   cmake g++ make pkg-config git clang-format
+  clang libclang-rt-14-dev
   libtorch-dev libopenblas0-pthread
   libhdf5-dev libeigen3-dev libtbb-dev
   libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev

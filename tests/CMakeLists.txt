@@ -27,10 +27,23 @@ foreach(stage gen_instances expert dataset train finetune solve)
   endforeach()
 endforeach()
 
+# The fuzz targets' checks on every committed fuzz input (seed corpora and past
+# findings, tests/fuzz/): the fuzzers themselves need clang (-DLAGAT_FUZZ=ON).
+file(GLOB LAGAT_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*_fuzz.cpp)
+add_executable(unit_fuzz_inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/inputs_test.cpp ${LAGAT_FUZZ_SOURCES})
+target_compile_definitions(unit_fuzz_inputs PRIVATE LAGAT_FUZZ_NO_ENTRY
+                           LAGAT_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
+target_link_libraries(unit_fuzz_inputs PRIVATE lagat_gen lagat_dataset lagat_model_spec GTest::gtest
+                      GTest::gtest_main)
+gtest_discover_tests(unit_fuzz_inputs DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
+
 # End-to-end tests (label e2e) live in tests/e2e/ and call the stage binaries.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
   add_subdirectory(e2e)
 endif()
+
+# Bad inputs and kill -9 (tests/reliability/).
+add_subdirectory(reliability)
 
 # The Slurm cluster pipeline (label cluster) and its dry run, in tests/cluster/.
 add_subdirectory(cluster)

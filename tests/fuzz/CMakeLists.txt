@@ -33,4 +33,9 @@ foreach(t ${LAGAT_FUZZ_TARGETS})
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:fuzz_${t}> ${work}
                    ${LAGAT_FUZZ_SMOKE_SECONDS} ${seeds})
   set_tests_properties(fuzz_${t} PROPERTIES LABELS fuzz TIMEOUT 600)
+  if(t STREQUAL "store")
+    # libhdf5 allocates the size a damaged chunk index claims (up to 4 GiB, address
+    # space only) before the read fails cleanly: not a finding (docs/reliability.md).
+    set_tests_properties(fuzz_${t} PROPERTIES ENVIRONMENT "LAGAT_FUZZ_FLAGS=-malloc_limit_mb=8192")
+  endif()
 endforeach()

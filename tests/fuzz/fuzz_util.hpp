@@ -40,9 +40,9 @@ void value_or_error(F&& read) {
 #ifdef LAGAT_FUZZ_NO_ENTRY
 #define LAGAT_FUZZ_ENTRY(check)
 #else
-#define LAGAT_FUZZ_ENTRY(check)                                                    \
-  extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {        \
-    check(std::string(reinterpret_cast<const char*>(data), size));                 \
-    return 0;                                                                      \
+#define LAGAT_FUZZ_ENTRY(check)                                             \
+  extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) { \
+    check(std::string(reinterpret_cast<const char*>(data), size));          \
+    return 0;                                                               \
   }
 #endif

@@ -16,14 +16,13 @@ namespace {
 using Check = void (*)(const std::string&);
 
 const std::map<std::string, Check>& checks() {
-  static const std::map<std::string, Check> m = {
-      {"movingai_map", lagat::fuzz::check_movingai_map},
-      {"pogema_map", lagat::fuzz::check_pogema_map},
-      {"scen", lagat::fuzz::check_scen},
-      {"result", lagat::fuzz::check_result},
-      {"tables", lagat::fuzz::check_tables},
-      {"model_json", lagat::fuzz::check_model_json},
-      {"store", lagat::fuzz::check_store}};
+  static const std::map<std::string, Check> m = {{"movingai_map", lagat::fuzz::check_movingai_map},
+                                                 {"pogema_map", lagat::fuzz::check_pogema_map},
+                                                 {"scen", lagat::fuzz::check_scen},
+                                                 {"result", lagat::fuzz::check_result},
+                                                 {"tables", lagat::fuzz::check_tables},
+                                                 {"model_json", lagat::fuzz::check_model_json},
+                                                 {"store", lagat::fuzz::check_store}};
   return m;
 }
 

@@ -33,7 +33,8 @@ bool instance_on(const std::shared_ptr<const lagat::Grid>& grid, const lagat::Re
 namespace lagat::fuzz {
 
 void check_result(const std::string& t) {
-  static const auto grid = std::make_shared<const lagat::Grid>(*lagat::gen::builtin_layout("dense-maze"));
+  static const auto grid =
+      std::make_shared<const lagat::Grid>(*lagat::gen::builtin_layout("dense-maze"));
   value_or_error([&] {
     const lagat::ResultFile r = lagat::parse_result(t, "fuzz/result.txt");
     const lagat::ResultFile again = lagat::parse_result(lagat::format_result(r), "again.txt");
@@ -43,8 +44,8 @@ void check_result(const std::string& t) {
     lagat::check_instance(ins, "fuzz/result.txt");
     const lagat::ResultCheck check = lagat::check_result(ins, r);
     if (check.valid != check.problem.empty())
-      fail("check_result: valid=" + std::to_string(check.valid) + " but problem '" +
-                        check.problem + "'");
+      fail("check_result: valid=" + std::to_string(check.valid) + " but problem '" + check.problem +
+           "'");
   });
 }
 

@@ -3,6 +3,7 @@
 # on the seed folders (the committed corpus and past findings), writing new
 # inputs to WORK/corpus and any finding to WORK/crash-* (leak-*, timeout-*,
 # oom-*); prints one summary line and exits non-zero on a finding.
+# LAGAT_FUZZ_FLAGS adds libFuzzer flags (the store target's malloc limit).
 set -uo pipefail
 fuzzer=$1 work=$2 seconds=$3
 shift 3
@@ -17,7 +18,7 @@ ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1} \
 LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$here/lsan.supp} \
 UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1} \
 TMPDIR=$work "$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-  -print_final_stats=1 -artifact_prefix="$work/" \
+  -print_final_stats=1 -artifact_prefix="$work/" ${LAGAT_FUZZ_FLAGS:-} \
   "$work/corpus" "$@" > "$log" 2>&1
 rc=$?
 execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

@@ -9,7 +9,8 @@
 namespace lagat::fuzz {
 
 void check_scen(const std::string& t) {
-  static const auto grid = std::make_shared<const lagat::Grid>(*lagat::gen::builtin_layout("dense-maze"));
+  static const auto grid =
+      std::make_shared<const lagat::Grid>(*lagat::gen::builtin_layout("dense-maze"));
   value_or_error([&] {
     const lagat::Instance ins = lagat::parse_scen(grid, t, "fuzz.scen", 0);
     try {

@@ -4,8 +4,8 @@
 // what the loader may index without checks (every vertex id on its map).
 #include <unistd.h>
 
-#include <cstdlib>
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 
 #include "fuzz_util.hpp"

@@ -41,7 +41,9 @@ printf 'type octile\nheight 1\nwidth 3\nmap\n@@@\n' > "$fx/no-free-cell.map"
 : > "$fx/empty.map"
 printf 'version 1\n0\tdense-maze.map\t21\t21\t1\t1\n' > "$fx/short-line.scen"
 printf 'version 1\n0\tdense-maze.map\t21\t21\tx\t1\t2\t2\t3\n' > "$fx/not-int.scen"
-printf 'version 1\n0\tdense-maze.map\t21\t21\t0\t0\t2\t2\t3\n' > "$fx/on-obstacle.scen"
+# the first obstacle of the map (x y), for a start placed on it
+read -r ox oy < <(tail -n +5 "$MAP" | awk '{ i = index($0, "@"); if (i) { print i - 1, NR - 1; exit } }')
+printf 'version 1\n0\tdense-maze.map\t21\t21\t%d\t%d\t2\t2\t3\n' "$ox" "$oy" > "$fx/on-obstacle.scen"
 printf 'version 1\n0\tdense-maze.map\t21\t21\t99\t1\t2\t2\t3\n' > "$fx/off-map.scen"
 sed 's/\t21\t21\t/\t32\t32\t/' "$SCEN" > "$fx/other-map.scen"
 head -2 "$SCEN" > "$fx/one-agent.scen"
@@ -80,7 +82,8 @@ mkdir -p "$fx/read-only" && chmod 555 "$fx/read-only"
 pass=0 fail=0 skip=0
 failures=()
 # case NAME EXPECT -- STAGE ARGS...: EXPECT is an extended regex the one error
-# line must match (the file, the line where there is one, and the problem).
+# line must match (the file, the line where there is one, and the problem); the
+# line is on stderr, or on stdout for `solve check`'s verdict.
 case_() {
   local name=$1 expect=$2
   shift 3
@@ -104,9 +107,9 @@ case_() {
     why="exit 0"
   elif [ "$rc" -ge 124 ]; then
     why="exit $rc (signal or timeout)"
-  elif grep -Eq 'AddressSanitizer|runtime error|terminate called|what\(\)|Segmentation|Aborted|std::' "$dir/stderr.txt"; then
+  elif grep -Eq 'AddressSanitizer|runtime error|terminate called|what\(\)|Segmentation|Aborted|std::|frame #' "$dir/stderr.txt"; then
     why="a crash report or an unhandled exception"
-  elif [ "$(grep -Ec -- "$expect" "$dir/stderr.txt")" -ne 1 ]; then
+  elif [ "$(cat "$dir/stdout.txt" "$dir/stderr.txt" | grep -Ec -- "$expect")" -ne 1 ]; then
     why="no single line matching /$expect/"
   elif [ -n "$(find "$dir" "$fx" -name '*.tmp.*' -print -quit)" ]; then
     why="a temporary file was left: $(find "$dir" "$fx" -name '*.tmp.*' | head -1)"
@@ -122,7 +125,7 @@ case_() {
 I=$fx/ins
 # gen_instances
 case_ gen-missing-map "nosuch\.map.*(no such|not found|cannot open|neither)" -- gen_instances target --map "$fx/nosuch.map" --count 2 --out o
-case_ gen-map-is-folder "$fx.*folder" -- gen_instances target --map "$fx" --count 2 --out o
+case_ gen-map-is-folder "fixtures' is neither a readable map file nor a built-in" -- gen_instances target --map "$fx" --count 2 --out o
 case_ gen-bad-header "bad-header\.map:2" -- gen_instances target --map "$fx/bad-header.map" --count 2 --out o
 case_ gen-short-row "short-row\.map:[0-9]+" -- gen_instances target --map "$fx/short-row.map" --count 2 --out o
 case_ gen-bad-char "bad-char\.map:6" -- gen_instances target --map "$fx/bad-char.map" --count 2 --out o
@@ -169,23 +172,23 @@ case_ dataset-merge-out-read-only "read-only" -- dataset merge --out "$fx/read-o
 # train, finetune
 case_ train-missing-data "nosuch\.h5" -- train --data "$fx/nosuch.h5" --out o --epochs 1
 case_ train-text-data "text\.h5: .*not an HDF5 file" -- train --data "$fx/text.h5" --out o --epochs 1
-case_ train-negative-lr "lr" -- train --data "$fx/store.h5" --out o --epochs 1 --lr -1
+case_ train-negative-lr "--lr: must be a positive number, got '-1'" -- train --data "$fx/store.h5" --out o --epochs 1 --lr -1
 case_ finetune-missing-init "nosuch" -- finetune --init "$fx/nosuch/model.pt" --data "$fx/store.h5" --out o --epochs 1
 case_ finetune-bad-json "bad-json/model\.json: not valid JSON" -- finetune --init "$fx/bad-json/model.pt" --data "$fx/store.h5" --out o --epochs 1
-case_ finetune-other-observation "other-obs/model\.json: .*observations" -- finetune --init "$fx/other-obs/model.pt" --data "$fx/store.h5" --out o --epochs 1
+case_ finetune-other-architecture "other-obs/model\.json: parameter_count 763429 does not match its architecture" -- finetune --init "$fx/other-obs/model.pt" --data "$fx/store.h5" --out o --epochs 1
 case_ finetune-garbage-weights "garbage-pt/model\.pt" -- finetune --init "$fx/garbage-pt/model.pt" --data "$fx/store.h5" --out o --epochs 1
 # solve
-case_ solve-negative-agents "N|agents" -- solve -m "$MAP" -i "$SCEN" -N -5 -o r.txt --mode lacam
+case_ solve-negative-agents "--num: must be a positive number, got '-5'" -- solve -m "$MAP" -i "$SCEN" -N -5 -o r.txt --mode lacam
 case_ solve-agents-beyond-scen "target-000000\.scen: asked for 40 agents" -- solve -m "$MAP" -i "$SCEN" -N 40 -o r.txt --mode lacam
 case_ solve-zero-limit "time" -- solve -m "$MAP" -i "$SCEN" -N 4 -t 0 -o r.txt --mode lacam
 case_ solve-unknown-mode "bogus" -- solve -m "$MAP" -i "$SCEN" -N 4 -o r.txt --mode bogus
 case_ solve-missing-model "nosuch" -- solve -m "$MAP" -i "$SCEN" -N 4 -o r.txt --mode lagat --model "$fx/nosuch/model.pt"
 case_ solve-other-observation "other-obs/model\.json: .*observations" -- solve -m "$MAP" -i "$SCEN" -N 4 -o r.txt --mode lagat --model "$fx/other-obs/model.pt"
 case_ solve-garbage-weights "garbage-pt/model\.h5" -- solve -m "$MAP" -i "$SCEN" -N 4 -o r.txt --mode lagat --model "$fx/garbage-pt/model.pt"
-case_ solve-check-truncated "truncated-result\.txt" -- solve check -m "$MAP" -i "$SCEN" -N 4 "$fx/truncated-result.txt"
-case_ solve-check-bad-field "bad-field-result\.txt.*soc" -- solve check -m "$MAP" -i "$SCEN" -N 4 "$fx/bad-field-result.txt"
-case_ solve-check-jump "jump-result\.txt" -- solve check -m "$MAP" -i "$SCEN" -N 4 "$fx/jump-result.txt"
-case_ solve-check-other-instance "target-000000\.txt.*(start|agents)" -- solve check -m "$MAP" -i "$fx/ins/scens/target-000001.scen" -N 8 "$SOL"
+case_ solve-check-truncated "truncated-result\.txt:[0-9]+" -- solve check -m "$MAP" -i "$SCEN" -N 4 "$fx/truncated-result.txt"
+case_ solve-check-bad-field "bad-field-result\.txt: the file claims soc=abc" -- solve check -m "$MAP" -i "$SCEN" -N 4 "$fx/bad-field-result.txt"
+case_ solve-check-jump "jump-result\.txt: jump at step 1, agent 0" -- solve check -m "$MAP" -i "$SCEN" -N 4 "$fx/jump-result.txt"
+case_ solve-check-other-instance "target-000000\.txt: the file has agents=4 but the instance has 8" -- solve check -m "$MAP" -i "$fx/ins/scens/target-000001.scen" -N 8 "$SOL"
 case_ solve-batch-missing-scen "nosuch\.scen" -- solve --index "$I/missing-scen.csv" --out o --mode lacam -t 1
 case_ solve-out-read-only "read-only" -- solve -m "$MAP" -i "$SCEN" -N 4 -o "$fx/read-only/r.txt" --mode lacam -t 1
 

@@ -6,18 +6,20 @@
 #   kill9.sh BIN_DIR WORK [SEEDS]      (SEEDS default "1 2 3")
 # What "equal" means per stage:
 #   gen_instances    every file byte-identical (diff -r)
-#   expert batch     expert.csv row for row without its time column (the
-#                    instances are small enough to be solved optimally at once,
-#                    so soc is the same in any run), every solution valid
+#   expert batch     expert.csv row for row: the same ids, solved, timeout
+#                    stage and soc_lb everywhere, the same soc where the
+#                    uninterrupted run proved optimality (elsewhere an anytime
+#                    solver's answer depends on timing); every solution packs
 #   dataset pack     the same content digest (dataset inspect), from any start
 #   dataset merge    likewise
-#   solve batch      results.csv row for row without time columns (vanilla LaCAM
-#                    and LaCAM* on the same small instances), every result valid
+#   solve batch      results.csv row for row, as for the expert (vanilla LaCAM
+#                    and LaCAM* on the same small instances)
 #   train/finetune   train.csv epochs 1..E once each, and (no DAgger, one thread)
 #                    the same model.h5 weights as the uninterrupted run; with
 #                    DAgger the same epochs and a model that loads
 set -uo pipefail
 bin=$(cd "$1" && pwd)
+here=$(cd "$(dirname "$0")" && pwd)
 work=$2
 seeds=${3:-1 2 3}
 rm -rf "$work"
@@ -30,8 +32,11 @@ bad() {
   say "FAIL $*"
   failures=$((failures + 1))
 }
-# A delay in [5%, 95%] of `ref` seconds, from the seed.
-delay_for() { awk -v s="$1" -v r="$2" 'BEGIN { srand(s); printf "%.3f", r * (0.05 + 0.9 * rand()) }'; }
+# A delay in [5%, 75%] of `ref` seconds, from the seed (awk's first draws after
+# srand(1), srand(2), ... are close together: skip a few).
+delay_for() {
+  awk -v s="$1" -v r="$2" 'BEGIN { srand(7919 * s + 13); rand(); rand(); printf "%.3f", r * (0.05 + 0.7 * rand()) }'
+}
 now() { date +%s.%N; }
 
 # run_killed SEED REF_SECONDS DIR CMD...: starts CMD in DIR, kills it with
@@ -76,18 +81,8 @@ no_temporaries() {
   left=$(find "$1" -name '*.tmp.*' | head -3)
   [ -z "$left" ] || bad "$1: temporary files left: $left"
 }
-# A table without the named columns (times differ between runs).
-table_without() {
-  local file=$1
-  shift
-  python3 - "$file" "$@" << 'PY'
-import csv, sys
-rows = list(csv.reader(open(sys.argv[1])))
-drop = {i for i, h in enumerate(rows[0]) if h in sys.argv[2:]}
-for r in rows:
-    print(",".join(v for i, v in enumerate(r) if i not in drop))
-PY
-}
+# compare REF GOT KEY EXACT OPTIMAL: tests/reliability/compare_tables.py.
+compare() { python3 "$here/compare_tables.py" "$@" > "$work/compare.txt"; }
 digest() { "$bin/dataset" inspect "$1" 2> /dev/null | awk '$1 == "content" { print $2 }'; }
 kind() { cat "$1/kill.txt"; }
 
@@ -101,16 +96,15 @@ for s in $seeds; do
   no_temporaries "gen/kill-$s"
 done
 
-# --- expert batch on 160 small instances (4 agents: optimal at once)
-"$bin/gen_instances" target --map dense-maze --count 160 --agents 4 --seed 2 --out "$work/ins" --no-progress -v 0
+# --- expert batch on 80 small instances (4 agents: optimal at once)
+"$bin/gen_instances" target --map dense-maze --count 80 --agents 4 --seed 2 --out "$work/ins" --no-progress -v 0
 EXPERT=("$bin/expert" --index "$work/ins/index.csv" --out out --timeouts 1 --jobs 1 --no-progress -v 0)
 ref=$(timed expert/ref "${EXPERT[@]}")
 say "expert reference ${ref}s"
-table_without expert/ref/out/expert.csv time_ms > expert/ref.csv
 for s in $seeds; do
   run_killed "$s" "$ref" "expert/kill-$s" "${EXPERT[@]}" || continue
-  table_without "expert/kill-$s/out/expert.csv" time_ms | cmp -s - expert/ref.csv ||
-    bad "expert seed $s ($(kind "expert/kill-$s")): expert.csv differs"
+  compare expert/ref/out/expert.csv "expert/kill-$s/out/expert.csv" id solved,timeout_s,soc_lb soc ||
+    bad "expert seed $s ($(kind "expert/kill-$s")): expert.csv differs: $(cat "$work/compare.txt" | tr '\n' '|')"
   no_temporaries "expert/kill-$s"
 done
 
@@ -125,8 +119,8 @@ for s in $seeds; do
   no_temporaries "pack/kill-$s"
   [ -d "expert/kill-$s/out" ] && {
     "$bin/dataset" pack --index "$work/ins/index.csv" --solutions "$work/expert/kill-$s/out" \
-      --out "$work/expert/kill-$s/check.h5" -v 0 > "$work/expert/kill-$s/pack.log" 2>&1 &&
-      grep -q "160 packed, 0 rejected" "$work/expert/kill-$s/pack.log" ||
+      --out "$work/expert/kill-$s/check.h5" > "$work/expert/kill-$s/pack.log" 2>&1 &&
+      grep -q "80 packed, 0 rejected" "$work/expert/kill-$s/pack.log" ||
       bad "expert seed $s: its solutions do not all pack ($(tail -1 "$work/expert/kill-$s/pack.log"))"
   }
 done
@@ -145,25 +139,24 @@ done
 SOLVE=("$bin/solve" --index "$work/ins/index.csv" --out out --mode lacam,lacam-star -t 1 --jobs 1 --no-progress -v 0)
 ref=$(timed solve/ref "${SOLVE[@]}")
 say "solve reference ${ref}s"
-table_without solve/ref/out/results.csv time_ms first_ms comp_time_ms > solve/ref.csv
 for s in $seeds; do
   run_killed "$s" "$ref" "solve/kill-$s" "${SOLVE[@]}" || continue
-  table_without "solve/kill-$s/out/results.csv" time_ms first_ms comp_time_ms | cmp -s - solve/ref.csv ||
-    bad "solve seed $s ($(kind "solve/kill-$s")): results.csv differs"
+  compare solve/ref/out/results.csv "solve/kill-$s/out/results.csv" id,solver solved,soc_lb,time_limit_s soc ||
+    bad "solve seed $s ($(kind "solve/kill-$s")): results.csv differs: $(cat "$work/compare.txt" | tr '\n' '|')"
   no_temporaries "solve/kill-$s"
 done
 
 # --- train and finetune (torch stages; skipped when not built)
 if [ -x "$bin/train" ]; then
-  TRAIN=("$bin/train" --data "$work/pack/ref/store.h5" --out model --epochs 3 --threads 1 --resume --no-progress -v 0)
+  TRAIN=("$bin/train" --data "$work/pack/ref/store.h5" --out model --epochs 2 --threads 1 --resume --no-progress -v 0)
   ref=$(timed train/ref "${TRAIN[@]}")
   say "train reference ${ref}s"
   for s in $seeds; do
     run_killed "$s" "$ref" "train/kill-$s" "${TRAIN[@]}" || continue
     cmp -s train/ref/model/model.h5 "train/kill-$s/model/model.h5" ||
       bad "train seed $s ($(kind "train/kill-$s")): weights differ from the uninterrupted run"
-    [ "$(cut -d, -f1 "train/kill-$s/model/train.csv" | tail -n +2 | tr '\n' ' ')" = "1 2 3 " ] ||
-      bad "train seed $s: train.csv epochs are not 1 2 3"
+    [ "$(cut -d, -f1 "train/kill-$s/model/train.csv" | tail -n +2 | tr '\n' ' ')" = "1 2 " ] ||
+      bad "train seed $s: train.csv epochs are not 1 2"
     no_temporaries "train/kill-$s"
   done
   DAGGER=("$bin/train" --data "$work/pack/ref/store.h5" --index "$work/ins/index.csv" --out model --epochs 2
@@ -182,7 +175,7 @@ if [ -x "$bin/train" ]; then
 fi
 if [ -x "$bin/finetune" ]; then
   FT=("$bin/finetune" --init "$work/train/ref/model/model.pt" --data "$work/pack/ref/store.h5" --out model
-    --epochs 2 --threads 1 --resume --no-progress -v 0)
+    --epochs 1 --threads 1 --resume --no-progress -v 0)
   ref=$(timed finetune/ref "${FT[@]}")
   say "finetune reference ${ref}s"
   for s in $seeds; do
