@@ -18,8 +18,8 @@ bash scripts/check-format.sh
 echo "== Release build"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$JOBS"
-echo "== Release tests (unit + e2e)"
-ctest --test-dir build --output-on-failure -j"$JOBS"
+echo "== Release tests (unit, e2e, cluster, reliability; the load test: ctest -L load)"
+ctest --test-dir build --output-on-failure -j"$JOBS" -LE load
 
 if [ "${SKIP_SANITIZE:-0}" != 1 ]; then
   echo "== ASan+UBSan build"

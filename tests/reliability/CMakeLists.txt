@@ -15,3 +15,9 @@ add_test(NAME disk_full
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
                  ${CMAKE_CURRENT_BINARY_DIR}/disk_full_work)
 set_tests_properties(disk_full PROPERTIES LABELS reliability TIMEOUT 600 SKIP_RETURN_CODE 77)
+# expert and solve --jobs 2 on 500 small instances under the documented ulimit -v
+# (label load: minutes; scripts/test.sh leaves it out, run it with ctest -L load).
+add_test(NAME load_500
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/load.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                 ${PROJECT_SOURCE_DIR}/models ${CMAKE_CURRENT_BINARY_DIR}/load_work 500)
+set_tests_properties(load_500 PROPERTIES LABELS load TIMEOUT 1800)
