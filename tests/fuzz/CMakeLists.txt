@@ -34,8 +34,11 @@ foreach(t ${LAGAT_FUZZ_TARGETS})
                    ${LAGAT_FUZZ_SMOKE_SECONDS} ${seeds})
   set_tests_properties(fuzz_${t} PROPERTIES LABELS fuzz TIMEOUT 600)
   if(t STREQUAL "store")
-    # libhdf5 allocates the size a damaged chunk index claims (up to 4 GiB, address
-    # space only) before the read fails cleanly: not a finding (docs/reliability.md).
-    set_tests_properties(fuzz_${t} PROPERTIES ENVIRONMENT "LAGAT_FUZZ_FLAGS=-malloc_limit_mb=8192")
+    # libhdf5 allocates the size a damaged chunk index claims (up to 4 GiB) before
+    # the read fails cleanly: not a finding (docs/reliability.md). ASan refuses such
+    # an allocation (NULL, as under ulimit -v; libhdf5 reports it) instead of
+    # filling 4 GiB on free, which made the runs time out.
+    set_tests_properties(fuzz_${t} PROPERTIES ENVIRONMENT
+      "LAGAT_FUZZ_FLAGS=-malloc_limit_mb=8192;ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:max_allocation_size_mb=2048")
   endif()
 endforeach()
