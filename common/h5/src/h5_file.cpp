@@ -231,10 +231,33 @@ void File::write_strings(const std::string& name, hsize_t offset,
   write_rows(name, Type::kString, offset, rows.size(), bytes.data());
 }
 
+// The chunk index of the 1.8 format carries no checksum, and libhdf5 1.10.8
+// copies past a chunk's buffer when a damaged index says a deflated chunk skipped
+// its filter (found by fuzzing). Every chunk is checked before a read: all
+// filters applied (lagat never skips one) and stored inside the file.
+void File::check_chunks(hid_t d, const std::string& name) const {
+  Handle dcpl(H5Dget_create_plist(d), H5Pclose);
+  if (!dcpl.valid() || H5Pget_layout(dcpl.get()) != H5D_CHUNKED) return;
+  const int filters = H5Pget_nfilters(dcpl.get());
+  Handle space(H5Dget_space(d), H5Sclose);
+  hsize_t chunks = 0, file_bytes = 0;
+  if (H5Dget_num_chunks(d, space.get(), &chunks) < 0 || H5Fget_filesize(id(), &file_bytes) < 0)
+    fail(name + ": cannot list its chunks (a damaged file?)");
+  for (hsize_t k = 0; k < chunks; ++k) {
+    hsize_t at[H5S_MAX_RANK] = {}, bytes = 0;
+    unsigned mask = 0;
+    haddr_t addr = HADDR_UNDEF;
+    if (H5Dget_chunk_info(d, space.get(), k, at, &mask, &addr, &bytes) < 0 || addr == HADDR_UNDEF ||
+        (filters > 0 && mask != 0) || bytes == 0 || addr > file_bytes || bytes > file_bytes - addr)
+      fail(name + ": chunk " + std::to_string(k) + " is damaged (a damaged file?)");
+  }
+}
+
 void File::read_rows(const std::string& name, Type type, hsize_t offset, hsize_t count,
                      void* data) const {
   Handle d(H5Dopen2(id(), name.c_str(), H5P_DEFAULT), H5Dclose);
   if (!d.valid()) fail("missing dataset " + name);
+  check_chunks(d.get(), name);
   if (extent(name) < offset + count) fail(name + " holds fewer rows than committed");
   if (count == 0) return;
   const RowTransfer t = row_transfer(d.get(), type, offset, count);

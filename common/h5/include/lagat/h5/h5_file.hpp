@@ -85,6 +85,7 @@ class File {
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
+  void check_chunks(hid_t dataset, const std::string& name) const;
   std::string path_;
   Handle file_;
   bool allow_variable_strings_ = false;
