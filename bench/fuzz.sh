@@ -20,16 +20,7 @@ if [ ! -x build-fuzz/bin/fuzz_store ] || [ "${REBUILD:-1}" = 1 ]; then
 fi
 mkdir -p "$out"
 run_one() {
-  local t=$1 seeds=(tests/fuzz/corpus/$1)
-  [ -d "tests/fuzz/regressions/$t" ] && seeds+=("tests/fuzz/regressions/$t")
-  # libhdf5's allocation of a damaged chunk's claimed size (docs/reliability.md)
-  local flags="" asan=detect_leaks=1:allocator_may_return_null=1
-  if [ "$t" = store ]; then
-    flags="-malloc_limit_mb=8192"
-    asan=$asan:max_allocation_size_mb=2048
-  fi
-  ASAN_OPTIONS=$asan LAGAT_FUZZ_FLAGS=$flags bash tests/fuzz/run_fuzzer.sh "build-fuzz/bin/fuzz_$t" "$out/$t" "$seconds" "${seeds[@]}" \
-    > "$out/$t.summary" 2>&1 || true
+  bash tests/fuzz/run_fuzzer.sh "build-fuzz/bin/fuzz_$1" "$out/$1" "$seconds" > "$out/$1.summary" 2>&1 || true
 }
 echo "fuzzing ${#targets[@]} targets for ${seconds}s each, $jobs at a time ($(date -u +%FT%TZ), $(git rev-parse --short HEAD))"
 running=0

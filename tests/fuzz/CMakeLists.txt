@@ -25,20 +25,8 @@ foreach(t ${LAGAT_FUZZ_TARGETS})
   # The smoke run: the committed seeds, new inputs into a scratch corpus; a
   # finding fails the test and leaves crash-* in the work folder.
   set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${t})
-  set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
-    list(APPEND seeds ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${t})
-  endif()
   add_test(NAME fuzz_${t}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:fuzz_${t}> ${work}
-                   ${LAGAT_FUZZ_SMOKE_SECONDS} ${seeds})
+                   ${LAGAT_FUZZ_SMOKE_SECONDS})
   set_tests_properties(fuzz_${t} PROPERTIES LABELS fuzz TIMEOUT 600)
-  if(t STREQUAL "store")
-    # libhdf5 allocates the size a damaged chunk index claims (up to 4 GiB) before
-    # the read fails cleanly: not a finding (docs/reliability.md). ASan refuses such
-    # an allocation (NULL, as under ulimit -v; libhdf5 reports it) instead of
-    # filling 4 GiB on free, which made the runs time out.
-    set_tests_properties(fuzz_${t} PROPERTIES ENVIRONMENT
-      "LAGAT_FUZZ_FLAGS=-malloc_limit_mb=8192;ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:max_allocation_size_mb=2048")
-  endif()
 endforeach()

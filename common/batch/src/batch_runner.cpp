@@ -163,9 +163,7 @@ void BatchRunner::flush(bool force) {
 
 BatchSummary BatchRunner::run(const std::function<Worker()>& make_worker) {
   ensure_directory(plan_.out_dir);
-  if (const int n = remove_stale_temporaries(plan_.out_dir, /*recursive=*/true))
-    spdlog::info("{}: removed {} temporary files left in {} by a killed run", plan_.stage, n,
-                 plan_.out_dir);
+  remove_stale_temporaries(plan_.out_dir, /*recursive=*/true);
   write_settings_file();
   BatchSummary summary;
   summary.tasks = static_cast<int>(tasks_.size());

@@ -361,7 +361,7 @@ namespace {
 // An in-place append on a file system that fills up cannot be undone: libhdf5
 // may already have moved chunks and their index when a write fails. So it is
 // refused unless the free space holds twice the additions' raw bytes plus room
-// to relocate one chunk of every column (compression only makes it smaller).
+// to relocate every column's chunk twice (compression only makes it smaller).
 void check_free_space(const std::string& path, const TrajectoryData& add) {
   std::uintmax_t raw = 0;
   for (const StoredMap& m : add.maps) raw += m.blocked.size() + h5::kStringBytes + 32;

@@ -1,6 +1,5 @@
 #include "lagat/gen/output.hpp"
 
-#include <spdlog/spdlog.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -76,8 +75,7 @@ RunSummary write_instances(const std::string& out_dir, const std::vector<Instanc
                            bool per_instance_maps, bool progress) {
   ensure_directory(out_dir + "/scens");
   if (per_instance_maps) ensure_directory(out_dir + "/maps");
-  if (const int n = remove_stale_temporaries(out_dir, /*recursive=*/true))
-    spdlog::info("removed {} temporary files left in {} by a killed run", n, out_dir);
+  remove_stale_temporaries(out_dir, /*recursive=*/true);
   std::vector<const InstanceSpec*> owned;
   for (const auto& s : plan)
     if (shard.owns(s.k)) owned.push_back(&s);

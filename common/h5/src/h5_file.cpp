@@ -53,7 +53,7 @@ Handle access_properties() {
 }
 
 // An element type as stored in the file (little-endian, fixed size) and in
-// memory; strings have neither (a variable-length type is made per use).
+// memory; strings have neither (a fixed_string_type is made per use).
 struct TypePair {
   hid_t file = -1, memory = -1;
 };
@@ -109,9 +109,7 @@ File File::create(const std::string& path) {
   H5Pset_obj_track_times(fcpl.get(), false);  // the root group: no timestamps either
   errno = 0;
   f.file_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
-  if (!f.file_.valid())
-    f.fail(std::string("cannot create the file") +
-           (errno ? std::string(": ") + std::strerror(errno) : ""));
+  if (!f.file_.valid()) f.fail("cannot create the file" + io_reason());
   return f;
 }
 

@@ -339,8 +339,7 @@ class Trainer {
     } else if (o_.resume) {
       spdlog::info("no checkpoint in {}: starting from scratch", o_.out_dir);
     }
-    if (const int n = remove_stale_temporaries(o_.out_dir))
-      spdlog::info("removed {} temporary files left in {} by a killed run", n, o_.out_dir);
+    remove_stale_temporaries(o_.out_dir);
     if (state_.epoch >= total_epochs_ && fs::exists(model_path_)) {
       spdlog::info("{} is complete ({} epochs): nothing to do", model_path_, state_.epoch);
       summary_.skipped = true;

@@ -1,6 +1,7 @@
 #include "lagat/util/atomic_file.hpp"
 
 #include <signal.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -68,6 +69,8 @@ int remove_stale_temporaries(const std::string& dir, bool recursive) {
   } else {
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) visit(*it);
   }
+  if (removed > 0)
+    spdlog::info("removed {} temporary files left in {} by a killed run", removed, dir);
   return removed;
 }
 

@@ -43,7 +43,6 @@ double CsvTable::double_at(size_t row, const std::string& name) const {
 CsvTable read_csv(const std::string& path) { return parse_csv(read_file(path), path); }
 
 CsvTable parse_csv(const std::string& text, const std::string& origin) {
-  const std::string& path = origin;
   std::istringstream in(text);
   CsvTable t;
   t.path = origin;
@@ -60,13 +59,13 @@ CsvTable parse_csv(const std::string& text, const std::string& origin) {
       continue;
     }
     if (fields.size() != t.header.size())
-      throw ParseError(path, lineno,
+      throw ParseError(origin, lineno,
                        "expected " + std::to_string(t.header.size()) + " fields, found " +
                            std::to_string(fields.size()));
     t.rows.push_back(std::move(fields));
     t.row_lines.push_back(lineno);
   }
-  if (t.header.empty()) throw ParseError(path, 0, "empty file (no header row)");
+  if (t.header.empty()) throw ParseError(origin, 0, "empty file (no header row)");
   return t;
 }
 

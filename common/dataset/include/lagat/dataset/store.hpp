@@ -13,7 +13,7 @@
 
 namespace lagat {
 
-// 2: HDF5 1.10 format (checksummed metadata), fixed-length strings. Files of
+// 2: HDF5 1.8 format (checksummed metadata), fixed-length strings. Files of
 // format 1 (variable-length strings) are refused: repack them (dataset pack).
 constexpr int kStoreFormatVersion = 2;
 

@@ -21,7 +21,8 @@ std::string temporary_path(const std::string& path);
 // Removes the temporaries ("*.tmp.<host>-<pid>") that processes of this host left
 // in `dir` (and below, when `recursive`) when they were killed: those whose pid is
 // no longer running. Temporaries of other hosts (a shared file system) and of
-// running processes are kept. Returns how many were removed; never throws.
+// running processes are kept. Logs (info) and returns how many were removed;
+// never throws.
 int remove_stale_temporaries(const std::string& dir, bool recursive = false);
 
 // Creates `dir` and its parents; throws lagat::Error on failure.
