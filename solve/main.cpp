@@ -82,6 +82,7 @@ struct Flags {
   std::string trace;                   // --trace FILE (one lagat instance)
   int threads = 1;
   bool no_dd = false, no_lns = false, no_fallback = false, channels_last = true;
+  bool no_scatter = false, no_rival_scatter = false;
   lagat::SolveOptions base;
 };
 
@@ -93,6 +94,8 @@ std::vector<lagat::SolveOptions> solvers(const Flags& f) {
     o.deadlock_detection = !f.no_dd;
     o.lns = !f.no_lns;
     o.fallback = !f.no_fallback;
+    o.scatter = !f.no_scatter;
+    o.rival_scatter = !f.no_rival_scatter;
     out.push_back(o);
   }
   if (!f.label.empty()) {
@@ -361,6 +364,31 @@ void add_solver_flags(CLI::App& app, Flags& f) {
   app.add_option("--dd-depth", f.base.dd_depth, "lagat: deadlock detection depth (ancestors)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
+  app.add_option("--samples", f.base.samples,
+                 "lagat: PIBT runs per expansion (Monte-Carlo successors: the first in the "
+                 "model's order, the others drawn from its probabilities; the best by f is kept)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  app.add_option("--temperature", f.base.temperature,
+                 "lagat with --samples > 1: candidate orders drawn from p^(1/T)")
+      ->capture_default_str()
+      ->check(lagat::positive());
+  app.add_option("--gate", f.base.gate,
+                 "lagat: confidence gating: agents whose most probable move is below this "
+                 "probability use cost-to-go at that node (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--no-scatter", f.no_scatter,
+               "lagat: no space-utilisation hints for the agents on cost-to-go (on by default, as "
+               "the expert's)");
+  app.add_flag(
+      "--no-rival-scatter", f.no_rival_scatter,
+      "lagat: the unguided rival without space-utilisation hints (vanilla LaCAM plus swap)");
+  app.add_option("--guide-share", f.base.guide_share,
+                 "lagat: share of the time limit in which new nodes get a model call; later "
+                 "nodes are expanded with cost-to-go (1: always guided)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--max-steps", f.base.max_steps, "cspibt: step limit")
       ->capture_default_str()
       ->check(lagat::positive());
@@ -405,6 +433,8 @@ int main(int argc, char** argv) {
       "lagat|lacam|lacam-star|cspibt]\n"
       "              [--model DIR/model.pt] [-s seed] [--no-dd] [--no-lns] [--dd-depth d] "
       "[--no-fallback]\n"
+      "              [--samples K] [--temperature T] [--gate p] [--no-scatter]\n"
+      "              [--no-rival-scatter] [--guide-share s]\n"
       "Batch:        solve --index DIR/index.csv --out DIR --mode lagat,lacam-star,... [--jobs J] "
       "[--shard i/N]\n"
       "Check:        solve check -m MAP -i SCEN -N n RESULT\n"

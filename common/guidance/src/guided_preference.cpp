@@ -1,5 +1,6 @@
 #include "lagat/guidance/guided_preference.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "lagat/search/hnode.hpp"
@@ -53,10 +54,29 @@ GuidedPreference::GuidedPreference(const ActionModel& model, const Instance& ins
     : scorer_(model, ins, dist, encoder_cache) {}
 
 std::shared_ptr<const Guidance> GuidedPreference::guide(const HNode& node) {
+  if (deadline_ != nullptr && deadline_->elapsed_ms() >= guided_ms_) {
+    ++unguided_nodes_;
+    return nullptr;
+  }
   auto g = std::make_shared<Guidance>();
   scorer_.score(node.config(), g.get());
+  if (gate_ > 0) {
+    const int n = static_cast<int>(node.config().size());
+    g->deferred.assign(n, 0);
+    for (int i = 0; i < n; ++i) {
+      const float* p = g->scores.data() + static_cast<size_t>(i) * kNumActions;
+      if (*std::max_element(p, p + kNumActions) < gate_) g->deferred[i] = 1, ++deferred_;
+    }
+  }
   if (trace_) trace_->on_guided(node, *g);
   return g;
+}
+
+GuidanceStats GuidedPreference::stats() const {
+  GuidanceStats s = scorer_.stats();
+  s.agents_deferred = deferred_;
+  s.nodes_unguided = unguided_nodes_;
+  return s;
 }
 
 }  // namespace lagat

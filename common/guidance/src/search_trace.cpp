@@ -48,6 +48,12 @@ TraceRow SearchTrace::base(const std::string& event, const HNode& node) const {
 
 void SearchTrace::on_guided(const HNode& node, const Guidance& guidance) {
   TraceRow r = base("guide", node);
+  if (!guidance.deferred.empty()) {  // the confidence gate's agents are on cost-to-go too
+    r.unguided = 0;
+    for (int i = 0; i < r.agents; ++i)
+      r.unguided += guidance.defers(i) || (!node.unguided.empty() && node.unguided[i]);
+    r.guided = r.agents - r.unguided;
+  }
   double sum = 0, least = 1;
   int low = 0;
   for (int i = 0; i < r.agents; ++i) {

@@ -1,6 +1,7 @@
 #include "lagat/guidance/solve_mode.hpp"
 
 #include "lagat/util/error.hpp"
+#include "lagat/util/strings.hpp"
 
 namespace lagat {
 
@@ -38,6 +39,12 @@ std::string SolveOptions::name() const {
     s += "-dd" + std::to_string(dd_depth);
   if (!lns) s += "-no-lns";
   if (!fallback) s += "-no-fallback";
+  if (samples != 1) s += "-mc" + std::to_string(samples);
+  if (samples != 1 && temperature != 1.0) s += "-t" + format_number(temperature);
+  if (gate > 0) s += "-gate" + format_number(gate);
+  if (!scatter) s += "-no-scatter";
+  if (!rival_scatter) s += "-no-rival-scatter";
+  if (guide_share < 1.0) s += "-guided" + format_number(guide_share);
   return s;
 }
 
@@ -45,7 +52,12 @@ std::string describe(const SolveOptions& o) {
   return "kind=" + to_string(o.kind) +
          " deadlock_detection=" + std::to_string(o.deadlock_detection) +
          " dd_depth=" + std::to_string(o.dd_depth) + " lns=" + std::to_string(o.lns) +
-         " fallback=" + std::to_string(o.fallback) + " max_steps=" + std::to_string(o.max_steps) +
+         " fallback=" + std::to_string(o.fallback) + " samples=" + std::to_string(o.samples) +
+         " temperature=" + format_number(o.temperature) + " gate=" + format_number(o.gate) +
+         " scatter=" + std::to_string(o.scatter) +
+         " rival_scatter=" + std::to_string(o.rival_scatter) +
+         " guide_share=" + format_number(o.guide_share) +
+         " max_steps=" + std::to_string(o.max_steps) +
          " encoder_cache=" + std::to_string(o.encoder_cache) +
          " objective=" + lagat::to_string(o.objective);
 }
@@ -65,20 +77,23 @@ SearchConfig search_config_for(const SolveOptions& o) {
       break;
   }
   // LaGAT: LaCAM* whose successors come from ONE model-guided PIBT run per
-  // constraint (guided candidates are deterministic, so Monte-Carlo samples
-  // would repeat it), the swap operation kept, no space-utilisation hints (the
-  // model replaces them), and after the first solution the expert's refiner
-  // exactly as the expert runs it: LNS replans and recursive LaCAM* calls with
-  // the adaptive split (docs/solve.md: LNS alone refined dense-warehouse 64
-  // from 4899 to 4502, the expert's helpers to 3377 in the same 30 s). With
-  // o.fallback, unguided LaCAM races it to the first solution (docs/solve.md).
+  // constraint (o.samples > 1: Monte-Carlo successors, the others' candidate
+  // orders drawn from the model), the swap operation kept, space-utilisation
+  // hints for the agents left on cost-to-go and the rival (o.scatter,
+  // o.rival_scatter: they paid in docs/solve.md's ablation), and after the first solution the
+  // expert's refiner exactly as the expert runs it: LNS replans and recursive LaCAM* calls with the
+  // adaptive split (docs/solve.md: LNS alone refined dense-warehouse 64 from 4899 to 4502, the
+  // expert's helpers to 3377 in the same 30 s). With o.fallback, unguided LaCAM races it to the
+  // first solution (docs/solve.md).
   SearchConfig c;
   c.star = true;
-  c.pibt_num = 1;
-  c.scatter = false;
+  c.pibt_num = o.samples;
+  c.guided_sample_temperature = o.samples > 1 ? o.temperature : 0;
+  c.scatter = o.scatter;
   c.refiner = o.lns;
   c.objective = o.objective;
   c.unguided_rival = o.fallback;
+  c.rival_scatter = o.rival_scatter;
   return c;
 }
 

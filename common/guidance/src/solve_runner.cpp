@@ -49,6 +49,8 @@ SearchResult run_search(const Instance& ins, const SolveOptions& o, const Action
   if (o.kind == SolverKind::kLagat) {
     pref = std::make_unique<GuidedPreference>(*model, ins, dist, o.encoder_cache);
     pref->set_trace(trace);
+    pref->set_confidence_gate(o.gate);
+    if (o.guide_share < 1.0) pref->set_guided_until(&deadline, o.guide_share * deadline.limit_ms());
     hooks.preference = pref.get();
     if (o.deadlock_detection) {
       dd = std::make_unique<DeadlockDetector>(*ins.grid, ins.goals, o.dd_depth);
@@ -98,6 +100,8 @@ SolveRun run_solver(const Instance& ins, const SolveOptions& o, const ActionMode
     const SearchResult& r = run.search;
     const char* from = r.time_initial_ms < 0 ? "none" : r.first_from_rival ? "unguided" : "guided";
     stats.extra.emplace_back("model_calls_initial", std::to_string(r.guided_nodes_initial));
+    stats.extra.emplace_back("agents_deferred", std::to_string(run.guidance.agents_deferred));
+    stats.extra.emplace_back("nodes_unguided", std::to_string(run.guidance.nodes_unguided));
     stats.extra.emplace_back("fallback", o.fallback ? "1" : "0");
     stats.extra.emplace_back("first_solution_from", from);
     if (o.fallback) {

@@ -1,6 +1,7 @@
 #include "lagat/search/pibt.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace lagat {
 
@@ -50,11 +51,15 @@ int Pibt::sort_candidates(int i, const Config& from) {
   std::array<std::pair<float, float>, kNumActions> key;  // compared lexicographically
   const int* d = dist_[i];
   if (pref_.guided(i)) {
-    // Model preference: higher score first; ties by cost-to-go (deterministic).
+    // Model preference: higher score first; ties by the space-utilisation hint (when
+    // there is one), then cost-to-go (deterministic). Sampled: log p / T plus
+    // Gumbel noise, ties the same way.
+    const VertexId hint = scatter_ != nullptr ? scatter_->next(i, v) : kNoVertex;
     for (int m = 0; m < k; ++m) {
       c[m] = m + 1 < k ? nbrs[m] : v;
-      key[m] = {-pref_.guidance->score(i, action_between(grid_, v, c[m])),
-                static_cast<float>(d[c[m]])};
+      float s = pref_.guidance->score(i, action_between(grid_, v, c[m]));
+      if (temperature_ > 0) s = sampled_key(s);
+      key[m] = {-s, static_cast<float>(d[c[m]]) - (c[m] == hint ? 0.5f : 0.0f)};
     }
   } else {
     // Cost-to-go plus a random tie-breaker in [0, 1): one 64-bit draw gives
@@ -74,6 +79,13 @@ int Pibt::sort_candidates(int i, const Config& from) {
       std::swap(c[b], c[b - 1]);
     }
   return k;
+}
+
+float Pibt::sampled_key(float p) {
+  // Gumbel(0, 1) noise from a uniform draw in (0, 1).
+  const double u = (static_cast<double>(rng_() >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+  const double logp = std::log(std::max(static_cast<double>(p), 1e-12));
+  return static_cast<float>(logp / temperature_ - std::log(-std::log(u)));
 }
 
 bool Pibt::plan(int i, const Config& from, Config& to) {

@@ -298,13 +298,15 @@ void Planner::start_search(const Deadline& deadline) {
   if (cfg_.depth == 0)
     spdlog::debug("search: {} PIBT samples per expansion, objective {}", cfg_.pibt_num,
                   to_string(cfg_.objective));
-  for (int k = 0; k < cfg_.pibt_num; ++k)
+  for (int k = 0; k < cfg_.pibt_num; ++k) {
     pibts_.push_back(
         std::make_unique<Pibt>(ins_, dist_, mix_seed(seed_, k), cfg_.swap, scatter_.get()));
+    if (k > 0) pibts_.back()->set_sample_temperature(cfg_.guided_sample_temperature);
+  }
   samples_.assign(cfg_.pibt_num, Config());
   sample_f_.assign(cfg_.pibt_num, INT_MAX);
   if (cfg_.unguided_rival && hooks_.preference != nullptr && !deadline.expired()) {
-    rival_ = std::make_unique<UnguidedRival>(ins_, dist_, seed_);
+    rival_ = std::make_unique<UnguidedRival>(ins_, dist_, seed_, cfg_.rival_scatter);
     rival_->start(deadline);
   }
 }

@@ -9,14 +9,16 @@
 
 namespace lagat {
 
-SearchConfig UnguidedRival::config() {
+SearchConfig UnguidedRival::config(bool scatter) {
   SearchConfig c = SearchConfig::vanilla();
   c.swap = true;
+  c.scatter = scatter;
   return c;
 }
 
-UnguidedRival::UnguidedRival(const Instance& ins, const DistTable& dist, uint64_t seed)
-    : ins_(ins), dist_(dist), seed_(seed) {}
+UnguidedRival::UnguidedRival(const Instance& ins, const DistTable& dist, uint64_t seed,
+                             bool scatter)
+    : ins_(ins), dist_(dist), seed_(seed), scatter_(scatter) {}
 
 UnguidedRival::~UnguidedRival() { stop(); }
 
@@ -26,7 +28,7 @@ void UnguidedRival::start(const Deadline& deadline) {
     hooks.cancel = &cancel_;
     hooks.progress = &progress_;
     try {
-      Planner planner(ins_, dist_, config(), seed_, hooks);
+      Planner planner(ins_, dist_, config(scatter_), seed_, hooks);
       result_ = planner.solve(deadline);
     } catch (const std::exception& e) {  // e.g. out of memory: the guided search goes on alone
       spdlog::warn("unguided rival stopped: {}", e.what());

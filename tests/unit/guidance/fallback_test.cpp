@@ -77,9 +77,12 @@ FirstSolution lagat_first_solution(const Instance& ins, const ActionModel& model
   return r;
 }
 
-// R: the rival's iterations, run on its own (unguided LaCAM, same seed).
+// R: the rival's iterations, run on its own (unguided LaCAM, same seed), configured as
+// solve's lagat configures it.
 long long rival_iterations(const Instance& ins, uint64_t seed) {
-  const SearchResult v = solve_lacam(ins, UnguidedRival::config(), seed, Deadline());
+  const SearchResult v =
+      solve_lacam(ins, UnguidedRival::config(search_config_for(SolveOptions{}).rival_scatter), seed,
+                  Deadline());
   EXPECT_TRUE(v.solved());
   return v.iterations;
 }

@@ -23,13 +23,22 @@ struct SolveOptions {
   // lagat: unguided LaCAM races the guided search to the first solution (unguided_rival.hpp);
   // --no-fallback: the paper's Algorithm 2 alone
   bool fallback = true;
-  int max_steps = 1000;                                   // cspibt: step limit
+  // lagat's search levers (docs/solve.md, "Search levers"); the defaults are the measured best.
+  int samples = 1;  // PIBT runs per expansion (SearchConfig::pibt_num); 1: the model's order
+  double temperature = 1.0;   // samples 2..K draw candidate orders from p^(1/T)
+  double gate = 0;            // agents whose top move probability is below it use cost-to-go
+  bool scatter = true;        // space-utilisation hints (SUO) for the cost-to-go agents, ties
+  bool rival_scatter = true;  // the unguided rival with SUO hints, as the expert's search
+  double guide_share = 1.0;   // share of the time limit in which new nodes get a model call
+  int max_steps = 1000;       // cspibt: step limit
   size_t encoder_cache = EncoderCache::kDefaultCapacity;  // lagat, cspibt: 0 off (exact)
   // lagat, lacam-star: what picks the answer (SearchConfig::objective; loss = lacam3's)
   Objective objective = SearchConfig{}.objective;
   std::string label;  // solver name in outputs; empty: name()
 
-  // lagat, lagat-no-dd, lagat-dd1, lagat-no-lns, lagat-no-fallback, lacam, lacam-star, cspibt ...
+  // lagat, lagat-no-dd, lagat-dd1, lagat-no-lns, lagat-no-fallback, lagat-mc4, lagat-mc4-t0.5,
+  // lagat-gate0.3, lagat-no-scatter, lagat-no-rival-scatter, lagat-guided0.2, lacam, lacam-star,
+  // cspibt ...
   // (with the loss objective lagat and lacam-star get "-loss" appended)
   std::string name() const;
   bool needs_model() const { return kind == SolverKind::kLagat || kind == SolverKind::kCsPibt; }

@@ -21,7 +21,8 @@ struct StepPreference {
   const Guidance* guidance = nullptr;           // nullptr: default for everyone
   const std::vector<char>* unguided = nullptr;  // agents that ignore `guidance`
   bool guided(int i) const {
-    return guidance != nullptr && !(unguided != nullptr && !unguided->empty() && (*unguided)[i]);
+    return guidance != nullptr && !guidance->defers(i) &&
+           !(unguided != nullptr && !unguided->empty() && (*unguided)[i]);
   }
 };
 
@@ -38,9 +39,16 @@ class Pibt {
   bool step(const Config& from, Config& to, const std::vector<int>& order,
             const StepPreference& pref);
 
+  // Monte-Carlo successors from the model: with temperature T > 0 a guided agent's
+  // candidate order is drawn from softmax(log p / T) (Gumbel-top-k: a sample
+  // without replacement, most probable first in expectation) instead of sorted by p.
+  // 0 (the default): sorted, deterministic.
+  void set_sample_temperature(double t) { temperature_ = t; }
+
  private:
   bool plan(int i, const Config& from, Config& to);
   int sort_candidates(int i, const Config& from);
+  float sampled_key(float probability);  // log p / T + Gumbel noise
   int swap_partner(int i, const Config& from, const Config& to) const;
   bool swap_required(int pusher, int puller, VertexId v_pusher, VertexId v_puller) const;
   bool swap_possible(VertexId v_pusher, VertexId v_puller) const;
@@ -52,6 +60,7 @@ class Pibt {
   std::mt19937_64 rng_;
   bool swap_;
   const Scatter* scatter_;
+  double temperature_ = 0;
   StepPreference pref_;
   std::vector<int> occ_now_, occ_next_;                  // vertex -> agent or -1
   std::vector<std::array<VertexId, kNumActions>> cand_;  // per agent, sorted candidates

@@ -19,6 +19,10 @@ namespace lagat {
 struct Guidance {
   virtual ~Guidance() = default;
   std::vector<float> scores;  // num_agents * kNumActions, scores[i * 5 + action]
+  // Agents the provider leaves to the default ordering at this node (e.g. the model
+  // is not confident about them); empty: none.
+  std::vector<char> deferred;
+  bool defers(int agent) const { return !deferred.empty() && deferred[agent]; }
   float score(int agent, Action a) const {
     return scores[agent * kNumActions + static_cast<int>(a)];
   }

@@ -16,6 +16,10 @@ struct SearchConfig {
   // greedy and makes far longer plans (docs/search.md; lagat's addition).
   int pibt_num = 0;
   double crowded_density = 0.6;
+  // With a PreferenceProvider: samples 1..pibt_num-1 draw guided agents' candidate
+  // orders from the model's probabilities at this temperature (Pibt::
+  // set_sample_temperature); sample 0 stays the model's sorted order. 0: all sorted.
+  double guided_sample_temperature = 0;
   bool scatter = true;      // space-utilisation optimisation (SUO)
   int scatter_margin = 10;  // SUO allows paths up to dist + margin
   bool refiner = true;      // anytime improvement helpers (LNS refinement + recursive LaCAM*)
@@ -57,6 +61,7 @@ struct SearchConfig {
   // solution on a thread of its own, so misguidance cannot delay it much beyond unguided
   // LaCAM's (unguided_rival.hpp; lagat's addition, off in the paper's Algorithm 2).
   bool unguided_rival = false;
+  bool rival_scatter = false;  // ... with space-utilisation hints (UnguidedRival::config)
 
   // Vanilla LaCAM (lacam3 --no-all): no anytime part, no enhancements.
   static SearchConfig vanilla() {

@@ -24,11 +24,12 @@ namespace lagat {
 class UnguidedRival {
  public:
   // The rival's search: SearchConfig::vanilla() with swap (vanilla alone fails on
-  // dense-warehouse at 64 agents in 10 s, where this solves in milliseconds).
-  static SearchConfig config();
+  // dense-warehouse at 64 agents in 10 s, where this solves in milliseconds);
+  // `scatter`: with the expert's space-utilisation hints.
+  static SearchConfig config(bool scatter = false);
 
   // `ins` and `dist` (ins.goals' cost-to-go) must outlive the rival.
-  UnguidedRival(const Instance& ins, const DistTable& dist, uint64_t seed);
+  UnguidedRival(const Instance& ins, const DistTable& dist, uint64_t seed, bool scatter = false);
   ~UnguidedRival();  // stop()
   UnguidedRival(const UnguidedRival&) = delete;
   UnguidedRival& operator=(const UnguidedRival&) = delete;
@@ -49,6 +50,7 @@ class UnguidedRival {
   const Instance& ins_;
   const DistTable& dist_;
   uint64_t seed_;
+  bool scatter_;
   std::thread thread_;
   std::atomic<bool> cancel_{false};
   std::atomic<bool> finished_{false};

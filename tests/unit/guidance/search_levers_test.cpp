@@ -1,0 +1,162 @@
+// LaGAT's search levers (docs/solve.md, "Search levers"): Monte-Carlo successors
+// drawn from the model, confidence gating, space-utilisation hints and the
+// deadline split, each as the solve runner applies it.
+#include <gtest/gtest.h>
+
+#include "guidance_cases.hpp"
+#include "lagat/guidance/guided_preference.hpp"
+#include "lagat/guidance/solve_runner.hpp"
+#include "lagat/mapf/solution.hpp"
+#include "lagat/search/hnode.hpp"
+#include "lagat/search/pibt.hpp"
+
+namespace lagat {
+namespace {
+
+// A model that gives every agent the same probabilities.
+class FixedModel : public ActionModel {
+ public:
+  explicit FixedModel(ActionScores p) : p_(p) {}
+  const ObsSpec& observation_spec() const override { return spec_; }
+  std::vector<ActionScores> action_probabilities(int n, const float*,
+                                                 const CommGraph&) const override {
+    ++calls;
+    return std::vector<ActionScores>(n, p_);
+  }
+  mutable long long calls = 0;
+
+ private:
+  ActionScores p_;
+  ObsSpec spec_;
+};
+
+// How often one agent in the middle of an open 5x5 map stays, over `draws` PIBT
+// steps with guidance "stay 0.6, up 0.4" and the given sampling temperature.
+double stay_share(double temperature, int draws) {
+  Instance ins;
+  ins.grid = test::grid_of({".....", ".....", ".....", ".....", "....."});
+  ins.starts = test::config_of(*ins.grid, {{2, 2}});
+  ins.goals = test::config_of(*ins.grid, {{4, 4}});
+  const DistTable dist(ins);
+  Guidance g;
+  g.scores = {0.6f, 0.4f, 0.0f, 0.0f, 0.0f};
+  Pibt pibt(ins, dist, 7, true, nullptr);
+  pibt.set_sample_temperature(temperature);
+  int stays = 0;
+  for (int k = 0; k < draws; ++k) {
+    Config to(1, kNoVertex);
+    EXPECT_TRUE(pibt.step(ins.starts, to, {0}, StepPreference{&g, nullptr}));
+    stays += to[0] == ins.starts[0];
+  }
+  return static_cast<double>(stays) / draws;
+}
+
+TEST(MonteCarloSuccessors, SortedOrderFollowsTheModelExactly) {
+  EXPECT_DOUBLE_EQ(stay_share(0, 200), 1.0);
+}
+
+TEST(MonteCarloSuccessors, SampledOrderFollowsTheModelsProbabilities) {
+  // p(stay) = 0.6 at T = 1; sharper at T = 0.25 (0.6^4 / (0.6^4 + 0.4^4) = 0.84); moves
+  // the model gives 0 are never drawn first.
+  const double t1 = stay_share(1.0, 2000);
+  EXPECT_GT(t1, 0.55);
+  EXPECT_LT(t1, 0.65);
+  const double sharp = stay_share(0.25, 2000);
+  EXPECT_GT(sharp, 0.80);
+  EXPECT_LT(sharp, 0.88);
+}
+
+TEST(ConfidenceGate, DefersAgentsWhoseTopMoveIsUnlikely) {
+  const Instance ins = test::random_instance(12, 12, 0.1, 20, 1);
+  const DistTable dist(ins);
+  std::mt19937_64 rng(1);
+  HNode root(ins.starts, nullptr, 0, 0, dist, rng);
+  FixedModel unsure({0.3f, 0.2f, 0.2f, 0.2f, 0.1f});
+  GuidedPreference pref(unsure, ins, dist);
+  pref.set_confidence_gate(0.25);
+  EXPECT_FALSE(pref.guide(root)->defers(0));  // top 0.3 >= 0.25: guided
+  pref.set_confidence_gate(0.35);
+  const auto g = pref.guide(root);
+  for (int i = 0; i < 20; ++i) EXPECT_TRUE(g->defers(i));
+  EXPECT_EQ(pref.stats().agents_deferred, 20);
+  StepPreference step{g.get(), nullptr};
+  EXPECT_FALSE(step.guided(0));
+}
+
+TEST(ConfidenceGate, TheTraceCountsDeferredAgentsAsUnguided) {
+  const Instance ins = test::random_instance(12, 12, 0.1, 20, 1);
+  const DistTable dist(ins);
+  std::mt19937_64 rng(1);
+  HNode root(ins.starts, nullptr, 0, 0, dist, rng);
+  FixedModel unsure({0.3f, 0.2f, 0.2f, 0.2f, 0.1f});
+  GuidedPreference pref(unsure, ins, dist);
+  SearchTrace trace;
+  pref.set_trace(&trace);
+  pref.set_confidence_gate(0.35);
+  pref.guide(root);
+  ASSERT_EQ(trace.rows().size(), 1u);
+  EXPECT_EQ(trace.rows()[0].guided, 0);
+  EXPECT_EQ(trace.rows()[0].unguided, 20);
+}
+
+TEST(ConfidenceGate, ASolverWhoseModelIsAlwaysUnsureStillSolves) {
+  const Instance ins = test::random_instance(12, 12, 0.1, 20, 4);
+  FixedModel unsure({0.3f, 0.2f, 0.2f, 0.2f, 0.1f});
+  SolveOptions o;
+  o.gate = 0.5;
+  const SolveRun run = run_solver(ins, o, &unsure, 0, 800);
+  ASSERT_TRUE(run.problem.empty()) << run.problem;
+  ASSERT_TRUE(run.search.solved());
+  EXPECT_FALSE(find_violation(ins, run.search.solution));
+  EXPECT_EQ(*run.result.find("solver"), "lagat-gate0.5");
+  EXPECT_EQ(std::stoll(*run.result.find("agents_deferred")), 20 * unsure.calls);
+}
+
+TEST(DeadlineSplit, NoModelCallsPastTheGuidedShare) {
+  const Instance ins = test::random_instance(12, 12, 0.1, 20, 5);
+  test::StayModel model;
+  SolveOptions o;
+  o.guide_share = 0;
+  const SolveRun run = run_solver(ins, o, &model, 0, 800);
+  ASSERT_TRUE(run.search.solved());
+  EXPECT_FALSE(find_violation(ins, run.search.solution));
+  EXPECT_EQ(model.calls, 0);
+  EXPECT_GT(std::stoll(*run.result.find("nodes_unguided")), 0);
+  EXPECT_EQ(*run.result.find("solver"), "lagat-guided0");
+}
+
+TEST(SearchLevers, MonteCarloAndScatterSolveAndValidate) {
+  const Instance ins = test::random_instance(14, 14, 0.1, 30, 6);
+  test::CostToGoModel model;
+  SolveOptions o;
+  o.samples = 4;
+  o.temperature = 0.5;
+  o.scatter = false;
+  o.rival_scatter = false;
+  const SolveRun run = run_solver(ins, o, &model, 2, 800);
+  ASSERT_TRUE(run.problem.empty()) << run.problem;
+  ASSERT_TRUE(run.search.solved());
+  EXPECT_FALSE(find_violation(ins, run.search.solution));
+  EXPECT_EQ(*run.result.find("solver"), "lagat-mc4-t0.5-no-scatter-no-rival-scatter");
+  EXPECT_FALSE(search_config_for(o).rival_scatter);
+  EXPECT_FALSE(search_config_for(o).scatter);
+}
+
+TEST(SearchLevers, NamesAndSearchConfig) {
+  SolveOptions o;
+  o.samples = 8;
+  o.gate = 0.3;
+  o.guide_share = 0.2;
+  EXPECT_EQ(o.name(), "lagat-mc8-gate0.3-guided0.2");
+  const SearchConfig c = search_config_for(o);
+  EXPECT_EQ(c.pibt_num, 8);
+  EXPECT_DOUBLE_EQ(c.guided_sample_temperature, 1.0);
+  EXPECT_TRUE(c.scatter && c.rival_scatter);  // the defaults
+  o.samples = 1;
+  o.temperature = 0.5;  // no samples to draw: the temperature does not apply
+  EXPECT_DOUBLE_EQ(search_config_for(o).guided_sample_temperature, 0);
+  EXPECT_EQ(o.name(), "lagat-gate0.3-guided0.2");
+}
+
+}  // namespace
+}  // namespace lagat
