@@ -1,58 +1,155 @@
 #!/usr/bin/env bash
-# solve benchmark (docs/solve.md, "Benchmark"): lagat vs lacam-star vs lacam on the paper's dense maps
-# (the built-in layouts dense-warehouse, dense-room, dense-maze), SoC/LB and success
-# per map and agent count.
+# solve benchmark (docs/solve.md, "Benchmark"): LaGAT with the shipped fine-tuned model, LaGAT with
+# the pre-trained model only, and the expert (lacam-star) on fresh evaluation instances of the
+# paper's dense maps, plus a sparse row where guidance is not expected to help. Prints one table
+# (also OUT/bench.md); resumable (solve batch skips finished runs).
 #
-#   bench/solve_bench.sh [--per 4] [--time 30] [--agents 64,128] [--out /tmp/lagat-solve-bench]
-#       [--modes lagat,lacam-star,lacam] [--model models/magat-quick/model.pt] [--bin build/bin]
-#       [--maps dense-warehouse,dense-room,dense-maze]
-#       [--solve-args "--backend torch"]   extra solve flags (e.g. to compare inference backends)
-# Full run (the issue's): --per 4 --time 30 --agents 64,128 (6 rows x 3 solvers x 4 x 30 s ~ 36 min).
-# Prints one table (also OUT/bench.md); resumable (solve batch skips finished runs).
+#   bench/solve_bench.sh [--per 4] [--time 30] [--agents 64,96,128] [--seed 15]
+#       [--maps dense-warehouse,dense-room,dense-maze] [--sparse-maps empty-room,sparse-warehouse]
+#       [--sparse-agents 32] [--solvers lagat,lagat-pretrained,lacam-star]
+#       [--variant NAME=FLAGS ...] [--solve-args "..."] [--jobs 1] [--bin build/bin]
+#       [--out /tmp/lagat-solve-bench]
+# Solvers: lagat (the model solve picks: the shipped one fine-tuned on the map, else
+# magat-quick), lagat-pretrained (models/magat-quick), lacam-star, lacam. Each --variant runs
+# `solve --mode lagat --label NAME FLAGS` beside them (an ablation, e.g.
+# --variant "lagat-mc4=--samples 4"). --solve-args go to every run.
+# The issue's run: the defaults (11 rows x 3 solvers x 4 instances x 30 s, about 66 min).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
-PER=4; TIME=30; AGENTS=64,128; OUT=/tmp/lagat-solve-bench; MODES=lagat,lacam-star,lacam
-MODEL="$ROOT/models/magat-quick/model.pt"; BIN="$ROOT/build/bin"
-MAPS="dense-warehouse,dense-room,dense-maze"; SOLVE_ARGS=""
+PER=4; TIME=30; AGENTS=64,96,128; SEED=15; OUT=/tmp/lagat-solve-bench; BIN="$ROOT/build/bin"
+MAPS="dense-warehouse,dense-room,dense-maze"; SPARSE_MAPS="empty-room,sparse-warehouse"
+SPARSE_AGENTS=32; SOLVERS="lagat,lagat-pretrained,lacam-star"; SOLVE_ARGS=""; JOBS=1
+VARIANTS=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --per) PER="$2"; shift 2;; --time) TIME="$2"; shift 2;; --agents) AGENTS="$2"; shift 2;;
-    --out) OUT="$2"; shift 2;; --modes) MODES="$2"; shift 2;; --model) MODEL="$2"; shift 2;;
-    --bin) BIN="$2"; shift 2;; --maps) MAPS="$2"; shift 2;; --solve-args) SOLVE_ARGS="$2"; shift 2;;
-    -h|--help) sed -n 2,13p "$0"; exit 0;;
-    *) echo "solve_bench.sh: unknown argument '$1'" >&2; exit 2;;
+    --seed) SEED="$2"; shift 2;; --out) OUT="$2"; shift 2;; --bin) BIN="$2"; shift 2;;
+    --maps) MAPS="$2"; shift 2;; --sparse-maps) SPARSE_MAPS="$2"; shift 2;;
+    --sparse-agents) SPARSE_AGENTS="$2"; shift 2;; --solvers) SOLVERS="$2"; shift 2;;
+    --variant) VARIANTS+=("$2"); shift 2;; --solve-args) SOLVE_ARGS="$2"; shift 2;;
+    --jobs) JOBS="$2"; shift 2;;
+    -h|--help) sed -n 2,16p "$0"; exit 0;;
+    *) echo "solve_bench.sh: unknown argument '$1' (see --help)" >&2; exit 2;;
   esac
 done
 PY=python3; [[ -x /usr/bin/python3 ]] && PY=/usr/bin/python3
-IFS=',' read -ra MAP_LIST <<< "$MAPS"
+OUT="$(realpath -m "$OUT")"; BIN="$(realpath -m "$BIN")"  # solve runs in ROOT (its models/)
+PRETRAINED="$ROOT/models/magat-quick/model.pt"
+# name=solve flags, one per solver run
+runs=()
+IFS=',' read -ra SOLVER_LIST <<< "$SOLVERS"
+for s in "${SOLVER_LIST[@]}"; do
+  case "$s" in
+    lagat) runs+=("lagat=--mode lagat");;
+    lagat-pretrained) runs+=("lagat-pretrained=--mode lagat --model $PRETRAINED --label lagat-pretrained");;
+    lacam-star|lacam) runs+=("$s=--mode $s");;
+    "") ;;
+    *) echo "solve_bench.sh: unknown solver '$s' (lagat, lagat-pretrained, lacam-star, lacam)" >&2; exit 2;;
+  esac
+done
+for v in "${VARIANTS[@]}"; do
+  [[ "$v" == *=* ]] || { echo "solve_bench.sh: --variant wants NAME=FLAGS, got '$v'" >&2; exit 2; }
+  runs+=("${v%%=*}=--mode lagat --label ${v%%=*} ${v#*=}")
+done
+# map:agents rows
+rows=()
+add_rows() {  # maps agent-counts: one row per map and count
+  local maps counts m n
+  IFS=',' read -ra maps <<< "$1"
+  IFS=',' read -ra counts <<< "$2"
+  for m in "${maps[@]}"; do for n in "${counts[@]}"; do [[ -n "$m" && -n "$n" ]] && rows+=("$m:$n"); done; done
+  return 0
+}
+add_rows "$MAPS" "$AGENTS"
+add_rows "$SPARSE_MAPS" "$SPARSE_AGENTS"
 csvs=()
-for m in "${MAP_LIST[@]}"; do
+for row in "${rows[@]}"; do
+  m="${row%%:*}"; agents="${row#*:}"
   if [[ "$m" == *.map && ! -f "$m" ]]; then echo "solve_bench.sh: $m absent, skipped" >&2; continue; fi
   name="$(basename "$m" .map)"
-  "$BIN/gen_instances" eval --map "$m" --agents "$AGENTS" --per "$PER" --out "$OUT/instances/$name" --no-progress -v 0
-  "$BIN/solve" --index "$OUT/instances/$name/index.csv" --out "$OUT/runs/$name" --mode "$MODES" \
-    --model "$MODEL" -t "$TIME" --no-progress -v 0 $SOLVE_ARGS
-  csvs+=("$OUT/runs/$name/results.csv")
+  inst="$OUT/instances/$name-$agents"
+  "$BIN/gen_instances" eval --map "$m" --agents "$agents" --per "$PER" --seed "$SEED" --out "$inst" \
+    --no-progress -v 0
+  for r in "${runs[@]}"; do
+    label="${r%%=*}"; flags="${r#*=}"
+    echo "solve_bench: $name, $agents agents, $label" >&2
+    # shellcheck disable=SC2086  # flags are words
+    (cd "$ROOT" && "$BIN/solve" --index "$inst/index.csv" --out "$OUT/runs/$name-$agents/$label" \
+      -t "$TIME" --jobs "$JOBS" --no-progress -v 0 $flags $SOLVE_ARGS)
+    csvs+=("$OUT/runs/$name-$agents/$label/results.csv")
+  done
 done
 "$PY" - "$TIME" "${csvs[@]}" <<'PYEOF' | tee "$OUT/bench.md"
-import csv, math, sys
+import csv, os, sys
 from collections import defaultdict
 limit, files = sys.argv[1], sys.argv[2:]
-g = defaultdict(list)
+g, order = defaultdict(list), []
 for f in files:
     for r in csv.DictReader(open(f)):
+        r["_result"] = os.path.join(os.path.dirname(f), "results", r["solver"], r["id"] + ".txt")
         g[(r["map"], int(r["agents"]))].append(r)
-solvers = sorted({r["solver"] for rs in g.values() for r in rs}, key=lambda s: (s != "lagat", s))
-print(f"solve_bench: {limit} s per run; cells: success, mean SoC/LB over solved (first-solution ms)\n")
-print("| map | agents | " + " | ".join(solvers) + " |")
-print("|---|---|" + "---|" * len(solvers))
-for (mp, n) in sorted(g):
+        if r["solver"] not in order:
+            order.append(r["solver"])
+def mean(xs):
+    return sum(xs) / len(xs) if xs else float("nan")
+print(f"solve_bench: {limit} s per run. Cells: solved/runs, mean final SoC/LB over the solved runs,")
+print("mean first-solution ms and the first solution's sum-of-loss/LB (lacam3's cost_initial_solution);")
+print("bold: the row's best final SoC/LB among the solvers that solved the most.\n")
+print("| map | agents | " + " | ".join(order) + " |")
+print("|---|---|" + "---|" * len(order))
+best = {}
+for key in sorted(g):
     cells = []
-    for s in solvers:
-        rs = [r for r in g[(mp, n)] if r["solver"] == s]
+    for s in order:
+        rs = [r for r in g[key] if r["solver"] == s]
         ok = [r for r in rs if r["solved"] == "1"]
         q = [int(r["soc"]) / max(1, int(r["soc_lb"])) for r in ok]
         t = [float(r["first_ms"]) for r in ok]
-        cells.append(f"{len(ok)}/{len(rs)} " + (f"{sum(q)/len(q):.2f} ({sum(t)/len(t):.0f} ms)" if q else "—"))
-    print(f"| {mp} | {n} | " + " | ".join(cells) + " |")
+        f = [float(r["first_sum_of_loss"]) / max(1, int(r["soc_lb"])) for r in ok]
+        best[(key, s)] = (len(ok), mean(q))
+        cells.append((len(ok), len(rs), mean(q), mean(t), mean(f)))
+    top = min((c[2] for c in cells if c[0] == max(c[0] for c in cells)), default=None)
+    cells = [f"{ok}/{n}, " + (("**{:.3f}**" if q == top else "{:.3f}").format(q) +
+                              f", {t:.0f} ms / {f:.2f}" if ok else "—")
+             for ok, n, q, t, f in cells]
+    print(f"| {key[0]} | {key[1]} | " + " | ".join(cells) + " |")
+def fields(path):
+    out = {}
+    if os.path.exists(path):
+        for line in open(path):
+            k, _, v = line.partition("=")
+            if k not in ("starts", "goals", "solution"):
+                out[k] = v.strip()
+    return out
+# Where a solver's time goes (result.txt fields, mean per solved run).
+print("\nWhere the time goes (mean per solved run): high-level nodes; model calls and ms per call")
+print("(observations + inference); first solutions that were the unguided rival's; agents released")
+print("by deadlock detection per 100 agent-nodes; agents the confidence gate left on cost-to-go per")
+print("100 guided agent-decisions.\n")
+print("| map | agents | solver | nodes | model calls | ms/call | rival first | DD per 100 | gated per 100 |")
+print("|---|---|---|---|---|---|---|---|---|")
+for key in sorted(g):
+    for s in order:
+        rs = [fields(r["_result"]) for r in g[key] if r["solver"] == s and r["solved"] == "1"]
+        if not rs:
+            continue
+        num = lambda k: mean([float(x.get(k, 0)) for x in rs])
+        nodes = num("num_high_level_node")
+        if "model_calls" not in rs[0]:
+            print(f"| {key[0]} | {key[1]} | {s} | {nodes:.0f} | — | — | — | — | — |")
+            continue
+        calls = num("model_calls")
+        ms = num("model_inference_ms") + num("model_featurise_ms")
+        per_call = f"{ms / calls:.1f}" if calls > 0 else "—"
+        rival = sum(x.get("first_solution_from") == "unguided" for x in rs)
+        dd = 100 * num("deadlock_agents_marked") / max(1.0, nodes * key[1])
+        gated = 100 * num("agents_deferred") / max(1.0, calls * key[1])
+        print(f"| {key[0]} | {key[1]} | {s} | {nodes:.0f} | {calls:.0f} | {per_call} | "
+              f"{rival}/{len(rs)} | {dd:.2f} | {gated:.1f} |")
+if "lagat" in order and "lacam-star" in order:
+    print("\nlagat against lacam-star (final SoC/LB; success):")
+    for key in sorted(g):
+        (ns, qs), (ne, qe) = best[(key, "lagat")], best[(key, "lacam-star")]
+        verdict = "better" if ns >= ne and qs < qe else "not better"
+        print(f"- {key[0]} {key[1]}: {qs:.3f} vs {qe:.3f}, {ns} vs {ne} solved: {verdict}")
 PYEOF
