@@ -66,13 +66,18 @@ TEST(MonteCarloSuccessors, SampledOrderFollowsTheModelsProbabilities) {
   EXPECT_LT(sharp, 0.88);
 }
 
-TEST(ConfidenceGate, DefersAgentsWhoseTopMoveIsUnlikely) {
+// 20 agents at the root of a search, and a model unsure about every one of them.
+class ConfidenceGate : public ::testing::Test {
+ protected:
   const Instance ins = test::random_instance(12, 12, 0.1, 20, 1);
-  const DistTable dist(ins);
-  std::mt19937_64 rng(1);
-  HNode root(ins.starts, nullptr, 0, 0, dist, rng);
-  FixedModel unsure({0.3f, 0.2f, 0.2f, 0.2f, 0.1f});
-  GuidedPreference pref(unsure, ins, dist);
+  const DistTable dist{ins};
+  std::mt19937_64 rng{1};
+  HNode root{ins.starts, nullptr, 0, 0, dist, rng};
+  FixedModel unsure{{0.3f, 0.2f, 0.2f, 0.2f, 0.1f}};
+  GuidedPreference pref{unsure, ins, dist};
+};
+
+TEST_F(ConfidenceGate, DefersAgentsWhoseTopMoveIsUnlikely) {
   pref.set_confidence_gate(0.25);
   EXPECT_FALSE(pref.guide(root)->defers(0));  // top 0.3 >= 0.25: guided
   pref.set_confidence_gate(0.35);
@@ -83,13 +88,7 @@ TEST(ConfidenceGate, DefersAgentsWhoseTopMoveIsUnlikely) {
   EXPECT_FALSE(step.guided(0));
 }
 
-TEST(ConfidenceGate, TheTraceCountsDeferredAgentsAsUnguided) {
-  const Instance ins = test::random_instance(12, 12, 0.1, 20, 1);
-  const DistTable dist(ins);
-  std::mt19937_64 rng(1);
-  HNode root(ins.starts, nullptr, 0, 0, dist, rng);
-  FixedModel unsure({0.3f, 0.2f, 0.2f, 0.2f, 0.1f});
-  GuidedPreference pref(unsure, ins, dist);
+TEST_F(ConfidenceGate, TheTraceCountsDeferredAgentsAsUnguided) {
   SearchTrace trace;
   pref.set_trace(&trace);
   pref.set_confidence_gate(0.35);
@@ -99,7 +98,7 @@ TEST(ConfidenceGate, TheTraceCountsDeferredAgentsAsUnguided) {
   EXPECT_EQ(trace.rows()[0].unguided, 20);
 }
 
-TEST(ConfidenceGate, ASolverWhoseModelIsAlwaysUnsureStillSolves) {
+TEST(ConfidenceGateSolve, AModelAlwaysUnsureStillSolves) {
   const Instance ins = test::random_instance(12, 12, 0.1, 20, 4);
   FixedModel unsure({0.3f, 0.2f, 0.2f, 0.2f, 0.1f});
   SolveOptions o;
