@@ -108,8 +108,10 @@ for key in sorted(g):
         f = [float(r["first_sum_of_loss"]) / max(1, int(r["soc_lb"])) for r in ok]
         best[(key, s)] = (len(ok), mean(q))
         cells.append((len(ok), len(rs), mean(q), mean(t), mean(f)))
-    top = min((c[2] for c in cells if c[0] == max(c[0] for c in cells)), default=None)
-    cells = [f"{ok}/{n}, " + (("**{:.3f}**" if q == top else "{:.3f}").format(q) +
+    most = max(c[0] for c in cells)
+    top = min((round(c[2], 3) for c in cells if c[0] == most and c[0] > 0), default=None)
+    cells = ["not run" if n == 0 else
+             f"{ok}/{n}, " + (("**{:.3f}**" if ok == most and round(q, 3) == top else "{:.3f}").format(q) +
                               f", {t:.0f} ms / {f:.2f}" if ok else "—")
              for ok, n, q, t, f in cells]
     print(f"| {key[0]} | {key[1]} | " + " | ".join(cells) + " |")
