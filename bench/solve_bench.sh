@@ -124,12 +124,13 @@ def fields(path):
                 out[k] = v.strip()
     return out
 # Where a solver's time goes (result.txt fields, mean per solved run).
-print("\nWhere the time goes (mean per solved run): high-level nodes; model calls and ms per call")
-print("(observations + inference); first solutions that were the unguided rival's; agents released")
+print("\nWhere the time goes (mean per solved run): high-level nodes, in all and when the first")
+print("solution was found; model calls and ms per call (observations + inference); first solutions")
+print("that were the unguided rival's; agents released")
 print("by deadlock detection per 100 agent-nodes; agents the confidence gate left on cost-to-go per")
 print("100 guided agent-decisions.\n")
-print("| map | agents | solver | nodes | model calls | ms/call | rival first | DD per 100 | gated per 100 |")
-print("|---|---|---|---|---|---|---|---|---|")
+print("| map | agents | solver | nodes | nodes at first | model calls | ms/call | rival first | DD per 100 | gated per 100 |")
+print("|---|---|---|---|---|---|---|---|---|---|")
 for key in sorted(g):
     for s in order:
         rs = [fields(r["_result"]) for r in g[key] if r["solver"] == s and r["solved"] == "1"]
@@ -137,8 +138,9 @@ for key in sorted(g):
             continue
         num = lambda k: mean([float(x.get(k, 0)) for x in rs])
         nodes = num("num_high_level_node")
+        first = f"{num('num_high_level_node_initial'):.0f}" if "num_high_level_node_initial" in rs[0] else "—"
         if "model_calls" not in rs[0]:
-            print(f"| {key[0]} | {key[1]} | {s} | {nodes:.0f} | — | — | — | — | — |")
+            print(f"| {key[0]} | {key[1]} | {s} | {nodes:.0f} | {first} | — | — | — | — | — |")
             continue
         calls = num("model_calls")
         ms = num("model_inference_ms") + num("model_featurise_ms")
@@ -146,7 +148,7 @@ for key in sorted(g):
         rival = sum(x.get("first_solution_from") == "unguided" for x in rs)
         dd = 100 * num("deadlock_agents_marked") / max(1.0, nodes * key[1])
         gated = 100 * num("agents_deferred") / max(1.0, calls * key[1])
-        print(f"| {key[0]} | {key[1]} | {s} | {nodes:.0f} | {calls:.0f} | {per_call} | "
+        print(f"| {key[0]} | {key[1]} | {s} | {nodes:.0f} | {first} | {calls:.0f} | {per_call} | "
               f"{rival}/{len(rs)} | {dd:.2f} | {gated:.1f} |")
 if "lagat" in order and "lacam-star" in order:
     print("\nlagat against lacam-star (final SoC/LB; success):")

@@ -15,7 +15,9 @@ std::vector<std::pair<std::string, std::string>> result_extra_fields(const Searc
           {"cost_initial_solution", std::to_string(r.cost_initial)},
           {"search_iteration", std::to_string(r.iterations)},
           {"num_high_level_node", std::to_string(r.high_level_nodes)},
-          {"num_low_level_node", std::to_string(r.low_level_nodes)}};
+          {"num_low_level_node", std::to_string(r.low_level_nodes)},
+          {"search_iteration_initial", std::to_string(r.iterations_initial)},
+          {"num_high_level_node_initial", std::to_string(r.high_level_nodes_initial)}};
 }
 
 SolveStats solve_stats(const SearchResult& r, const std::string& solver, int seed) {

@@ -270,10 +270,16 @@ TEST(Planner, ResultFieldsFollowLacam3) {
   const auto extra = result_extra_fields(r);
   std::vector<std::string> keys;
   for (const auto& kv : extra) keys.push_back(kv.first);
-  EXPECT_EQ(keys, (std::vector<std::string>{"checkpoints", "comp_time_initial_solution",
-                                            "cost_initial_solution", "search_iteration",
-                                            "num_high_level_node", "num_low_level_node"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{
+                      "checkpoints", "comp_time_initial_solution", "cost_initial_solution",
+                      "search_iteration", "num_high_level_node", "num_low_level_node",
+                      "search_iteration_initial", "num_high_level_node_initial"}));
   EXPECT_EQ(extra[2].second, std::to_string(r.cost_initial));
+  // The counts at the first solution: some search happened, and not more than in all.
+  EXPECT_GT(r.iterations_initial, 0);
+  EXPECT_LE(r.iterations_initial, r.iterations);
+  EXPECT_GT(r.high_level_nodes_initial, 1);
+  EXPECT_LE(r.high_level_nodes_initial, r.high_level_nodes);
 }
 
 }  // namespace

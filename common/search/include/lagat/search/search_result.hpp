@@ -20,11 +20,13 @@ struct SearchResult {
   long long iterations = 0;
   long long high_level_nodes = 0;
   long long low_level_nodes = 0;
-  long long refine_steps = 0;           // LNS steps run by the helpers
-  long long recursive_calls = 0;        // recursive LaCAM* calls run by the helpers
-  long long improvements_applied = 0;   // helper solutions merged into the search graph
-  long long guided_nodes = 0;           // nodes the PreferenceProvider guided (model calls)
-  long long guided_nodes_initial = -1;  // ... up to the first solution
+  long long iterations_initial = -1;        // iterations up to the first solution
+  long long high_level_nodes_initial = -1;  // nodes in the search graph at the first solution
+  long long refine_steps = 0;               // LNS steps run by the helpers
+  long long recursive_calls = 0;            // recursive LaCAM* calls run by the helpers
+  long long improvements_applied = 0;       // helper solutions merged into the search graph
+  long long guided_nodes = 0;               // nodes the PreferenceProvider guided (model calls)
+  long long guided_nodes_initial = -1;      // ... up to the first solution
   // With cfg.unguided_rival: whether the first solution was the rival's, and the
   // rival's own iterations and nodes (it stops at the first solution either finds).
   bool first_from_rival = false;
