@@ -125,8 +125,8 @@ def fields(path):
     return out
 # Where a solver's time goes (result.txt fields, mean per solved run).
 print("\nWhere the time goes (mean per solved run): high-level nodes, in all and when the first")
-print("solution was found; model calls and ms per call (observations + inference); first solutions")
-print("that were the unguided rival's; agents released")
+print("solution was found (— for runs older than that field); model calls and ms per call")
+print("(observations + inference); first solutions that were the unguided rival's; agents released")
 print("by deadlock detection per 100 agent-nodes; agents the confidence gate left on cost-to-go per")
 print("100 guided agent-decisions.\n")
 print("| map | agents | solver | nodes | nodes at first | model calls | ms/call | rival first | DD per 100 | gated per 100 |")
