@@ -35,6 +35,8 @@ SearchResult run_cspibt(const Instance& ins, const SolveOptions& o, const Action
     s.cost = sum_of_loss(s.solution);
     s.time_initial_ms = r.elapsed_ms;
     s.cost_initial = s.cost;
+    s.iterations_initial = s.iterations;              // the rollout's one solution is its first
+    s.high_level_nodes_initial = s.high_level_nodes;  // no search graph: 0
   }
   return s;
 }
