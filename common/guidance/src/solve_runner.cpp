@@ -33,10 +33,7 @@ SearchResult run_cspibt(const Instance& ins, const SolveOptions& o, const Action
   if (r.reached_goals) {
     s.solution = r.plan;
     s.cost = sum_of_loss(s.solution);
-    s.time_initial_ms = r.elapsed_ms;
-    s.cost_initial = s.cost;
-    s.iterations_initial = s.iterations;              // the rollout's one solution is its first
-    s.high_level_nodes_initial = s.high_level_nodes;  // no search graph: 0
+    s.record_first_solution(r.elapsed_ms, s.cost, 0);  // its one solution; no search graph
   }
   return s;
 }

@@ -214,11 +214,8 @@ void Planner::update_checkpoints(double now_ms) {
 bool Planner::on_first_solution(HNode* goal, const Deadline& deadline) {
   stop_rival();
   goal_ = goal;
-  result_.time_initial_ms = deadline.elapsed_ms();
-  result_.cost_initial = goal->g();
-  result_.guided_nodes_initial = result_.guided_nodes;
-  result_.iterations_initial = result_.iterations;
-  result_.high_level_nodes_initial = static_cast<long long>(nodes_.size());
+  result_.record_first_solution(deadline.elapsed_ms(), goal->g(),
+                                static_cast<long long>(nodes_.size()));
   if (cfg_.depth == 0)
     spdlog::debug("search: first solution ({}), cost {} at {:.0f} ms",
                   result_.first_from_rival ? "the unguided rival's" : "own", goal->g(),

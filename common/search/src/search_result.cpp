@@ -5,6 +5,14 @@
 
 namespace lagat {
 
+void SearchResult::record_first_solution(double ms, int first_cost, long long nodes_now) {
+  time_initial_ms = ms;
+  cost_initial = first_cost;
+  iterations_initial = iterations;
+  guided_nodes_initial = guided_nodes;
+  high_level_nodes_initial = nodes_now;
+}
+
 std::vector<std::pair<std::string, std::string>> result_extra_fields(const SearchResult& r) {
   std::string cps;
   for (int c : r.checkpoints) cps += std::to_string(c) + ",";

@@ -33,6 +33,11 @@ struct SearchResult {
   long long rival_iterations = 0;
   long long rival_nodes = 0;
   long long rival_nodes_merged = 0;  // nodes its solution added to this search's graph
+
+  // The first solution, found after `ms` at cost `first_cost`: records it and the
+  // counters up to it (iterations and guided nodes as they stand, `nodes_now` nodes
+  // in the search graph). Every solver's first solution goes through here.
+  void record_first_solution(double ms, int first_cost, long long nodes_now);
 };
 
 // lacam3's statistics lines (checkpoints, comp_time_initial_solution,
