@@ -12,7 +12,8 @@
 # Solvers: lagat (the model solve picks: the shipped one fine-tuned on the map, else
 # magat-quick), lagat-pretrained (models/magat-quick), lacam-star, lacam. Each --variant runs
 # `solve --mode lagat --label NAME FLAGS` beside them (an ablation, e.g.
-# --variant "lagat-mc4=--samples 4"). --solve-args go to every run.
+# --variant "lagat-mc4=--samples 4"). --solve-args go to every run. With lacam-star among the
+# solvers it ends with bench/paired.py: each solver against lacam-star, instance by instance.
 # The issue's run: the defaults (11 rows x 3 solvers x 4 instances x 30 s, about 66 min).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
@@ -28,7 +29,7 @@ while [[ $# -gt 0 ]]; do
     --sparse-agents) SPARSE_AGENTS="$2"; shift 2;; --solvers) SOLVERS="$2"; shift 2;;
     --variant) VARIANTS+=("$2"); shift 2;; --solve-args) SOLVE_ARGS="$2"; shift 2;;
     --jobs) JOBS="$2"; shift 2;;
-    -h|--help) sed -n 2,16p "$0"; exit 0;;
+    -h|--help) sed -n 2,18p "$0"; exit 0;;
     *) echo "solve_bench.sh: unknown argument '$1' (see --help)" >&2; exit 2;;
   esac
 done
@@ -157,3 +158,8 @@ if "lagat" in order and "lacam-star" in order:
         verdict = "better" if ns >= ne and qs < qe else "not better"
         print(f"- {key[0]} {key[1]}: {qs:.3f} vs {qe:.3f}, {ns} vs {ne} solved: {verdict}")
 PYEOF
+# Per-instance pairs against the expert: what the instances can tell apart (bench/paired.py).
+if [[ ",$SOLVERS," == *",lacam-star,"* && ${#csvs[@]} -gt 1 ]]; then
+  echo | tee -a "$OUT/bench.md"
+  "$PY" "$ROOT/bench/paired.py" --ref lacam-star "${csvs[@]}" | tee -a "$OUT/bench.md"
+fi

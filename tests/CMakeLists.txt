@@ -53,6 +53,9 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME report_py COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report_test.py)
   set_tests_properties(report_py PROPERTIES LABELS unit TIMEOUT 120)
+  # bench/paired.py (per-instance comparison against the expert) likewise.
+  add_test(NAME paired_py COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paired_test.py)
+  set_tests_properties(paired_py PROPERTIES LABELS unit TIMEOUT 120)
 endif()
 
 # The model tests compare libtorch with the Eigen engine on configurations of a
