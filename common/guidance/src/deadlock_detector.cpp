@@ -47,6 +47,10 @@ int DeadlockDetector::detect(HNode& node, const std::function<void(HNode*)>& reo
   int reopened = 0;
   HNode* anc = node.parent();
   for (int d = 0; d < depth_ && anc != nullptr; ++d, anc = anc->parent()) {
+    // An ancestor expanded without a model call (past the guidance share, or the
+    // --guide-share 0 control) already leaves every agent to cost-to-go: releasing
+    // agents there changes nothing but would reopen it (docs/solve.md).
+    if (anc->guidance_done && anc->guidance == nullptr) continue;
     const Config& q_anc = anc->config();
     occupy(q_anc, &occ_anc_);
     released_.clear();

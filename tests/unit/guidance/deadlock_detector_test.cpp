@@ -115,6 +115,29 @@ TEST_F(Deadlock, ReopensOnlyWhenTheUnguidedSetGrows) {
   EXPECT_EQ(dd.stats().reopened, 1);
 }
 
+TEST_F(Deadlock, SkipsAncestorsExpandedWithoutAModelCall) {
+  // The same deadlock as above, but the ancestor was expanded with no guidance (past the
+  // guidance share, or --guide-share 0): every agent is on cost-to-go there already, so
+  // nothing is released and nothing reopened. Its own parent, guided, still is.
+  HNode* guided = node({{1, 1}, {1, 2}, {3, 3}}, nullptr);
+  guided->guidance_done = true;
+  guided->guidance = std::make_shared<Guidance>();
+  HNode* plain = node({{1, 1}, {1, 2}, {3, 4}}, guided);
+  plain->guidance_done = true;  // guide() returned nullptr
+  HNode* q = node({{1, 1}, {1, 2}, {4, 4}}, plain);
+  DeadlockDetector dd(*grid, goals, 2);
+  EXPECT_EQ(detect(dd, q), 1);
+  EXPECT_TRUE(plain->unguided.empty());
+  ASSERT_EQ(reopened.size(), 1u);
+  EXPECT_EQ(reopened[0], guided);
+  // Not yet expanded (guidance_done false, e.g. a node merged from another search's
+  // plan): it will get its model call when expanded, so it is released as before.
+  HNode* merged = node({{1, 1}, {1, 2}, {3, 3}}, nullptr);
+  HNode* q2 = node({{1, 1}, {1, 2}, {4, 3}}, merged);
+  EXPECT_EQ(detect(dd, q2), 1);
+  EXPECT_EQ(merged->unguided[0], 1);
+}
+
 TEST_F(Deadlock, WalksUpToDepthAncestors) {
   // Agent 0 sits still at (1,1) with an empty neighbourhood for three steps.
   HNode* a2 = node({{1, 1}, {4, 0}, {3, 3}}, nullptr);
