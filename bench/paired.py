@@ -14,11 +14,18 @@ between solvers; pairing removes the instance's own difficulty, and the interval
 the instances can tell apart (it does not cover run-to-run noise of one instance).
 """
 import argparse
-import csv
+import importlib.util
 import math
+import os
 import random
 import sys
 from collections import defaultdict
+
+# solve's results.csv reader, with its checks, is scripts/report.py's.
+_spec = importlib.util.spec_from_file_location(
+    "report", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts", "report.py"))
+report = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(report)
 
 
 def sign_test_p(wins, losses):
@@ -56,21 +63,20 @@ def main():
     ap.add_argument("csv", nargs="+", help="solve results.csv files")
     args = ap.parse_args()
 
+    try:
+        rows = report.read_rows(args.csv)
+    except report.BadInput as e:
+        sys.exit(f"paired.py: {e}")
+    except OSError as e:
+        sys.exit(f"paired.py: {e.filename}: {e.strerror}")
     runs = defaultdict(dict)  # (map, agents) -> solver -> id -> row
     order = []
-    for path in args.csv:
-        try:
-            with open(path, newline="") as f:
-                for line, r in enumerate(csv.DictReader(f), start=2):
-                    try:
-                        key = (r["map"], int(r["agents"]))
-                        runs[key].setdefault(r["solver"], {})[r["id"]] = r
-                    except (KeyError, ValueError, TypeError) as e:
-                        sys.exit(f"paired.py: {path}:{line}: not a solve results row ({e})")
-                    if r["solver"] not in order:
-                        order.append(r["solver"])
-        except OSError as e:
-            sys.exit(f"paired.py: {path}: {e.strerror}")
+    for r in rows:
+        if not r.get("id"):
+            sys.exit(f"paired.py: {r['_file']}: a row without an instance id (not a solve results.csv?)")
+        runs[(r["map"], int(r["agents"]))].setdefault(r["solver"], {})[r["id"]] = r
+        if r["solver"] not in order:
+            order.append(r["solver"])
     if args.ref not in order:
         sys.exit(f"paired.py: no runs of the reference solver '{args.ref}' in the files given")
     others = [s for s in order if s != args.ref]
