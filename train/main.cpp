@@ -61,11 +61,14 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"quick", "paper"}))
       ->capture_default_str();
   app.add_option("--epochs", o.epochs, "epochs (default: the profile's)")->check(lagat::positive());
+  lagat::add_architecture_options(app, o.architecture);
   CLI11_PARSE(app, argc, argv);
 
   lagat::init_logging(x.verbosity);
   try {
     o.progress = !x.no_progress;
+    o.architecture.validate(o.obs);  // a clear error before any data is read
+    spdlog::info("architecture: {}", o.architecture.describe());
     lagat::set_torch_threads(x.threads);
     lagat::tune_allocator_for_torch();
     spdlog::info("torch intra-op threads: {}", lagat::torch_threads());

@@ -75,6 +75,36 @@ inline void add_training_options(CLI::App& app, TrainOptions& o, TrainCliExtras&
   app.add_option("-v,--verbose", x.verbosity, "0 warnings, 1 info, 2 debug")->capture_default_str();
 }
 
+// MAGAT*'s layer widths (train only: finetune keeps its --init model's). The
+// defaults are the paper's (ModelConfig{}); a smaller encoder makes each guided
+// node cheaper (docs/model.md, "Smaller models").
+inline void add_architecture_options(CLI::App& app, ModelConfig& c) {
+  app.add_option("--conv-channels", c.conv_channels, "CNN encoder widths, comma-separated")
+      ->delimiter(',')
+      ->check(lagat::positive())
+      ->capture_default_str();
+  app.add_option("--pool-after", c.pool_after, "2x2 max-pool after this many conv layers (0: none)")
+      ->check(lagat::nonnegative())
+      ->capture_default_str();
+  app.add_option("--node-features", c.node_features,
+                 "node feature width (encoder output and every graph-attention layer)")
+      ->check(lagat::positive())
+      ->capture_default_str();
+  app.add_option("--edge-hidden", c.edge_hidden, "edge MLP hidden width")
+      ->check(lagat::positive())
+      ->capture_default_str();
+  app.add_option("--edge-features", c.edge_features, "edge feature width")
+      ->check(lagat::positive())
+      ->capture_default_str();
+  app.add_option("--gat-layers", c.gat_layers, "graph-attention layers")
+      ->check(lagat::nonnegative())
+      ->capture_default_str();
+  app.add_option("--decoder-hidden", c.decoder_hidden, "decoder MLP hidden widths, comma-separated")
+      ->delimiter(',')
+      ->check(lagat::positive())
+      ->capture_default_str();
+}
+
 // The exit status of train and finetune: 0 done (or stopped by --stop-after),
 // kExitStopped (75) when a stop signal ended the run early (util/stop_signal.hpp).
 inline int exit_status(const TrainSummary& s) {
