@@ -1,11 +1,11 @@
 // train's architecture options (lagat::add_architecture_options): they fill
 // ModelConfig, keep the paper's widths by default and refuse non-positive widths.
+#include "lagat/training/train_cli.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
-
-#include "lagat/training/train_cli.hpp"
 
 namespace lagat {
 namespace {
@@ -32,10 +32,10 @@ TEST(ArchitectureOptions, DefaultToThePapersWidths) {
 
 TEST(ArchitectureOptions, SetEveryWidth) {
   ModelConfig c;
-  ASSERT_TRUE(parse({"--conv-channels", "8,16,32", "--pool-after", "1", "--node-features", "64",
-                     "--edge-hidden", "24", "--edge-features", "16", "--gat-layers", "2",
-                     "--decoder-hidden", "48,32"},
-                    c));
+  ASSERT_TRUE(parse(
+      {"--conv-channels", "8,16,32", "--pool-after", "1", "--node-features", "64", "--edge-hidden",
+       "24", "--edge-features", "16", "--gat-layers", "2", "--decoder-hidden", "48,32"},
+      c));
   EXPECT_EQ(c.conv_channels, (std::vector<int>{8, 16, 32}));
   EXPECT_EQ(c.pool_after, 1);
   EXPECT_EQ(c.node_features, 64);
