@@ -14,7 +14,6 @@ between solvers; pairing removes the instance's own difficulty, and the interval
 the instances can tell apart (it does not cover run-to-run noise of one instance).
 """
 import argparse
-import importlib.util
 import math
 import os
 import random
@@ -22,10 +21,8 @@ import sys
 from collections import defaultdict
 
 # solve's results.csv reader, with its checks, is scripts/report.py's.
-_spec = importlib.util.spec_from_file_location(
-    "report", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts", "report.py"))
-report = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(report)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
+import report  # noqa: E402
 
 
 def sign_test_p(wins, losses):

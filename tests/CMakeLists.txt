@@ -56,6 +56,9 @@ if(Python3_Interpreter_FOUND)
   # bench/paired.py (per-instance comparison against the expert) likewise.
   add_test(NAME paired_py COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paired_test.py)
   set_tests_properties(paired_py PROPERTIES LABELS unit TIMEOUT 120)
+  # bench/bench_table.py (bench/solve_bench.sh's tables) likewise.
+  add_test(NAME bench_table_py COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/bench_table_test.py)
+  set_tests_properties(bench_table_py PROPERTIES LABELS unit TIMEOUT 120)
 endif()
 
 # The model tests compare libtorch with the Eigen engine on configurations of a

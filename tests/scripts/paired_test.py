@@ -1,6 +1,5 @@
 #!/usr/bin/env python3
 """Unit tests of bench/paired.py (per-instance comparison against a reference solver)."""
-import importlib.util
 import math
 import os
 import subprocess
@@ -8,13 +7,10 @@ import sys
 import tempfile
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-PAIRED = os.path.join(HERE, "..", "..", "bench", "paired.py")
-spec = importlib.util.spec_from_file_location("paired", PAIRED)
-paired = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(paired)
+from results_csv import HEADER, load, script_path
 
-HEADER = "id,map,agents,solver,solved,soc,soc_lb,makespan,sum_of_loss,first_ms,first_sum_of_loss,final_ms,time_limit_s\n"
+PAIRED = script_path("bench/paired.py")
+paired = load("paired", "bench/paired.py")
 
 
 def row(iid, solver, solved, soc, first=0):

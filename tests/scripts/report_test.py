@@ -1,7 +1,6 @@
 #!/usr/bin/env python3
 """Unit tests of scripts/report.py (the evaluation report): statistics, the per-map
 ablation table, the report command, and its errors on bad input."""
-import importlib.util
 import math
 import os
 import subprocess
@@ -9,13 +8,10 @@ import sys
 import tempfile
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPORT = os.path.join(HERE, "..", "..", "scripts", "report.py")
-spec = importlib.util.spec_from_file_location("report", REPORT)
-report = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(report)
+from results_csv import HEADER, load, script_path
 
-HEADER = "id,map,agents,solver,solved,soc,soc_lb,makespan,sum_of_loss,first_ms,first_sum_of_loss,final_ms,time_limit_s\n"
+REPORT = script_path("scripts/report.py")
+report = load("report", "scripts/report.py")
 
 
 def row(i, mp, agents, solver, solved, soc, lb, first_ms=100, final_ms=30000):

@@ -1,0 +1,20 @@
+"""Helpers of the Python script tests: load a repository script as a module, and the
+header of solve's results.csv."""
+import importlib.util
+import os
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+
+HEADER = "id,map,agents,solver,solved,soc,soc_lb,makespan,sum_of_loss,first_ms,first_sum_of_loss,final_ms,time_limit_s\n"
+
+
+def script_path(relpath):
+    return os.path.join(ROOT, relpath)
+
+
+def load(name, relpath):
+    """The script ROOT/relpath as module `name`."""
+    spec = importlib.util.spec_from_file_location(name, script_path(relpath))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
