@@ -129,12 +129,7 @@ def main():
     ap.add_argument("--time", default="?", help="the runs' time limit in s (for the heading)")
     ap.add_argument("results", nargs="+", help="solve results.csv files")
     args = ap.parse_args()
-    try:
-        rows = report.read_rows(args.results)
-    except report.BadInput as e:
-        sys.exit(f"bench_table.py: {e}")
-    except OSError as e:
-        sys.exit(f"bench_table.py: {e.filename}: {e.strerror}")
+    rows = report.read_rows_or_exit(args.results, "bench_table.py")
     g, order = group(rows)
     best = quality_table(args.time, g, order)
     time_table(g, order)

@@ -60,12 +60,7 @@ def main():
     ap.add_argument("csv", nargs="+", help="solve results.csv files")
     args = ap.parse_args()
 
-    try:
-        rows = report.read_rows(args.csv)
-    except report.BadInput as e:
-        sys.exit(f"paired.py: {e}")
-    except OSError as e:
-        sys.exit(f"paired.py: {e.filename}: {e.strerror}")
+    rows = report.read_rows_or_exit(args.csv, "paired.py")
     runs = defaultdict(dict)  # (map, agents) -> solver -> id -> row
     order = []
     for r in rows:

@@ -95,6 +95,17 @@ def read_rows(files):
     return rows
 
 
+def read_rows_or_exit(files, prog):
+    """read_rows for a command-line tool: a bad or missing file ends it with one line
+    naming the file (and line) and exit status 1."""
+    try:
+        return read_rows(files)
+    except BadInput as e:
+        sys.exit(f"{prog}: {e}")
+    except OSError as e:
+        sys.exit(f"{prog}: {e.filename}: {e.strerror}")
+
+
 def summarise(rows):
     """(map, agents, solver) -> statistics."""
     groups = defaultdict(list)
@@ -301,10 +312,7 @@ def main():
                             not os.path.exists(os.path.join(os.path.dirname(f), "results.csv")))
     if not files:
         sys.exit(f"report: no results.csv under {a.out_dir}")
-    try:
-        rows = read_rows(files)
-    except (BadInput, OSError) as e:
-        sys.exit(f"report: {e}")
+    rows = read_rows_or_exit(files, "report")
     if not rows:
         sys.exit("report: the results files hold no rows")
     stats = summarise(rows)

@@ -1,14 +1,11 @@
 #!/usr/bin/env python3
 """Unit tests of bench/bench_table.py (bench/solve_bench.sh's tables)."""
 import os
-import subprocess
-import sys
 import tempfile
 import unittest
 
-from results_csv import HEADER, script_path
+from results_csv import HEADER, run_script
 
-TABLE = script_path("bench/bench_table.py")
 
 
 def row(iid, solver, solved, soc, first_ms=20):
@@ -16,7 +13,7 @@ def row(iid, solver, solved, soc, first_ms=20):
 
 
 def run(args):
-    return subprocess.run([sys.executable, TABLE] + args, capture_output=True, text=True)
+    return run_script("bench/bench_table.py", args)
 
 
 class Tables(unittest.TestCase):

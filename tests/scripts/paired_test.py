@@ -2,14 +2,11 @@
 """Unit tests of bench/paired.py (per-instance comparison against a reference solver)."""
 import math
 import os
-import subprocess
-import sys
 import tempfile
 import unittest
 
-from results_csv import HEADER, load, script_path
+from results_csv import HEADER, load, run_script
 
-PAIRED = script_path("bench/paired.py")
 paired = load("paired", "bench/paired.py")
 
 
@@ -18,7 +15,7 @@ def row(iid, solver, solved, soc, first=0):
 
 
 def run(args):
-    return subprocess.run([sys.executable, PAIRED] + args, capture_output=True, text=True)
+    return run_script("bench/paired.py", args)
 
 
 class SignTest(unittest.TestCase):

@@ -1,7 +1,9 @@
-"""Helpers of the Python script tests: load a repository script as a module, and the
-header of solve's results.csv."""
+"""Helpers of the Python script tests: load a repository script as a module or run it,
+and the header of solve's results.csv."""
 import importlib.util
 import os
+import subprocess
+import sys
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 
@@ -18,3 +20,9 @@ def load(name, relpath):
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
+
+
+def run_script(relpath, args):
+    """Runs ROOT/relpath with `args`; the CompletedProcess, stdout and stderr captured."""
+    return subprocess.run([sys.executable, script_path(relpath)] + list(args), capture_output=True,
+                          text=True)
