@@ -7,7 +7,6 @@ import unittest
 from results_csv import HEADER, run_script
 
 
-
 def row(iid, solver, solved, soc, first_ms=20):
     return f"{iid},m,64,{solver},{int(solved)},{soc if solved else 0},100,50,{soc},{first_ms},{soc + 50},30000,30\n"
 
