@@ -11,7 +11,16 @@ a 90% bootstrap interval of that mean (10,000 resamples of the instances, fixed 
 instances where the solver is better / worse / equal, and the two-sided sign-test p-value.
 With few instances per row the spread between instances is as large as most differences
 between solvers; pairing removes the instance's own difficulty, and the interval says what
-the instances can tell apart (it does not cover run-to-run noise of one instance).
+the instances can tell apart.
+
+Repeated runs: give the results.csv of several runs of the same solvers on the same instances
+(e.g. two bench/solve_bench.sh --out folders). An instance's value is then the geometric mean
+over its runs (it pairs only when every run on both sides solved it), the cell's count reads
+"8x2" (instances x runs per instance), and the bootstrap resamples the runs of each chosen
+instance as well, so the interval covers the run-to-run noise too (a search with threads is
+timing-dependent: the same configuration run twice differs). A second table then gives each
+solver's run-to-run spread: the mean absolute difference of a run's log SoC from its instance's
+mean, as a percentage. One run per instance gives the single-run table exactly.
 """
 import argparse
 import math
@@ -36,14 +45,52 @@ def sign_test_p(wins, losses):
 
 
 def bootstrap_interval(logs, reps=10000, level=0.90, seed=0):
-    if len(logs) < 2:
+    """The interval of exp(mean(logs)) for one run per instance (logs: log ratios)."""
+    return paired_bootstrap([([x], [0.0]) for x in logs], reps, level, seed)
+
+
+def log_ratio(mine, ref):
+    """log of (geometric mean of mine) / (geometric mean of ref); both are log values."""
+    return sum(mine) / len(mine) - sum(ref) / len(ref)
+
+
+def paired_bootstrap(pairs, reps=10000, level=0.90, seed=0):
+    """90% interval of the geometric-mean ratio over instances. pairs: per instance, the log
+    values of the solver's runs and of the reference's. Instances are resampled, and so are the
+    runs of an instance that has more than one (two-level bootstrap)."""
+    if len(pairs) < 2:
         return (float("nan"), float("nan"))
     rng = random.Random(seed)
-    n = len(logs)
-    means = sorted(sum(rng.choice(logs) for _ in range(n)) / n for _ in range(reps))
+    n = len(pairs)
+
+    def draw(vals):
+        return vals if len(vals) == 1 else [rng.choice(vals) for _ in vals]
+
+    means = []
+    for _ in range(reps):
+        total = 0.0
+        for _ in range(n):
+            mine, ref = rng.choice(pairs)
+            total += log_ratio(draw(mine), draw(ref))
+        means.append(total / n)
+    means.sort()
     lo = means[int((1.0 - level) / 2.0 * reps)]
     hi = means[min(reps - 1, int((1.0 + level) / 2.0 * reps))]
     return (math.exp(lo), math.exp(hi))
+
+
+def run_spread(by_id, metric):
+    """Mean absolute deviation of a run's log value from its instance's mean log value, over
+    the instances with more than one solved run; None when there are none."""
+    devs = []
+    for rs in by_id.values():
+        vals = [math.log(value(r, metric)) for r in rs
+                if r["solved"] == "1" and value(r, metric) > 0]
+        if len(vals) < 2:
+            continue
+        m = sum(vals) / len(vals)
+        devs.extend(abs(v - m) for v in vals)
+    return sum(devs) / len(devs) if devs else None
 
 
 def value(row, metric):
@@ -61,12 +108,13 @@ def main():
     args = ap.parse_args()
 
     rows = report.read_rows_or_exit(args.csv, "paired.py")
-    runs = defaultdict(dict)  # (map, agents) -> solver -> id -> row
+    runs = defaultdict(dict)  # (map, agents) -> solver -> id -> [row, ...] (one per run)
     order = []
     for r in rows:
         if not r.get("id"):
             sys.exit(f"paired.py: {r['_file']}: a row without an instance id (not a solve results.csv?)")
-        runs[(r["map"], int(r["agents"]))].setdefault(r["solver"], {})[r["id"]] = r
+        by_id = runs[(r["map"], int(r["agents"]))].setdefault(r["solver"], {})
+        by_id.setdefault(r["id"], []).append(r)
         if r["solver"] not in order:
             order.append(r["solver"])
     if args.ref not in order:
@@ -74,37 +122,60 @@ def main():
     others = [s for s in order if s != args.ref]
     what = "final SoC" if args.metric == "soc" else "first solution's sum_of_loss"
     print(f"Paired against {args.ref} ({what}; ratio < 1: shorter plans than {args.ref}'s).")
-    print("Cells: instances both solved, geometric-mean ratio [90% bootstrap interval],")
-    print("better/worse/equal instances, sign-test p.\n")
+    print("Cells: instances both solved (x runs per instance when repeated), geometric-mean")
+    print("ratio [90% bootstrap interval], better/worse/equal instances, sign-test p.\n")
     print("| map | agents | " + " | ".join(others) + " |")
     print("|---|---|" + "---|" * len(others))
+    repeated = False
     for key in sorted(runs):
         ref = runs[key].get(args.ref, {})
         cells = []
         for s in others:
-            mine = runs[key].get(s, {})
-            logs, better, worse, equal = [], 0, 0, 0
-            for iid, r in mine.items():
-                q = ref.get(iid)
-                if q is None or r["solved"] != "1" or q["solved"] != "1":
+            pairs, counts, better, worse, equal = [], set(), 0, 0, 0
+            for iid, rs in runs[key].get(s, {}).items():
+                qs = ref.get(iid)
+                both = rs + (qs or [])
+                if not qs or any(r["solved"] != "1" or value(r, args.metric) <= 0 for r in both):
                     continue
-                a, b = value(r, args.metric), value(q, args.metric)
-                if a <= 0 or b <= 0:
-                    continue
-                logs.append(math.log(a / b))
-                better += a < b
-                worse += a > b
-                equal += a == b
-            if not logs:
+                mine = [math.log(value(r, args.metric)) for r in rs]
+                theirs = [math.log(value(q, args.metric)) for q in qs]
+                pairs.append((mine, theirs))
+                counts.update((len(mine), len(theirs)))
+                d = log_ratio(mine, theirs)
+                d = 0.0 if abs(d) < 1e-12 else d  # the same SoC, up to the logs' rounding
+                better += d < 0
+                worse += d > 0
+                equal += d == 0
+            if not pairs:
                 cells.append("—")
                 continue
-            gm = math.exp(sum(logs) / len(logs))
-            lo, hi = bootstrap_interval(logs)
+            gm = math.exp(sum(log_ratio(a, b) for a, b in pairs) / len(pairs))
+            lo, hi = paired_bootstrap(pairs)
             interval = f" [{lo:.3f}, {hi:.3f}]" if not math.isnan(lo) else ""
             p = sign_test_p(better, worse)
-            cells.append(f"{len(logs)}: {gm:.3f}{interval}, {better}/{worse}/{equal}, p {p:.2f}")
+            n = str(len(pairs))
+            lo_k, hi_k = min(counts), max(counts)
+            if hi_k > 1:
+                repeated = True
+                n += f"x{lo_k}" if lo_k == hi_k else f"x{lo_k}-{hi_k}"
+            cells.append(f"{n}: {gm:.3f}{interval}, {better}/{worse}/{equal}, p {p:.2f}")
         print(f"| {key[0]} | {key[1]} | " + " | ".join(cells) + " |")
+    if repeated:
+        print_spread(runs, order, args.metric)
 
+
+def print_spread(runs, order, metric):
+    """Each solver's run-to-run spread per row (instances with two or more solved runs)."""
+    print("\nRun-to-run spread: mean absolute deviation of one run from its instance's mean")
+    print("(log SoC, in %), over the instances run more than once.\n")
+    print("| map | agents | " + " | ".join(order) + " |")
+    print("|---|---|" + "---|" * len(order))
+    for key in sorted(runs):
+        cells = []
+        for s in order:
+            sp = run_spread(runs[key].get(s, {}), metric)
+            cells.append("—" if sp is None else f"{100 * sp:.1f}%")
+        print(f"| {key[0]} | {key[1]} | " + " | ".join(cells) + " |")
 
 if __name__ == "__main__":
     main()

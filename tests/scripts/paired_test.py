@@ -61,6 +61,62 @@ class Table(unittest.TestCase):
         self.assertIn("1: 0.500", out.stdout)
 
 
+class Repeats(unittest.TestCase):
+    def write(self, d, name, lines):
+        path = os.path.join(d, name)
+        with open(path, "w") as f:
+            f.write(HEADER + "".join(lines))
+        return path
+
+    def test_geometric_mean_over_runs_and_the_run_count(self):
+        with tempfile.TemporaryDirectory() as d:
+            # run 1: lagat 100 and 400 against 200 and 200; run 2: lagat 400 and 100 against 200
+            # and 200. Per instance, sqrt(100 * 400) = 200 against 200: level, 0 better, 0 worse.
+            r1 = self.write(d, "r1.csv", [row("i0", "lagat", 1, 100), row("i1", "lagat", 1, 400),
+                                          row("i0", "lacam-star", 1, 200),
+                                          row("i1", "lacam-star", 1, 200)])
+            r2 = self.write(d, "r2.csv", [row("i0", "lagat", 1, 400), row("i1", "lagat", 1, 100),
+                                          row("i0", "lacam-star", 1, 200),
+                                          row("i1", "lacam-star", 1, 200)])
+            out = run([r1, r2])
+        self.assertEqual(out.returncode, 0, out.stderr)
+        line = [l for l in out.stdout.splitlines() if l.startswith("| m | 64")][0]
+        self.assertIn("2x2: 1.000", line)
+        self.assertIn("0/0/2, p 1.00", line)
+        # the run-to-run table: each run is a factor 2 from its instance's mean (log 2 = 69.3%)
+        spread = out.stdout.split("Run-to-run spread")[1]
+        self.assertIn("| m | 64 | 69.3% | 0.0% |", spread)
+
+    def test_interval_covers_run_noise(self):
+        # One instance pair differs between runs, so the two-level interval is wider than the
+        # one-run interval of the same instances' first runs.
+        pairs = [([math.log(0.9), math.log(1.1)], [0.0, 0.0]), ([math.log(0.95)] * 2, [0.0] * 2),
+                 ([math.log(1.0)] * 2, [0.0] * 2), ([math.log(0.92)] * 2, [0.0] * 2)]
+        lo2, hi2 = paired.paired_bootstrap(pairs)
+        lo1, hi1 = paired.bootstrap_interval([math.log(x) for x in (0.9, 0.95, 1.0, 0.92)])
+        self.assertLess(lo2, 1.0)
+        self.assertGreater(hi2 - lo2, hi1 - lo1)
+
+    def test_an_unsolved_run_drops_the_instance(self):
+        with tempfile.TemporaryDirectory() as d:
+            r1 = self.write(d, "r1.csv", [row("i0", "lagat", 1, 100), row("i1", "lagat", 1, 100),
+                                          row("i0", "lacam-star", 1, 200),
+                                          row("i1", "lacam-star", 1, 200)])
+            r2 = self.write(d, "r2.csv", [row("i0", "lagat", 0, 0), row("i1", "lagat", 1, 100),
+                                          row("i0", "lacam-star", 1, 200),
+                                          row("i1", "lacam-star", 1, 200)])
+            out = run([r1, r2])
+        line = [l for l in out.stdout.splitlines() if l.startswith("| m | 64")][0]
+        self.assertIn("1x2: 0.500", line)
+
+    def test_one_run_per_instance_has_no_spread_table(self):
+        with tempfile.TemporaryDirectory() as d:
+            r1 = self.write(d, "r1.csv",
+                            [row("i0", "lagat", 1, 100), row("i0", "lacam-star", 1, 200)])
+            out = run([r1])
+        self.assertIn("1: 0.500", out.stdout)
+        self.assertNotIn("Run-to-run", out.stdout)
+
 class Errors(unittest.TestCase):
     def test_missing_file_and_bad_row_and_no_reference(self):
         with tempfile.TemporaryDirectory() as d:
