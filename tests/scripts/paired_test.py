@@ -62,25 +62,30 @@ class Table(unittest.TestCase):
 
 
 class Repeats(unittest.TestCase):
-    def write(self, d, name, lines):
-        path = os.path.join(d, name)
-        with open(path, "w") as f:
-            f.write(HEADER + "".join(lines))
-        return path
+    def two_runs(self, d, run1, run2):
+        """Two runs' results.csv: lagat's (solved, soc) on i0 and i1 per run, lacam-star at 200
+        on both instances in both runs. Returns paired.py's output."""
+        paths = []
+        for k, lagat in enumerate((run1, run2)):
+            path = os.path.join(d, f"r{k + 1}.csv")
+            with open(path, "w") as f:
+                f.write(HEADER + "".join(row(iid, "lagat", ok, soc) for iid, (ok, soc) in
+                                         zip(("i0", "i1"), lagat)) +
+                        row("i0", "lacam-star", 1, 200) + row("i1", "lacam-star", 1, 200))
+            paths.append(path)
+        return run(paths)
+
+    @staticmethod
+    def row_line(out):
+        return [l for l in out.stdout.splitlines() if l.startswith("| m | 64")][0]
 
     def test_geometric_mean_over_runs_and_the_run_count(self):
+        # lagat 100 then 400 on i0, 400 then 100 on i1: per instance sqrt(100 * 400) = 200,
+        # the expert's 200, so level on both instances.
         with tempfile.TemporaryDirectory() as d:
-            # run 1: lagat 100 and 400 against 200 and 200; run 2: lagat 400 and 100 against 200
-            # and 200. Per instance, sqrt(100 * 400) = 200 against 200: level, 0 better, 0 worse.
-            r1 = self.write(d, "r1.csv", [row("i0", "lagat", 1, 100), row("i1", "lagat", 1, 400),
-                                          row("i0", "lacam-star", 1, 200),
-                                          row("i1", "lacam-star", 1, 200)])
-            r2 = self.write(d, "r2.csv", [row("i0", "lagat", 1, 400), row("i1", "lagat", 1, 100),
-                                          row("i0", "lacam-star", 1, 200),
-                                          row("i1", "lacam-star", 1, 200)])
-            out = run([r1, r2])
+            out = self.two_runs(d, [(1, 100), (1, 400)], [(1, 400), (1, 100)])
         self.assertEqual(out.returncode, 0, out.stderr)
-        line = [l for l in out.stdout.splitlines() if l.startswith("| m | 64")][0]
+        line = self.row_line(out)
         self.assertIn("2x2: 1.000", line)
         self.assertIn("0/0/2, p 1.00", line)
         # the run-to-run table: each run is a factor 2 from its instance's mean (log 2 = 69.3%)
@@ -99,23 +104,18 @@ class Repeats(unittest.TestCase):
 
     def test_an_unsolved_run_drops_the_instance(self):
         with tempfile.TemporaryDirectory() as d:
-            r1 = self.write(d, "r1.csv", [row("i0", "lagat", 1, 100), row("i1", "lagat", 1, 100),
-                                          row("i0", "lacam-star", 1, 200),
-                                          row("i1", "lacam-star", 1, 200)])
-            r2 = self.write(d, "r2.csv", [row("i0", "lagat", 0, 0), row("i1", "lagat", 1, 100),
-                                          row("i0", "lacam-star", 1, 200),
-                                          row("i1", "lacam-star", 1, 200)])
-            out = run([r1, r2])
-        line = [l for l in out.stdout.splitlines() if l.startswith("| m | 64")][0]
-        self.assertIn("1x2: 0.500", line)
+            out = self.two_runs(d, [(1, 100), (1, 100)], [(0, 0), (1, 100)])
+        self.assertIn("1x2: 0.500", self.row_line(out))
 
     def test_one_run_per_instance_has_no_spread_table(self):
         with tempfile.TemporaryDirectory() as d:
-            r1 = self.write(d, "r1.csv",
-                            [row("i0", "lagat", 1, 100), row("i0", "lacam-star", 1, 200)])
-            out = run([r1])
+            one = os.path.join(d, "one.csv")
+            with open(one, "w") as f:
+                f.write(HEADER + row("i0", "lagat", 1, 100) + row("i0", "lacam-star", 1, 200))
+            out = run([one])
         self.assertIn("1: 0.500", out.stdout)
         self.assertNotIn("Run-to-run", out.stdout)
+
 
 class Errors(unittest.TestCase):
     def test_missing_file_and_bad_row_and_no_reference(self):
