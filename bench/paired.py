@@ -20,7 +20,7 @@ over its runs (it pairs only when every run on both sides solved it), the cell's
 instance as well, so the interval covers the run-to-run noise too (a search with threads is
 timing-dependent: the same configuration run twice differs). A second table then gives each
 solver's run-to-run spread: the mean absolute difference of a run's log SoC from its instance's
-mean, as a percentage. One run per instance gives the single-run table exactly.
+mean, as a percentage. With one run per instance the table is the single-run one, as before.
 """
 import argparse
 import math
