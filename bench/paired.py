@@ -84,8 +84,7 @@ def run_spread(by_id, metric):
     the instances with more than one solved run; None when there are none."""
     devs = []
     for rs in by_id.values():
-        vals = [math.log(value(r, metric)) for r in rs
-                if r["solved"] == "1" and value(r, metric) > 0]
+        vals = [math.log(value(r, metric)) for r in rs if usable(r, metric)]
         if len(vals) < 2:
             continue
         m = sum(vals) / len(vals)
@@ -97,6 +96,11 @@ def value(row, metric):
     if metric == "soc":
         return float(row["soc"])
     return float(row["first_sum_of_loss"])
+
+
+def usable(row, metric):
+    """A run that solved its instance with a positive value (one a log ratio can use)."""
+    return row["solved"] == "1" and value(row, metric) > 0
 
 
 def main():
@@ -135,7 +139,7 @@ def main():
             for iid, rs in runs[key].get(s, {}).items():
                 qs = ref.get(iid)
                 both = rs + (qs or [])
-                if not qs or any(r["solved"] != "1" or value(r, args.metric) <= 0 for r in both):
+                if not qs or not all(usable(r, args.metric) for r in both):
                     continue
                 mine = [math.log(value(r, args.metric)) for r in rs]
                 theirs = [math.log(value(q, args.metric)) for q in qs]
@@ -176,6 +180,7 @@ def print_spread(runs, order, metric):
             sp = run_spread(runs[key].get(s, {}), metric)
             cells.append("—" if sp is None else f"{100 * sp:.1f}%")
         print(f"| {key[0]} | {key[1]} | " + " | ".join(cells) + " |")
+
 
 if __name__ == "__main__":
     main()
