@@ -80,6 +80,7 @@ struct Flags {
   std::string model, models_dir = "models", device = "cpu", backend = "eigen";
   std::string model_choice = "given";  // given, fine-tuned, pre-trained
   std::string trace;                   // --trace FILE (one lagat instance)
+  std::string init_plan;               // --init-plan RESULT (one instance, a search mode)
   int threads = 1;
   bool no_dd = false, no_lns = false, no_fallback = false, channels_last = true;
   bool no_scatter = false, no_rival_scatter = false;
@@ -175,11 +176,27 @@ std::unique_ptr<lagat::ActionModel> action_model(std::shared_ptr<const lagat::Po
   return std::make_unique<lagat::PolicyActionModel<lagat::Policy>>(std::move(policy));
 }
 
-int solve_one(const Flags& flags, const lagat::SolveOptions& o) {
+// --init-plan: the result file's solution, checked against the instance.
+std::shared_ptr<const lagat::Solution> read_initial_plan(const std::string& path,
+                                                         const lagat::Instance& ins) {
+  const lagat::ResultFile file = lagat::read_result(path);
+  const lagat::ResultCheck c = lagat::check_result(ins, file);
+  if (!c.valid)
+    throw lagat::Error("--init-plan " + path + ": not a solution of this instance: " + c.problem);
+  return std::make_shared<const lagat::Solution>(lagat::to_solution(*ins.grid, file.solution));
+}
+
+int solve_one(const Flags& flags, const lagat::SolveOptions& options) {
   Flags f = flags;
   const lagat::gen::ResolvedMap map = lagat::gen::resolve_map(f.instance.map);
   lagat::Instance ins = lagat::load_instance(map.grid, f.instance.scen, f.instance.agents);
   ins.map_path = f.instance.map;
+  lagat::SolveOptions o = options;
+  if (!f.init_plan.empty()) {
+    o.initial_plan = read_initial_plan(f.init_plan, ins);
+    spdlog::info("solve: warm start from {} (sum_of_loss {})", f.init_plan,
+                 lagat::sum_of_loss(*o.initial_plan));
+  }
   std::unique_ptr<lagat::ActionModel> model;
   if (o.needs_model()) {
     pick_model(&f, map.grid.get());
@@ -357,6 +374,10 @@ void add_solver_flags(CLI::App& app, Flags& f) {
   app.add_option("--trace", f.trace,
                  "lagat, one instance: write a CSV per guided node and deadlock release (agents "
                  "guided/unguided, the model's top-move probabilities, depth; docs/solve.md)");
+  app.add_option("--init-plan", f.init_plan,
+                 "one instance, lagat/lacam/lacam-star: a warm start: RESULT (a result.txt with a "
+                 "valid solution of this instance) is the first solution, refined from the start")
+      ->check(CLI::ExistingFile);
   app.add_flag("--no-lns", f.no_lns, "lagat: no LNS refinement after the first solution");
   app.add_flag("--no-fallback", f.no_fallback,
                "lagat: no unguided LaCAM racing the guided search to the first solution (the "
@@ -415,6 +436,10 @@ int run(const Flags& f) {
   if (!f.trace.empty() &&
       (f.batch.given() || s.size() != 1 || s[0].kind != lagat::SolverKind::kLagat))
     throw lagat::Error("--trace records one lagat run: give -m -i -N and --mode lagat");
+  if (!f.init_plan.empty() &&
+      (f.batch.given() || s.size() != 1 || s[0].kind == lagat::SolverKind::kCsPibt))
+    throw lagat::Error(
+        "--init-plan warm-starts one search: give -m -i -N and --mode lagat, lacam or lacam-star");
   if (f.batch.given()) return solve_batch(f, s);
   if (!f.instance.complete())
     throw lagat::Error(
@@ -434,7 +459,7 @@ int main(int argc, char** argv) {
       "              [--model DIR/model.pt] [-s seed] [--no-dd] [--no-lns] [--dd-depth d] "
       "[--no-fallback]\n"
       "              [--samples K] [--temperature T] [--gate p] [--no-scatter]\n"
-      "              [--no-rival-scatter] [--guide-share s]\n"
+      "              [--no-rival-scatter] [--guide-share s] [--init-plan RESULT]\n"
       "Batch:        solve --index DIR/index.csv --out DIR --mode lagat,lacam-star,... [--jobs J] "
       "[--shard i/N]\n"
       "Check:        solve check -m MAP -i SCEN -N n RESULT\n"

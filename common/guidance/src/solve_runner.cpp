@@ -58,6 +58,7 @@ SearchResult run_search(const Instance& ins, const SolveOptions& o, const Action
     }
   }
   Planner planner(ins, dist, cfg, static_cast<uint64_t>(seed), hooks);
+  if (o.initial_plan != nullptr) planner.set_initial_solution(*o.initial_plan);
   SearchResult s = planner.solve(deadline);
   if (pref) run->guidance = pref->stats();
   if (dd) run->deadlock = dd->stats();
@@ -70,6 +71,12 @@ SolveRun run_solver(const Instance& ins, const SolveOptions& o, const ActionMode
                     double time_limit_ms, SearchTrace* trace) {
   if (o.needs_model() && model == nullptr)
     throw Error("mode " + to_string(o.kind) + " needs a model (--model)");
+  if (o.initial_plan != nullptr) {
+    if (o.kind == SolverKind::kCsPibt)
+      throw Error("mode cspibt takes no initial plan (it does not search)");
+    if (auto v = find_violation(ins, *o.initial_plan))
+      throw Error("the initial plan is not a solution of this instance: " + v->describe());
+  }
   const Deadline deadline(time_limit_ms);
   SolveRun run;
   if (o.kind == SolverKind::kCsPibt) {
@@ -97,7 +104,10 @@ SolveRun run_solver(const Instance& ins, const SolveOptions& o, const ActionMode
   }
   if (o.kind == SolverKind::kLagat) {
     const SearchResult& r = run.search;
-    const char* from = r.time_initial_ms < 0 ? "none" : r.first_from_rival ? "unguided" : "guided";
+    const char* from = r.time_initial_ms < 0  ? "none"
+                       : r.first_from_initial ? "initial"
+                       : r.first_from_rival   ? "unguided"
+                                              : "guided";
     stats.extra.emplace_back("model_calls_initial", std::to_string(r.guided_nodes_initial));
     stats.extra.emplace_back("agents_deferred", std::to_string(run.guidance.agents_deferred));
     stats.extra.emplace_back("nodes_unguided", std::to_string(run.guidance.nodes_unguided));
@@ -113,6 +123,9 @@ SolveRun run_solver(const Instance& ins, const SolveOptions& o, const ActionMode
     stats.extra.emplace_back("deadlock_agents_marked", std::to_string(run.deadlock.agents_marked));
     stats.extra.emplace_back("deadlock_nodes_reopened", std::to_string(run.deadlock.reopened));
   }
+  if (o.initial_plan != nullptr)
+    stats.extra.emplace_back("initial_plan_sum_of_loss",
+                             std::to_string(sum_of_loss(*o.initial_plan)));
   run.result = make_result(ins, run.search.solution, stats);
   return run;
 }

@@ -11,6 +11,7 @@
 #include "lagat/search/improver.hpp"
 #include "lagat/search/shortcut.hpp"
 #include "lagat/search/unguided_rival.hpp"
+#include "lagat/util/error.hpp"
 
 namespace lagat {
 
@@ -218,8 +219,10 @@ bool Planner::on_first_solution(HNode* goal, const Deadline& deadline) {
                                 static_cast<long long>(nodes_.size()));
   if (cfg_.depth == 0)
     spdlog::debug("search: first solution ({}), cost {} at {:.0f} ms",
-                  result_.first_from_rival ? "the unguided rival's" : "own", goal->g(),
-                  result_.time_initial_ms);
+                  result_.first_from_rival     ? "the unguided rival's"
+                  : result_.first_from_initial ? "the initial plan"
+                                               : "own",
+                  goal->g(), result_.time_initial_ms);
   shortcut_best();
   if (!cfg_.star) return true;
   start_improver(deadline);
@@ -251,6 +254,18 @@ bool Planner::adopt_rival_solution(const Deadline& deadline) {
   return on_first_solution(goal, deadline);
 }
 
+// A warm start (set_initial_solution): the given plan is the first solution, added to
+// the graph like the rival's. Returns true when the search should stop here (star off).
+bool Planner::adopt_initial_solution(const Deadline& deadline) {
+  if (initial_.empty()) return false;
+  HNode* goal = merge_path(initial_, false);
+  if (goal == nullptr || goal->h() != 0)
+    throw Error("initial solution: it does not lead from the instance's starts to its goals");
+  result_.first_from_initial = true;
+  consider(initial_);
+  return on_first_solution(goal, deadline);
+}
+
 Solution Planner::backtrack(const HNode* h) const {
   Solution plan;
   for (; h != nullptr; h = h->parent()) plan.push_back(h->config());
@@ -274,7 +289,7 @@ HNode* Planner::pick_node() {
 
 SearchResult Planner::solve(const Deadline& deadline) {
   start_search(deadline);
-  const bool stopped_early = search_loop(deadline);
+  const bool stopped_early = adopt_initial_solution(deadline) || search_loop(deadline);
   if (cfg_.depth == 0) spdlog::debug("search: loop ended at {:.0f} ms", deadline.elapsed_ms());
   stop_rival();  // still racing: the deadline (or a cancel) came first
   Solution helper_best = stop_helpers(deadline);
@@ -304,7 +319,8 @@ void Planner::start_search(const Deadline& deadline) {
   }
   samples_.assign(cfg_.pibt_num, Config());
   sample_f_.assign(cfg_.pibt_num, INT_MAX);
-  if (cfg_.unguided_rival && hooks_.preference != nullptr && !deadline.expired()) {
+  if (cfg_.unguided_rival && hooks_.preference != nullptr && initial_.empty() &&
+      !deadline.expired()) {
     rival_ = std::make_unique<UnguidedRival>(ins_, dist_, seed_, cfg_.rival_scatter);
     rival_->start(deadline);
   }

@@ -235,6 +235,40 @@ TEST_F(SolveCli, RenderWritesTheSolutionsPositionsAsAnAnimatedSvg) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() + "/bad.svg"));
 }
 
+// --init-plan: an earlier result warm-starts the search; the answer is never worse.
+TEST_F(SolveCli, InitPlanWarmStartsTheSearch) {
+  const std::string first = dir.path() + "/first.txt", warm = dir.path() + "/warm.txt";
+  const std::string inst = "-m " + map + " -i " + scen_a + " -N 4 ";
+  int rc = 0;
+  std::string out = run(inst + "-t 2 --mode lacam -o " + first, &rc);
+  ASSERT_EQ(rc, 0) << out;
+  out = run(inst + "-t 0.3 --mode lacam-star --init-plan " + first + " -o " + warm, &rc);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("warm start from"), std::string::npos) << out;
+  out = run("check " + inst + warm, &rc);
+  EXPECT_EQ(rc, 0) << out;
+  const ResultFile a = read_result(first), b = read_result(warm);
+  EXPECT_EQ(b.get_int("initial_plan_sum_of_loss", warm), a.get_int("sum_of_loss", first));
+  EXPECT_LE(b.get_int("sum_of_loss", warm), a.get_int("sum_of_loss", first));
+  EXPECT_GE(b.get_int("comp_time_initial_solution", warm), 0);
+
+  // Another instance's plan, a file that is not a result, and a mode that does not search.
+  const std::string other = dir.path() + "/other.txt";
+  out = run("-m " + map + " -i " + scen_b + " -N 3 -t 1 --mode lacam -o " + other, &rc);
+  ASSERT_EQ(rc, 0) << out;
+  out = run(inst + "-t 0.3 --mode lacam-star --init-plan " + other, &rc);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find("--init-plan " + other + ": not a solution of this instance"),
+            std::string::npos)
+      << out;
+  out = run(inst + "-t 0.3 --mode lacam-star --init-plan " + scen_a, &rc);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find(scen_a), std::string::npos) << out;
+  out = run(inst + "-t 0.3 --mode cspibt --init-plan " + first, &rc);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find("--init-plan warm-starts one search"), std::string::npos) << out;
+}
+
 TEST_F(SolveCli, BadInputFailsWithAMessage) {
   int rc = 0;
   std::string out = run("-m " + map + " -i " + scen_a + " -N 4 --mode lacam4", &rc);

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "lagat/mapf/solution.hpp"
+#include "lagat/util/error.hpp"
 #include "search_cases.hpp"
 
 namespace lagat {
@@ -262,6 +263,43 @@ TEST(Planner, ImmediateDeadlineReturnsUnsolvedNotExhausted) {
   const auto r = solve_lacam(ins, SearchConfig(), 1, Deadline(0));
   EXPECT_FALSE(r.solved());
   EXPECT_FALSE(r.exhausted);
+}
+
+// A warm start: the given plan is the first solution, at once, and the anytime search
+// (here with its LNS helpers) only improves on it.
+TEST(Planner, InitialSolutionIsTheFirstAndOnlyImproved) {
+  const Instance ins = test::random_instance(12, 12, 0.1, 20, 4);
+  const SearchResult vanilla = solve_lacam(ins, SearchConfig::vanilla(), 2, Deadline(5000));
+  ASSERT_TRUE(vanilla.solved());
+  const int given = sum_of_loss(vanilla.solution);
+  for (const bool star : {false, true}) {
+    SearchConfig c;
+    c.star = star;
+    const DistTable dist(ins);
+    Planner p(ins, dist, c, 7);
+    p.set_initial_solution(vanilla.solution);
+    const SearchResult r = p.solve(Deadline(star ? 300 : 5000));
+    ASSERT_TRUE(r.solved()) << star;
+    EXPECT_FALSE(find_violation(ins, r.solution)) << star;
+    EXPECT_TRUE(r.first_from_initial);
+    EXPECT_EQ(r.iterations_initial, 0);
+    EXPECT_LE(r.cost_initial, given);  // merging may rewire it shorter, never longer
+    EXPECT_LE(r.cost, r.cost_initial);
+    if (!star) EXPECT_EQ(r.iterations, 0);
+  }
+}
+
+TEST(Planner, InitialSolutionMustReachTheGoals) {
+  const Instance ins = test::random_instance(10, 10, 0.1, 8, 6);
+  const SearchResult vanilla = solve_lacam(ins, SearchConfig::vanilla(), 2, Deadline(5000));
+  ASSERT_TRUE(vanilla.solved());
+  ASSERT_GT(vanilla.solution.size(), 2u);
+  Solution cut = vanilla.solution;
+  cut.pop_back();
+  const DistTable dist(ins);
+  Planner p(ins, dist, quick(true), 1);
+  p.set_initial_solution(cut);
+  EXPECT_THROW(p.solve(Deadline(1000)), Error);
 }
 
 TEST(Planner, ResultFieldsFollowLacam3) {

@@ -6,8 +6,10 @@
 //   lacam       vanilla LaCAM (lacam3 --no-all: first solution, no enhancements)
 //   lacam-star  the expert's full lacam3-class configuration
 //   cspibt      the policy with a PIBT collision shield, no search
+#include <memory>
 #include <string>
 
+#include "lagat/mapf/config.hpp"
 #include "lagat/obs/encoder_cache.hpp"
 #include "lagat/search/search_config.hpp"
 
@@ -35,6 +37,9 @@ struct SolveOptions {
   // lagat, lacam-star: what picks the answer (SearchConfig::objective; loss = lacam3's)
   Objective objective = SearchConfig{}.objective;
   std::string label;  // solver name in outputs; empty: name()
+  // lagat, lacam, lacam-star: a warm start (Planner::set_initial_solution), a valid
+  // solution of the one instance solved (solve --init-plan); nullptr: none.
+  std::shared_ptr<const Solution> initial_plan;
 
   // lagat, lagat-no-dd, lagat-dd1, lagat-no-lns, lagat-no-fallback, lagat-mc4, lagat-mc4-t0.5,
   // lagat-gate0.3, lagat-no-scatter, lagat-no-rival-scatter, lagat-guided0.2, lacam, lacam-star,

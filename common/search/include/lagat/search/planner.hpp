@@ -63,6 +63,12 @@ class Planner {
   // until OPEN is exhausted. Call once.
   SearchResult solve(const Deadline& deadline);
 
+  // A warm start: `plan`, a valid solution of the instance (find_violation finds
+  // nothing; e.g. an earlier run's result.txt), becomes the first solution before
+  // the search starts, as the rival's would: its configurations join the graph (not
+  // OPEN), the helpers start refining it, and no rival is started. Call before solve().
+  void set_initial_solution(Solution plan) { initial_ = std::move(plan); }
+
   // For hooks: forget `node`'s low-level constraints and put it on top of OPEN.
   void reopen(HNode* node);
   const Instance& instance() const { return ins_; }
@@ -89,6 +95,7 @@ class Planner {
   void update_checkpoints(double now_ms);
   bool on_first_solution(HNode* goal, const Deadline& deadline);
   bool adopt_rival_solution(const Deadline& deadline);
+  bool adopt_initial_solution(const Deadline& deadline);
   Solution stop_rival();
   HNode* merge_path(const Solution& plan, bool open_new_nodes);
   Solution backtrack(const HNode* h) const;
@@ -118,6 +125,7 @@ class Planner {
   int best_soc_cost_ = INT_MAX;
   std::unique_ptr<class Improver> improver_;
   std::unique_ptr<class UnguidedRival> rival_;
+  Solution initial_;                 // set_initial_solution's plan (empty: none)
   double longest_iteration_ms_ = 0;  // for the debug log  // cfg.unguided_rival with a preference
   SearchResult result_;
   double checkpoint_next_ms_ = 0;

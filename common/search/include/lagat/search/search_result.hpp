@@ -30,6 +30,7 @@ struct SearchResult {
   // With cfg.unguided_rival: whether the first solution was the rival's, and the
   // rival's own iterations and nodes (it stops at the first solution either finds).
   bool first_from_rival = false;
+  bool first_from_initial = false;  // Planner::set_initial_solution gave the first solution
   long long rival_iterations = 0;
   long long rival_nodes = 0;
   long long rival_nodes_merged = 0;  // nodes its solution added to this search's graph
