@@ -131,10 +131,11 @@ TEST(SolveRunner, EveryModeSolvesAndValidates) {
     EXPECT_GE(run.search.time_initial_ms, 0) << o.name();
     // The unguided rival may hand over the first solution before the guided
     // loop's first iteration ends (its first model call is the slow part).
-    if (run.search.first_from_rival)
+    if (run.search.first_from_rival) {
       EXPECT_GE(run.search.iterations_initial, 0) << o.name();
-    else
+    } else {
       EXPECT_GT(run.search.iterations_initial, 0) << o.name();
+    }
     EXPECT_LE(run.search.iterations_initial, run.search.iterations) << o.name();
     EXPECT_GE(run.search.high_level_nodes_initial, 0) << o.name();
   }

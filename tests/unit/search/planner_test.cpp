@@ -285,7 +285,9 @@ TEST(Planner, InitialSolutionIsTheFirstAndOnlyImproved) {
     EXPECT_EQ(r.iterations_initial, 0);
     EXPECT_LE(r.cost_initial, given);  // merging may rewire it shorter, never longer
     EXPECT_LE(r.cost, r.cost_initial);
-    if (!star) EXPECT_EQ(r.iterations, 0);
+    if (!star) {
+      EXPECT_EQ(r.iterations, 0);
+    }
   }
 }
 
