@@ -124,9 +124,9 @@ class Planner {
   Solution best_soc_;
   int best_soc_cost_ = INT_MAX;
   std::unique_ptr<class Improver> improver_;
-  std::unique_ptr<class UnguidedRival> rival_;
-  Solution initial_;                 // set_initial_solution's plan (empty: none)
-  double longest_iteration_ms_ = 0;  // for the debug log  // cfg.unguided_rival with a preference
+  std::unique_ptr<class UnguidedRival> rival_;  // cfg.unguided_rival with a preference
+  Solution initial_;                            // set_initial_solution's plan (empty: none)
+  double longest_iteration_ms_ = 0;             // for the debug log
   SearchResult result_;
   double checkpoint_next_ms_ = 0;
 };
