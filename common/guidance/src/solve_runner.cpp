@@ -33,7 +33,8 @@ SearchResult run_cspibt(const Instance& ins, const SolveOptions& o, const Action
   if (r.reached_goals) {
     s.solution = r.plan;
     s.cost = sum_of_loss(s.solution);
-    s.record_first_solution(r.elapsed_ms, s.cost, 0);  // its one solution; no search graph
+    // Its one solution; no search graph.
+    s.record_first_solution(FirstSolutionFrom::kSearch, r.elapsed_ms, s.cost, 0);
   }
   return s;
 }
@@ -104,10 +105,9 @@ SolveRun run_solver(const Instance& ins, const SolveOptions& o, const ActionMode
   }
   if (o.kind == SolverKind::kLagat) {
     const SearchResult& r = run.search;
-    const char* from = r.time_initial_ms < 0  ? "none"
-                       : r.first_from_initial ? "initial"
-                       : r.first_from_rival   ? "unguided"
-                                              : "guided";
+    // lagat's own search is the guided one.
+    const char* from =
+        r.first_from == FirstSolutionFrom::kSearch ? "guided" : to_string(r.first_from);
     stats.extra.emplace_back("model_calls_initial", std::to_string(r.guided_nodes_initial));
     stats.extra.emplace_back("agents_deferred", std::to_string(run.guidance.agents_deferred));
     stats.extra.emplace_back("nodes_unguided", std::to_string(run.guidance.nodes_unguided));

@@ -212,16 +212,13 @@ void Planner::update_checkpoints(double now_ms) {
 
 // The first solution is at `goal`: record it, stop the rival, start the helpers.
 // Returns true when the search should stop here (cfg.star off).
-bool Planner::on_first_solution(HNode* goal, const Deadline& deadline) {
+bool Planner::on_first_solution(FirstSolutionFrom from, HNode* goal, const Deadline& deadline) {
   stop_rival();
   goal_ = goal;
-  result_.record_first_solution(deadline.elapsed_ms(), goal->g(),
+  result_.record_first_solution(from, deadline.elapsed_ms(), goal->g(),
                                 static_cast<long long>(nodes_.size()));
   if (cfg_.depth == 0)
-    spdlog::debug("search: first solution ({}), cost {} at {:.0f} ms",
-                  result_.first_from_rival     ? "the unguided rival's"
-                  : result_.first_from_initial ? "the initial plan"
-                                               : "own",
+    spdlog::debug("search: first solution (from: {}), cost {} at {:.0f} ms", to_string(from),
                   goal->g(), result_.time_initial_ms);
   shortcut_best();
   if (!cfg_.star) return true;
@@ -250,8 +247,7 @@ bool Planner::adopt_rival_solution(const Deadline& deadline) {
   HNode* goal = merge_path(plan, false);
   if (goal == nullptr) return false;
   result_.rival_nodes_merged = static_cast<long long>(nodes_.size() - before);
-  result_.first_from_rival = true;
-  return on_first_solution(goal, deadline);
+  return on_first_solution(FirstSolutionFrom::kRival, goal, deadline);
 }
 
 // A warm start (set_initial_solution): the given plan is the first solution, added to
@@ -261,9 +257,8 @@ bool Planner::adopt_initial_solution(const Deadline& deadline) {
   HNode* goal = merge_path(initial_, false);
   if (goal == nullptr || goal->h() != 0)
     throw Error("initial solution: it does not lead from the instance's starts to its goals");
-  result_.first_from_initial = true;
   consider(initial_);
-  return on_first_solution(goal, deadline);
+  return on_first_solution(FirstSolutionFrom::kInitial, goal, deadline);
 }
 
 Solution Planner::backtrack(const HNode* h) const {
@@ -355,7 +350,7 @@ bool Planner::search_loop(const Deadline& deadline) {
       continue;
     }
     if (goal_ == nullptr && h->h() == 0) {  // every agent at its goal
-      if (on_first_solution(h, deadline)) return true;
+      if (on_first_solution(FirstSolutionFrom::kSearch, h, deadline)) return true;
       continue;
     }
     expand(h, front, &constraint, &q);

@@ -5,7 +5,23 @@
 
 namespace lagat {
 
-void SearchResult::record_first_solution(double ms, int first_cost, long long nodes_now) {
+const char* to_string(FirstSolutionFrom from) {
+  switch (from) {
+    case FirstSolutionFrom::kNone:
+      return "none";
+    case FirstSolutionFrom::kSearch:
+      return "search";
+    case FirstSolutionFrom::kRival:
+      return "unguided";
+    case FirstSolutionFrom::kInitial:
+      return "initial";
+  }
+  return "?";
+}
+
+void SearchResult::record_first_solution(FirstSolutionFrom from, double ms, int first_cost,
+                                         long long nodes_now) {
+  first_from = from;
   time_initial_ms = ms;
   cost_initial = first_cost;
   iterations_initial = iterations;

@@ -132,7 +132,7 @@ void expect_bounded_by_the_rival(const Instance& ins, uint64_t seed, const char*
         << " model calls: the case does not show the bound";
     // The weak model cannot win in R + 1 calls, so the first solution with the rival is
     // the rival's, found in exactly the iterations it takes alone.
-    EXPECT_TRUE(on.search.first_from_rival);
+    EXPECT_EQ(on.search.first_from, FirstSolutionFrom::kRival);
     EXPECT_EQ(on.search.rival_iterations, r);
     EXPECT_GT(on.search.rival_nodes_merged, 0);
   }

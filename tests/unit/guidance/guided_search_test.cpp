@@ -131,7 +131,7 @@ TEST(SolveRunner, EveryModeSolvesAndValidates) {
     EXPECT_GE(run.search.time_initial_ms, 0) << o.name();
     // The unguided rival may hand over the first solution before the guided
     // loop's first iteration ends (its first model call is the slow part).
-    if (run.search.first_from_rival) {
+    if (run.search.first_from == FirstSolutionFrom::kRival) {
       EXPECT_GE(run.search.iterations_initial, 0) << o.name();
     } else {
       EXPECT_GT(run.search.iterations_initial, 0) << o.name();

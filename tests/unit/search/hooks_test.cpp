@@ -162,14 +162,14 @@ TEST(UnguidedRival, MergesVanillaLacamsSolutionAsTheFirstOne) {
     EXPECT_FALSE(find_violation(ins, r.solution));
     EXPECT_LE(r.guided_nodes_initial, vanilla.iterations + 1);
     EXPECT_EQ(static_cast<long long>(provider.seen.size()), r.guided_nodes);
-    if (r.first_from_rival) {
+    if (r.first_from == FirstSolutionFrom::kRival) {
       EXPECT_EQ(r.rival_iterations, vanilla.iterations);
       EXPECT_EQ(r.rival_nodes, vanilla.high_level_nodes);
       EXPECT_GT(r.rival_nodes_merged, 0);
       EXPECT_LE(r.cost_initial, vanilla.cost);  // rewiring can only shorten it
     }
     if (!star) {
-      EXPECT_TRUE(r.first_from_rival);
+      EXPECT_EQ(r.first_from, FirstSolutionFrom::kRival);
     }
   }
 }
@@ -180,7 +180,7 @@ TEST(UnguidedRival, NeedsAPreferenceAndTheSwitch) {
   cfg.unguided_rival = true;  // no preference: nothing to race
   const auto r = solve_lacam(ins, cfg, 1, Deadline(20000));
   ASSERT_TRUE(r.solved());
-  EXPECT_FALSE(r.first_from_rival);
+  EXPECT_EQ(r.first_from, FirstSolutionFrom::kSearch);
   EXPECT_EQ(r.rival_iterations, 0);
   EXPECT_EQ(r.guided_nodes, 0);
 }

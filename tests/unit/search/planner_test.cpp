@@ -281,7 +281,7 @@ TEST(Planner, InitialSolutionIsTheFirstAndOnlyImproved) {
     const SearchResult r = p.solve(Deadline(star ? 300 : 5000));
     ASSERT_TRUE(r.solved()) << star;
     EXPECT_FALSE(find_violation(ins, r.solution)) << star;
-    EXPECT_TRUE(r.first_from_initial);
+    EXPECT_EQ(r.first_from, FirstSolutionFrom::kInitial);
     EXPECT_EQ(r.iterations_initial, 0);
     EXPECT_LE(r.cost_initial, given);  // merging may rewire it shorter, never longer
     EXPECT_LE(r.cost, r.cost_initial);

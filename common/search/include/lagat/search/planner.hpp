@@ -93,7 +93,7 @@ class Planner {
   void shortcut_best();
   void start_improver(const Deadline& deadline);
   void update_checkpoints(double now_ms);
-  bool on_first_solution(HNode* goal, const Deadline& deadline);
+  bool on_first_solution(FirstSolutionFrom from, HNode* goal, const Deadline& deadline);
   bool adopt_rival_solution(const Deadline& deadline);
   bool adopt_initial_solution(const Deadline& deadline);
   Solution stop_rival();

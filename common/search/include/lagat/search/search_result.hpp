@@ -8,6 +8,12 @@
 
 namespace lagat {
 
+// Where a search's first solution came from: its own search, the unguided rival
+// (cfg.unguided_rival), or the plan given to Planner::set_initial_solution.
+enum class FirstSolutionFrom { kNone, kSearch, kRival, kInitial };
+// "none", "search", "unguided" (the rival), "initial".
+const char* to_string(FirstSolutionFrom from);
+
 struct SearchResult {
   Solution solution;  // empty when none was found
   bool solved() const { return !solution.empty(); }
@@ -27,18 +33,19 @@ struct SearchResult {
   long long improvements_applied = 0;       // helper solutions merged into the search graph
   long long guided_nodes = 0;               // nodes the PreferenceProvider guided (model calls)
   long long guided_nodes_initial = -1;      // ... up to the first solution
-  // With cfg.unguided_rival: whether the first solution was the rival's, and the
-  // rival's own iterations and nodes (it stops at the first solution either finds).
-  bool first_from_rival = false;
-  bool first_from_initial = false;  // Planner::set_initial_solution gave the first solution
+  FirstSolutionFrom first_from = FirstSolutionFrom::kNone;
+  // With cfg.unguided_rival: the rival's own iterations and nodes (it stops at the
+  // first solution either finds).
   long long rival_iterations = 0;
   long long rival_nodes = 0;
   long long rival_nodes_merged = 0;  // nodes its solution added to this search's graph
 
-  // The first solution, found after `ms` at cost `first_cost`: records it and the
-  // counters up to it (iterations and guided nodes as they stand, `nodes_now` nodes
-  // in the search graph). Every solver's first solution goes through here.
-  void record_first_solution(double ms, int first_cost, long long nodes_now);
+  // The first solution, from `from`, found after `ms` at cost `first_cost`: records
+  // it and the counters up to it (iterations and guided nodes as they stand,
+  // `nodes_now` nodes in the search graph). Every solver's first solution goes
+  // through here.
+  void record_first_solution(FirstSolutionFrom from, double ms, int first_cost,
+                             long long nodes_now);
 };
 
 // lacam3's statistics lines (checkpoints, comp_time_initial_solution,
