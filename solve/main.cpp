@@ -410,6 +410,9 @@ void add_solver_flags(CLI::App& app, Flags& f) {
                  "nodes are expanded with cost-to-go (1: always guided)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--guide-recursive", f.base.guide_recursive,
+               "lagat: the helpers' recursive LaCAM* calls are guided by the model too (with "
+               "deadlock detection); off: unguided, as lacam3's");
   app.add_option("--max-steps", f.base.max_steps, "cspibt: step limit")
       ->capture_default_str()
       ->check(lagat::positive());
@@ -459,7 +462,8 @@ int main(int argc, char** argv) {
       "              [--model DIR/model.pt] [-s seed] [--no-dd] [--no-lns] [--dd-depth d] "
       "[--no-fallback]\n"
       "              [--samples K] [--temperature T] [--gate p] [--no-scatter]\n"
-      "              [--no-rival-scatter] [--guide-share s] [--init-plan RESULT]\n"
+      "              [--no-rival-scatter] [--guide-share s] [--guide-recursive]\n"
+      "              [--init-plan RESULT]\n"
       "Batch:        solve --index DIR/index.csv --out DIR --mode lagat,lacam-star,... [--jobs J] "
       "[--shard i/N]\n"
       "Check:        solve check -m MAP -i SCEN -N n RESULT\n"

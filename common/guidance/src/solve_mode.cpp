@@ -45,6 +45,7 @@ std::string SolveOptions::name() const {
   if (!scatter) s += "-no-scatter";
   if (!rival_scatter) s += "-no-rival-scatter";
   if (guide_share < 1.0) s += "-guided" + format_number(guide_share);
+  if (guide_recursive) s += "-grec";
   return s;
 }
 
@@ -57,6 +58,7 @@ std::string describe(const SolveOptions& o) {
          " scatter=" + std::to_string(o.scatter) +
          " rival_scatter=" + std::to_string(o.rival_scatter) +
          " guide_share=" + format_number(o.guide_share) +
+         " guide_recursive=" + std::to_string(o.guide_recursive) +
          " max_steps=" + std::to_string(o.max_steps) +
          " encoder_cache=" + std::to_string(o.encoder_cache) +
          " objective=" + lagat::to_string(o.objective);

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "lagat/guidance/cspibt.hpp"
+#include "lagat/guidance/lagat_guide.hpp"
 #include "lagat/mapf/solution.hpp"
 #include "lagat/search/planner.hpp"
 #include "lagat/util/deadline.hpp"
@@ -44,25 +45,30 @@ SearchResult run_search(const Instance& ins, const SolveOptions& o, const Action
   const DistTable dist(ins);
   const SearchConfig cfg = search_config_for(o);
   PlannerHooks hooks;
-  std::unique_ptr<GuidedPreference> pref;
-  std::unique_ptr<DeadlockDetector> dd;
+  std::unique_ptr<LagatGuide> guide;
+  std::unique_ptr<RecursiveGuides> recursive;
   if (o.kind == SolverKind::kLagat) {
-    pref = std::make_unique<GuidedPreference>(*model, ins, dist, o.encoder_cache);
-    pref->set_trace(trace);
-    pref->set_confidence_gate(o.gate);
-    if (o.guide_share < 1.0) pref->set_guided_until(&deadline, o.guide_share * deadline.limit_ms());
-    hooks.preference = pref.get();
-    if (o.deadlock_detection) {
-      dd = std::make_unique<DeadlockDetector>(*ins.grid, ins.goals, o.dd_depth);
-      dd->set_trace(trace);
-      hooks.node_hook = dd.get();
+    guide = std::make_unique<LagatGuide>(*model, ins, dist, o);
+    guide->guided().set_trace(trace);
+    if (o.guide_share < 1.0)
+      guide->guided().set_guided_until(&deadline, o.guide_share * deadline.limit_ms());
+    hooks.preference = guide->preference;
+    hooks.node_hook = guide->node_hook;
+    if (guide->detector() != nullptr) guide->detector()->set_trace(trace);
+    if (o.guide_recursive) {
+      recursive = std::make_unique<RecursiveGuides>(*model, o);
+      hooks.recursive_guide = recursive->factory();
     }
   }
   Planner planner(ins, dist, cfg, static_cast<uint64_t>(seed), hooks);
   if (o.initial_plan != nullptr) planner.set_initial_solution(*o.initial_plan);
   SearchResult s = planner.solve(deadline);
-  if (pref) run->guidance = pref->stats();
-  if (dd) run->deadlock = dd->stats();
+  if (guide) run->guidance = guide->guided().stats();
+  if (guide && guide->detector() != nullptr) run->deadlock = guide->detector()->stats();
+  if (recursive) {
+    run->recursive_calls_guided = recursive->calls();
+    run->recursive_guidance = recursive->guidance();
+  }
   return s;
 }
 
@@ -118,6 +124,10 @@ SolveRun run_solver(const Instance& ins, const SolveOptions& o, const ActionMode
       stats.extra.emplace_back("fallback_nodes", std::to_string(r.rival_nodes));
       stats.extra.emplace_back("fallback_nodes_merged", std::to_string(r.rival_nodes_merged));
     }
+  }
+  if (o.kind == SolverKind::kLagat && o.guide_recursive) {
+    stats.extra.emplace_back("recursive_calls_guided", std::to_string(run.recursive_calls_guided));
+    stats.extra.emplace_back("recursive_model_calls", std::to_string(run.recursive_guidance.calls));
   }
   if (o.kind == SolverKind::kLagat && o.deadlock_detection) {
     stats.extra.emplace_back("deadlock_agents_marked", std::to_string(run.deadlock.agents_marked));

@@ -192,6 +192,13 @@ void Planner::start_improver(const Deadline& deadline) {
     if (cfg_.recursive_pibt_num > 0) c.pibt_num = cfg_.recursive_pibt_num;
     PlannerHooks hk;
     hk.cancel = cancel;
+    std::unique_ptr<SearchGuide> guide;
+    if (hooks_.recursive_guide) {
+      guide = hooks_.recursive_guide(sub, dist_);
+      hk.preference = guide->preference;
+      hk.node_hook = guide->node_hook;
+      c.unguided_rival = false;  // the helper's one thread: no rival beside it
+    }
     Planner p(sub, dist_, c, seed, hk);
     return p.solve(d).solution;
   };

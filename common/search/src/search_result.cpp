@@ -41,7 +41,9 @@ std::vector<std::pair<std::string, std::string>> result_extra_fields(const Searc
           {"num_high_level_node", std::to_string(r.high_level_nodes)},
           {"num_low_level_node", std::to_string(r.low_level_nodes)},
           {"search_iteration_initial", std::to_string(r.iterations_initial)},
-          {"num_high_level_node_initial", std::to_string(r.high_level_nodes_initial)}};
+          {"num_high_level_node_initial", std::to_string(r.high_level_nodes_initial)},
+          {"refine_steps", std::to_string(r.refine_steps)},
+          {"recursive_calls", std::to_string(r.recursive_calls)}};
 }
 
 SolveStats solve_stats(const SearchResult& r, const std::string& solver, int seed) {

@@ -141,6 +141,27 @@ TEST(SolveRunner, EveryModeSolvesAndValidates) {
   }
 }
 
+TEST(SolveRunner, GuideRecursiveGuidesEveryRecursiveCall) {
+  const Instance ins = test::random_instance(12, 12, 0.1, 60, 4);  // crowded
+  test::CostToGoModel model;  // stateless, so safe on the helper's thread too
+  SolveOptions o;
+  o.guide_recursive = true;
+  EXPECT_EQ(o.name(), "lagat-grec");
+  const SolveRun run = run_solver(ins, o, &model, 3, 3000);
+  ASSERT_TRUE(run.problem.empty()) << run.problem;
+  ASSERT_TRUE(run.search.solved());
+  EXPECT_EQ(run.recursive_calls_guided, run.search.recursive_calls);
+  EXPECT_EQ(*run.result.find("recursive_calls_guided"), std::to_string(run.search.recursive_calls));
+  EXPECT_EQ(*run.result.find("recursive_model_calls"),
+            std::to_string(run.recursive_guidance.calls));
+  if (run.search.recursive_calls > 0) {
+    EXPECT_GT(run.recursive_guidance.calls, 0);
+  }
+  // Off (the default), the fields are not written.
+  o.guide_recursive = false;
+  EXPECT_EQ(run_solver(ins, o, &model, 3, 300).result.find("recursive_calls_guided"), nullptr);
+}
+
 TEST(SolveRunner, ModelModesNeedAModel) {
   const Instance ins = test::random_instance(8, 8, 0.1, 4, 5);
   SolveOptions o;

@@ -185,5 +185,73 @@ TEST(UnguidedRival, NeedsAPreferenceAndTheSwitch) {
   EXPECT_EQ(r.guided_nodes, 0);
 }
 
+// A recursive call's guide: a cost-to-go preference (scores = minus cost-to-go)
+// that counts the guides made and the nodes they guided, across helper threads.
+struct CountingGuides {
+  std::atomic<int> made{0}, alive{0};
+  std::atomic<long long> guided{0};
+  class Guide : public SearchGuide, public PreferenceProvider {
+   public:
+    Guide(CountingGuides& c, const Instance& sub, const DistTable& dist)
+        : c_(c), sub_(sub), dist_(dist) {
+      ++c_.made;
+      ++c_.alive;
+      preference = this;
+    }
+    ~Guide() override { --c_.alive; }
+    std::shared_ptr<const Guidance> guide(const HNode& node) override {
+      ++c_.guided;
+      auto g = std::make_shared<Guidance>();
+      const Config& q = node.config();
+      const int n = static_cast<int>(q.size());
+      g->scores.assign(n * kNumActions, -1e9f);
+      for (int i = 0; i < n; ++i) {
+        g->scores[i * kNumActions] = -static_cast<float>(dist_.get(i, q[i]));
+        for (VertexId u : sub_.grid->neighbors(q[i])) {
+          const int a = static_cast<int>(action_between(*sub_.grid, q[i], u));
+          g->scores[i * kNumActions + a] = -static_cast<float>(dist_.get(i, u));
+        }
+      }
+      return g;
+    }
+
+   private:
+    CountingGuides& c_;
+    const Instance& sub_;
+    const DistTable& dist_;
+  };
+  RecursiveGuideFactory factory() {
+    return [this](const Instance& sub, const DistTable& dist) -> std::unique_ptr<SearchGuide> {
+      EXPECT_EQ(sub.goals, goals);  // the same goals, another start
+      return std::make_unique<Guide>(*this, sub, dist);
+    };
+  }
+  Config goals;
+};
+
+TEST(Hooks, RecursiveCallsGetTheirOwnGuide) {
+  const Instance ins = test::random_instance(12, 12, 0.1, 60, 4);  // crowded
+  SearchConfig cfg;
+  cfg.refiner_num = 1;
+  cfg.recursive_rate = 1;  // helper time goes to recursive calls only
+  cfg.recursive_time_limit_ms = 100;
+  CountingGuides guides;
+  guides.goals = ins.goals;
+  PlannerHooks hooks;
+  hooks.recursive_guide = guides.factory();  // the top search itself stays unguided
+  const DistTable dist(ins);
+  Planner planner(ins, dist, cfg, 3, hooks);
+  const SearchResult r = planner.solve(Deadline(1000));
+  ASSERT_TRUE(r.solved());
+  EXPECT_FALSE(find_violation(ins, r.solution));
+  EXPECT_EQ(r.guided_nodes, 0);  // no preference at the top
+  if (!r.exhausted) {
+    ASSERT_GT(r.recursive_calls, 0);
+    EXPECT_EQ(guides.made.load(), r.recursive_calls);  // one guide per call
+    EXPECT_GT(guides.guided.load(), 0);
+  }
+  EXPECT_EQ(guides.alive.load(), 0);  // each freed when its call ended
+}
+
 }  // namespace
 }  // namespace lagat

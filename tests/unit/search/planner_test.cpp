@@ -313,7 +313,8 @@ TEST(Planner, ResultFieldsFollowLacam3) {
   EXPECT_EQ(keys, (std::vector<std::string>{
                       "checkpoints", "comp_time_initial_solution", "cost_initial_solution",
                       "search_iteration", "num_high_level_node", "num_low_level_node",
-                      "search_iteration_initial", "num_high_level_node_initial"}));
+                      "search_iteration_initial", "num_high_level_node_initial", "refine_steps",
+                      "recursive_calls"}));
   EXPECT_EQ(extra[2].second, std::to_string(r.cost_initial));
   // The counts at the first solution: some search happened, and not more than in all.
   EXPECT_GT(r.iterations_initial, 0);

@@ -32,7 +32,10 @@ struct SolveOptions {
   bool scatter = true;        // space-utilisation hints (SUO) for the cost-to-go agents, ties
   bool rival_scatter = true;  // the unguided rival with SUO hints, as the expert's search
   double guide_share = 1.0;   // share of the time limit in which new nodes get a model call
-  int max_steps = 1000;       // cspibt: step limit
+  // lagat: the helpers' recursive LaCAM* calls guided by the model too (with deadlock
+  // detection; lacam3's are unguided). The model inside the refinement: not the paper's.
+  bool guide_recursive = false;
+  int max_steps = 1000;                                   // cspibt: step limit
   size_t encoder_cache = EncoderCache::kDefaultCapacity;  // lagat, cspibt: 0 off (exact)
   // lagat, lacam-star: what picks the answer (SearchConfig::objective; loss = lacam3's)
   Objective objective = SearchConfig{}.objective;

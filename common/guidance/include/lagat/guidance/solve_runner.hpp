@@ -22,6 +22,10 @@ struct SolveRun {
   std::string problem;  // non-empty when a solver returned an invalid solution (a bug)
   GuidanceStats guidance;
   DeadlockStats deadlock;
+  // lagat --guide-recursive: the helpers' recursive calls the model guided, and
+  // their model calls.
+  long long recursive_calls_guided = 0;
+  GuidanceStats recursive_guidance;
 };
 
 // `model` is required by lagat and cspibt (lagat::Error otherwise). With `trace`,

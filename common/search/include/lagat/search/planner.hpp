@@ -12,6 +12,7 @@
 #include <climits>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <random>
 #include <vector>
@@ -41,11 +42,26 @@ class NodeHook {
   virtual void on_new_node(Planner& planner, HNode& node) = 0;
 };
 
+// What guides one search (its preference and node hook) and owns them.
+struct SearchGuide {
+  virtual ~SearchGuide() = default;
+  PreferenceProvider* preference = nullptr;
+  NodeHook* node_hook = nullptr;
+};
+
+// Makes the guide of one recursive LaCAM* call of the helpers on `sub` (the
+// instance from an intermediate configuration: the same goals, so `dist` serves
+// it). Called on a helper's thread, once per call: it must be thread-safe.
+using RecursiveGuideFactory =
+    std::function<std::unique_ptr<SearchGuide>(const Instance& sub, const DistTable& dist)>;
+
 struct PlannerHooks {
   PreferenceProvider* preference = nullptr;  // nullptr: cost-to-go for everyone
   NodeHook* node_hook = nullptr;
   const std::atomic<bool>* cancel = nullptr;   // stops the search when set
   std::atomic<long long>* progress = nullptr;  // set to the iteration count as each starts
+  // Guides the helpers' recursive calls (empty: unguided, as lacam3's).
+  RecursiveGuideFactory recursive_guide;
 };
 
 class Planner {

@@ -49,7 +49,8 @@ struct SearchResult {
 };
 
 // lacam3's statistics lines (checkpoints, comp_time_initial_solution,
-// cost_initial_solution, search_iteration, num_high_level_node, num_low_level_node).
+// cost_initial_solution, search_iteration, num_high_level_node, num_low_level_node),
+// the counts at the first solution, and the helpers' LNS steps and recursive calls.
 std::vector<std::pair<std::string, std::string>> result_extra_fields(const SearchResult& r);
 SolveStats solve_stats(const SearchResult& r, const std::string& solver, int seed);
 
