@@ -40,11 +40,6 @@ void RecursiveGuides::add(const Guide& g) {
   guidance_.encoder_hits += s.encoder_hits;
   guidance_.encoder_misses += s.encoder_misses;
   guidance_.agents_deferred += s.agents_deferred;
-  if (const DeadlockDetector* dd = g.detector()) {
-    deadlock_.checks += dd->stats().checks;
-    deadlock_.agents_marked += dd->stats().agents_marked;
-    deadlock_.reopened += dd->stats().reopened;
-  }
 }
 
 long long RecursiveGuides::calls() const {
@@ -55,11 +50,6 @@ long long RecursiveGuides::calls() const {
 GuidanceStats RecursiveGuides::guidance() const {
   std::lock_guard<std::mutex> lock(mu_);
   return guidance_;
-}
-
-DeadlockStats RecursiveGuides::deadlock() const {
-  std::lock_guard<std::mutex> lock(mu_);
-  return deadlock_;
 }
 
 }  // namespace lagat

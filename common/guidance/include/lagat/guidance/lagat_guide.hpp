@@ -40,7 +40,6 @@ class RecursiveGuides {
   RecursiveGuideFactory factory();
   long long calls() const;         // recursive calls guided
   GuidanceStats guidance() const;  // their model calls, summed
-  DeadlockStats deadlock() const;
 
  private:
   class Guide;
@@ -51,7 +50,6 @@ class RecursiveGuides {
   mutable std::mutex mu_;
   long long calls_ = 0;
   GuidanceStats guidance_;
-  DeadlockStats deadlock_;
 };
 
 }  // namespace lagat
