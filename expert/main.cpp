@@ -49,10 +49,15 @@ void add_search_flags(CLI::App& app, Flags& f) {
   app.add_flag("--no-multi-thread", s.no_multi_thread, "single thread (also disables refinement)");
   add_search_option(app, f, "--pibt-num", c.pibt_num, "pibt_num",
                     "PIBT samples per expansion (Monte-Carlo generation); 0: 10, or 1 when the "
-                    "agents fill at least --crowded-density of the free cells")
+                    "agents fill at least --crowded-density of the free cells or the map is "
+                    "narrow (--narrow-share)")
       ->check(CLI::Range(0, 1000));
   add_search_option(app, f, "--crowded-density", c.crowded_density, "crowded_density",
                     "--pibt-num 0: agents per free cell from which plain PIBT is used")
+      ->check(CLI::Range(0.0, 1e9));
+  add_search_option(app, f, "--narrow-share", c.narrow_share, "narrow_share",
+                    "--pibt-num 0: share of free cells with at most 2 free neighbours from "
+                    "which plain PIBT is used (above 1: never)")
       ->check(CLI::Range(0.0, 1e9));
   app.add_flag("--no-scatter", s.no_scatter, "no space-utilisation optimisation");
   add_search_option(app, f, "--scatter-margin", c.scatter_margin, "scatter_margin",

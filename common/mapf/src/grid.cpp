@@ -62,6 +62,13 @@ double Grid::obstacle_ratio() const {
   return 1.0 - static_cast<double>(num_vertices()) / static_cast<double>(num_cells());
 }
 
+double Grid::corridor_share() const {
+  if (num_vertices() == 0) return 0;
+  int narrow = 0;
+  for (const auto& nb : neighbors_) narrow += nb.size() <= 2;
+  return static_cast<double>(narrow) / num_vertices();
+}
+
 std::vector<std::string> Grid::rows() const {
   std::vector<std::string> out(height_, std::string(width_, '@'));
   for (const auto& c : cell_of_) out[c.y][c.x] = '.';

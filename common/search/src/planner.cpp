@@ -441,7 +441,8 @@ int resolved_pibt_num(const SearchConfig& cfg, const Instance& ins) {
   if (cfg.pibt_num > 0) return cfg.pibt_num;
   const int free_cells = ins.grid->num_vertices();
   const bool crowded = free_cells > 0 && ins.num_agents() >= cfg.crowded_density * free_cells;
-  return crowded ? 1 : 10;
+  const bool narrow = ins.grid->corridor_share() >= cfg.narrow_share;
+  return crowded || narrow ? 1 : 10;
 }
 
 SearchResult solve_lacam(const Instance& ins, const SearchConfig& cfg, uint64_t seed,

@@ -16,6 +16,7 @@ namespace {
 #define LAGAT_SEARCH_OPTION_FIELDS(X) \
   X(pibt_num)                         \
   X(crowded_density)                  \
+  X(narrow_share)                     \
   X(scatter_margin)                   \
   X(refiner_num)                      \
   X(refiner_group_size)               \

@@ -56,6 +56,16 @@ TEST(Grid, ComponentsSeparateIslands) {
   EXPECT_EQ(g.components()[g.vertex(3, 0)], g.components()[g.vertex(3, 2)]);
 }
 
+TEST(Grid, CorridorShareCountsCellsWithAtMostTwoFreeNeighbours) {
+  // A 3x3 room (corners: 2 free neighbours; edge middles: 3; the centre and the
+  // corridor's mouth (2,1): 4) and a corridor of 3 cells off its right side.
+  const Grid g = parse_pogema_map("...###\n......\n...###\n", "c.txt");
+  ASSERT_EQ(g.num_vertices(), 12);
+  EXPECT_NEAR(g.corridor_share(), 7.0 / 12.0, 1e-12);
+  EXPECT_EQ(parse_pogema_map("...\n...\n...\n", "r.txt").corridor_share(), 4.0 / 9.0);
+  EXPECT_EQ(Grid().corridor_share(), 0.0);
+}
+
 TEST(Grid, ParsesPogemaText) {
   const Grid g = parse_pogema_map("..#\n#..\n", "p.txt");
   EXPECT_EQ(g.width(), 3);

@@ -135,7 +135,7 @@ TEST(Planner, RecursiveHelpersWithEitherGenerationGiveValidSolutions) {
   }
 }
 
-TEST(Planner, AutoPibtNumIsPlainPibtOnlyOnCrowdedInstances) {
+TEST(Planner, AutoPibtNumIsPlainPibtOnCrowdedInstancesAndNarrowMaps) {
   const Instance sparse = test::random_instance(12, 12, 0.1, 30, 1);
   const Instance crowded = test::random_instance(8, 8, 0.1, 45, 1);
   SearchConfig cfg;
@@ -151,6 +151,22 @@ TEST(Planner, AutoPibtNumIsPlainPibtOnlyOnCrowdedInstances) {
   const auto r = solve_lacam(crowded, SearchConfig{}, 2, Deadline(1000));
   ASSERT_TRUE(r.solved());
   EXPECT_FALSE(find_violation(crowded, r.solution));
+  ASSERT_LT(sparse.grid->corridor_share(), 0.5);
+
+  // A comb of one-cell corridors: few agents, but most cells have <= 2 free neighbours.
+  const auto comb = test::grid_of(
+      {".........", ".@.@.@.@.", ".@.@.@.@.", ".@.@.@.@.", ".........", ".@.@.@.@.", "........."});
+  ASSERT_GE(comb->corridor_share(), 0.5);
+  const Instance narrow =
+      test::instance_of(comb, {{0, 0}, {8, 6}, {4, 2}}, {{8, 6}, {0, 0}, {6, 5}});
+  SearchConfig auto_cfg;
+  ASSERT_LT(narrow.num_agents(), auto_cfg.crowded_density * comb->num_vertices());
+  EXPECT_EQ(resolved_pibt_num(auto_cfg, narrow), 1);
+  auto_cfg.narrow_share = 1.01;  // never narrow
+  EXPECT_EQ(resolved_pibt_num(auto_cfg, narrow), 10);
+  const auto rn = solve_lacam(narrow, SearchConfig{}, 2, Deadline(1000));
+  ASSERT_TRUE(rn.solved());
+  EXPECT_FALSE(find_violation(narrow, rn.solution));
 }
 
 TEST(Planner, VanillaLacamIsValid) {

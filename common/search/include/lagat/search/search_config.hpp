@@ -12,10 +12,12 @@ struct SearchConfig {
   bool multi_thread = true;  // Monte-Carlo samples in parallel (TBB) and helper threads
   // Monte-Carlo configuration generation: PIBT samples per expansion. 0 = auto:
   // lacam3's 10, but plain PIBT (1) when the agents fill at least
-  // crowded_density of the free cells: there the lowest-f of ten samples is
-  // greedy and makes far longer plans (docs/search.md; lagat's addition).
+  // crowded_density of the free cells, or when at least narrow_share of the free
+  // cells are corridor cells (Grid::corridor_share): there the lowest-f of ten
+  // samples is greedy and makes longer plans (docs/search.md; lagat's addition).
   int pibt_num = 0;
   double crowded_density = 0.6;
+  double narrow_share = 0.5;
   // With a PreferenceProvider: samples 1..pibt_num-1 draw guided agents' candidate
   // orders from the model's probabilities at this temperature (Pibt::
   // set_sample_temperature); sample 0 stays the model's sorted order. 0: all sorted.
