@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "lagat/batch/solve_batch.hpp"
+#include "lagat/cli/search_options.hpp"
 #include "lagat/cli/stage_flags.hpp"
 #include "lagat/gen/layouts.hpp"
 #include "lagat/guidance/solve_runner.hpp"
@@ -84,6 +85,7 @@ struct Flags {
   int threads = 1;
   bool no_dd = false, no_lns = false, no_fallback = false, channels_last = true;
   bool no_scatter = false, no_rival_scatter = false;
+  std::vector<std::string> expert_options;  // the expert's search options given (lacam-star)
   lagat::SolveOptions base;
 };
 
@@ -99,6 +101,13 @@ std::vector<lagat::SolveOptions> solvers(const Flags& f) {
     o.rival_scatter = !f.no_rival_scatter;
     out.push_back(o);
   }
+  const bool lacam_star = std::any_of(out.begin(), out.end(), [](const lagat::SolveOptions& o) {
+    return o.kind == lagat::SolverKind::kLacamStar;
+  });
+  if (!f.expert_options.empty() && !lacam_star)
+    throw lagat::Error(f.expert_options.front() +
+                       " is one of the expert's search options: it applies to --mode lacam-star "
+                       "(lagat's search has its own options: --samples, --gate, ...)");
   if (!f.label.empty()) {
     if (out.size() != 1)
       throw lagat::Error("--label names one solver; give a single --mode with it");
@@ -371,6 +380,7 @@ void add_solver_flags(CLI::App& app, Flags& f) {
       ->check(CLI::IsMember({"soc", "loss"}))
       ->default_str(lagat::to_string(f.base.objective));
   app.add_flag("--no-dd", f.no_dd, "lagat: no deadlock detection");
+  // (the expert's other search options: lagat::SearchOptionFlags, added in main)
   app.add_option("--trace", f.trace,
                  "lagat, one instance: write a CSV per guided node and deadlock release (agents "
                  "guided/unguided, the model's top-move probabilities, depth; docs/solve.md)");
@@ -378,7 +388,9 @@ void add_solver_flags(CLI::App& app, Flags& f) {
                  "one instance, lagat/lacam/lacam-star: a warm start: RESULT (a result.txt with a "
                  "valid solution of this instance) is the first solution, refined from the start")
       ->check(CLI::ExistingFile);
-  app.add_flag("--no-lns", f.no_lns, "lagat: no LNS refinement after the first solution");
+  app.add_flag("--no-lns", f.no_lns,
+               "lagat, lacam-star: no refinement after the first solution (LNS and recursive "
+               "LaCAM* helpers; expert --no-refiner)");
   app.add_flag("--no-fallback", f.no_fallback,
                "lagat: no unguided LaCAM racing the guided search to the first solution (the "
                "paper's Algorithm 2 alone; slow with a weak model, docs/solve.md)");
@@ -400,8 +412,8 @@ void add_solver_flags(CLI::App& app, Flags& f) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--no-scatter", f.no_scatter,
-               "lagat: no space-utilisation hints for the agents on cost-to-go (on by default, as "
-               "the expert's)");
+               "lagat, lacam-star: no space-utilisation optimisation (lagat: no hints for the "
+               "agents on cost-to-go; on by default, as the expert's)");
   app.add_flag(
       "--no-rival-scatter", f.no_rival_scatter,
       "lagat: the unguided rival without space-utilisation hints (vanilla LaCAM plus swap)");
@@ -464,6 +476,8 @@ int main(int argc, char** argv) {
       "              [--samples K] [--temperature T] [--gate p] [--no-scatter]\n"
       "              [--no-rival-scatter] [--guide-share s] [--guide-recursive]\n"
       "              [--init-plan RESULT]\n"
+      "              --mode lacam-star: the expert's search options (--pibt-num n, --no-swap, "
+      "...)\n"
       "Batch:        solve --index DIR/index.csv --out DIR --mode lagat,lacam-star,... [--jobs J] "
       "[--shard i/N]\n"
       "Check:        solve check -m MAP -i SCEN -N n RESULT\n"
@@ -479,6 +493,9 @@ int main(int argc, char** argv) {
   add_instance_flags(app, f);
   add_model_flags(app, f);
   add_solver_flags(app, f);
+  lagat::SearchOptionFlags expert_search;
+  expert_search.add(app, {"objective", "scatter", "refiner"},
+                    "lacam-star: the expert's search options (as expert's; docs/search.md)");
   lagat::add_batch_flags(app, f.batch, "batch: output directory (results/, results.csv)");
   lagat::MergeFlags merge;
   lagat::add_merge_command(app, merge, "results");
@@ -493,6 +510,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     lagat::init_logging(f.instance.verbose);
+    f.base.search = expert_search.config();
+    f.expert_options = expert_search.given_names();
     set_up_backend(app, &f);
     return run(f);
   } catch (const std::exception& e) {

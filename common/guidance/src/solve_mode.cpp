@@ -1,5 +1,6 @@
 #include "lagat/guidance/solve_mode.hpp"
 
+#include "lagat/search/search_flags.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/strings.hpp"
 
@@ -27,11 +28,37 @@ std::string to_string(SolverKind k) {
   return "?";
 }
 
+namespace {
+
+// lacam-star's search settings other than the expert's defaults ("pibt_num=1 swap=0"),
+// the objective left out (it has its own suffix).
+std::string expert_changes(const SolveOptions& o) {
+  if (o.kind != SolverKind::kLacamStar) return "";
+  SearchConfig c = search_config_for(o);
+  c.objective = SearchConfig{}.objective;
+  return describe_changes(c, SearchConfig{});
+}
+
+// "pibt_num=1" -> "-pibt-num1", a switch "swap=0" -> "-no-swap", "shortcut=1" -> "-shortcut".
+std::string name_suffix(const std::string& change) {
+  const size_t eq = change.find('=');
+  std::string field = change.substr(0, eq), value = change.substr(eq + 1);
+  const bool option = search_option_fields().count(field) > 0;
+  for (char& ch : field)
+    if (ch == '_') ch = '-';
+  if (option) return "-" + field + value;
+  return value == "0" ? "-no-" + field : "-" + field;
+}
+
+}  // namespace
+
 std::string SolveOptions::name() const {
   if (!label.empty()) return label;
   std::string s = to_string(kind);
   const bool anytime = kind == SolverKind::kLagat || kind == SolverKind::kLacamStar;
   if (anytime && objective == Objective::kLoss) s += "-loss";
+  for (const std::string& change : split(expert_changes(*this), ' '))
+    if (!change.empty()) s += name_suffix(change);
   if (kind != SolverKind::kLagat) return s;
   if (!deadlock_detection)
     s += "-no-dd";
@@ -61,7 +88,8 @@ std::string describe(const SolveOptions& o) {
          " guide_recursive=" + std::to_string(o.guide_recursive) +
          " max_steps=" + std::to_string(o.max_steps) +
          " encoder_cache=" + std::to_string(o.encoder_cache) +
-         " objective=" + lagat::to_string(o.objective);
+         " objective=" + lagat::to_string(o.objective) +
+         (expert_changes(o).empty() ? "" : " search=[" + expert_changes(o) + "]");
 }
 
 SearchConfig search_config_for(const SolveOptions& o) {
@@ -69,8 +97,10 @@ SearchConfig search_config_for(const SolveOptions& o) {
     case SolverKind::kLacam:
       return SearchConfig::vanilla();
     case SolverKind::kLacamStar: {
-      SearchConfig c;
+      SearchConfig c = o.search;
       c.objective = o.objective;
+      if (!o.scatter) c.scatter = false;
+      if (!o.lns) c.refiner = false;
       return c;
     }
     case SolverKind::kCsPibt:

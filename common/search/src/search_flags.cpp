@@ -104,6 +104,14 @@ std::string describe(const SearchConfig& c) {
   return o.str();
 }
 
+std::string describe_changes(const SearchConfig& c, const SearchConfig& base) {
+  std::istringstream a(describe(c)), b(describe(base));
+  std::string x, y, out;
+  while (a >> x && b >> y)  // the same fields in the same order
+    if (x != y) out += (out.empty() ? "" : " ") + x;
+  return out;
+}
+
 bool operator==(const SearchConfig& a, const SearchConfig& b) { return describe(a) == describe(b); }
 
 }  // namespace lagat

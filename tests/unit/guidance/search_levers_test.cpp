@@ -9,6 +9,7 @@
 #include "lagat/mapf/solution.hpp"
 #include "lagat/search/hnode.hpp"
 #include "lagat/search/pibt.hpp"
+#include "lagat/search/search_flags.hpp"
 
 namespace lagat {
 namespace {
@@ -155,6 +156,35 @@ TEST(SearchLevers, NamesAndSearchConfig) {
   o.temperature = 0.5;  // no samples to draw: the temperature does not apply
   EXPECT_DOUBLE_EQ(search_config_for(o).guided_sample_temperature, 0);
   EXPECT_EQ(o.name(), "lagat-gate0.3-guided0.2");
+}
+
+// solve --mode lacam-star with the expert's search options: the search they ask for, a
+// name that says how it differs from the expert's defaults, and the settings recording it.
+TEST(SearchLevers, LacamStarTakesTheExpertsSearchOptions) {
+  SolveOptions o;
+  o.kind = SolverKind::kLacamStar;
+  EXPECT_TRUE(search_config_for(o) == SearchConfig{});
+  EXPECT_EQ(o.name(), "lacam-star");
+  EXPECT_EQ(describe(o).find("search="), std::string::npos);
+  o.search.pibt_num = 10;
+  o.search.swap = false;
+  o.scatter = false;  // solve's --no-scatter: the same switch for lagat and lacam-star
+  o.objective = Objective::kLoss;
+  const SearchConfig c = search_config_for(o);
+  EXPECT_EQ(c.pibt_num, 10);
+  EXPECT_FALSE(c.swap || c.scatter);
+  EXPECT_TRUE(c.refiner);
+  EXPECT_EQ(c.objective, Objective::kLoss);
+  EXPECT_EQ(o.name(), "lacam-star-loss-no-swap-no-scatter-pibt-num10");
+  EXPECT_NE(describe(o).find(" search=[swap=0 scatter=0 pibt_num=10]"), std::string::npos)
+      << describe(o);
+  o.lns = false;
+  EXPECT_FALSE(search_config_for(o).refiner);
+  // lagat's search ignores the expert's settings (it has its own levers).
+  o.kind = SolverKind::kLagat;
+  o.lns = true;
+  EXPECT_EQ(search_config_for(o).pibt_num, 1);
+  EXPECT_EQ(describe(o).find("search="), std::string::npos);
 }
 
 }  // namespace

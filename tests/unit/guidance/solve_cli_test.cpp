@@ -120,6 +120,31 @@ TEST_F(SolveCli, ExpertNoAllIsSolveModeLacam) {
   EXPECT_EQ(solution_of(a), solution_of(b));
 }
 
+// solve --mode lacam-star takes the expert's search options: the same search as expert
+// with them (same first solution for the same seed), named after what differs.
+TEST_F(SolveCli, LacamStarTakesTheExpertsSearchOptions) {
+  const std::string expert_bin = test::bin_dir() + "/expert";
+  if (!std::filesystem::exists(expert_bin)) GTEST_SKIP() << "expert binary not built";
+  const std::string flags = " --no-star --pibt-num 10 --no-swap -N 4 -t 2 -s 3";
+  const std::string a = dir.path() + "/expert.txt", b = dir.path() + "/star.txt";
+  std::string out;
+  ASSERT_EQ(
+      test::run_command(expert_bin + " -m " + map + " -i " + scen_a + flags + " -o " + a, &out), 0)
+      << out;
+  int rc = 0;
+  out = run("-m " + map + " -i " + scen_a + flags + " --mode lacam-star -o " + b, &rc);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_FALSE(solution_of(a).empty());
+  EXPECT_EQ(solution_of(a), solution_of(b));
+  std::ifstream f(b);
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("solver=lacam-star-no-star-no-swap-pibt-num10\n"), std::string::npos) << text;
+  // Not for the other modes (lagat's search has its own levers).
+  out = run("-m " + map + " -i " + scen_a + " -N 4 --mode lacam --pibt-num 10", &rc);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find("--pibt-num is one of the expert's search options"), std::string::npos) << out;
+}
+
 // Built-in map names work wherever a map is expected: expert -m and solve check -m.
 TEST_F(SolveCli, BuiltInMapNamesWorkInExpertAndCheck) {
   const std::string bin = test::bin_dir();

@@ -66,5 +66,15 @@ TEST(SearchFlags, DescribeNamesEveryFieldExactly) {
   EXPECT_NE(describe(other).find(" objective=loss "), std::string::npos);
 }
 
+TEST(SearchFlags, DescribeChangesNamesOnlyTheFieldsThatDiffer) {
+  const SearchConfig base;
+  EXPECT_EQ(describe_changes(base, base), "");
+  SearchConfig c = base;
+  c.pibt_num = 1;
+  c.swap = false;
+  EXPECT_EQ(describe_changes(c, base), "swap=0 pibt_num=1");  // describe()'s order
+  EXPECT_EQ(describe_changes(base, c), "swap=1 pibt_num=0");
+}
+
 }  // namespace
 }  // namespace lagat

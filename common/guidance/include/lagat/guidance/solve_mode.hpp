@@ -39,6 +39,9 @@ struct SolveOptions {
   size_t encoder_cache = EncoderCache::kDefaultCapacity;  // lagat, cspibt: 0 off (exact)
   // lagat, lacam-star: what picks the answer (SearchConfig::objective; loss = lacam3's)
   Objective objective = SearchConfig{}.objective;
+  // lacam-star: the expert's search (solve's expert options, as expert takes them); its
+  // objective, scatter and refiner come from `objective`, `scatter` and `lns` above.
+  SearchConfig search;
   std::string label;  // solver name in outputs; empty: name()
   // lagat, lacam, lacam-star: a warm start (Planner::set_initial_solution), a valid
   // solution of the one instance solved (solve --init-plan); nullptr: none.
@@ -47,7 +50,9 @@ struct SolveOptions {
   // lagat, lagat-no-dd, lagat-dd1, lagat-no-lns, lagat-no-fallback, lagat-mc4, lagat-mc4-t0.5,
   // lagat-gate0.3, lagat-no-scatter, lagat-no-rival-scatter, lagat-guided0.2, lacam, lacam-star,
   // cspibt ...
-  // (with the loss objective lagat and lacam-star get "-loss" appended)
+  // (with the loss objective lagat and lacam-star get "-loss" appended; lacam-star with
+  // other search settings than the expert's defaults gets them appended, e.g.
+  // lacam-star-pibt-num10-no-swap)
   std::string name() const;
   bool needs_model() const { return kind == SolverKind::kLagat || kind == SolverKind::kCsPibt; }
 };

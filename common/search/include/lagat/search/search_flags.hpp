@@ -31,6 +31,9 @@ SearchConfig to_search_config(const SearchFlags& flags);
 // Every field as "name=value" separated by spaces (doubles exact): what a batch
 // table's settings record, and what equality compares.
 std::string describe(const SearchConfig& c);
+// The fields in which `c` differs from `base`, as describe() writes them, in its order
+// ("pibt_num=1 swap=0"); empty when they are equal.
+std::string describe_changes(const SearchConfig& c, const SearchConfig& base);
 bool operator==(const SearchConfig& a, const SearchConfig& b);
 inline bool operator!=(const SearchConfig& a, const SearchConfig& b) { return !(a == b); }
 

@@ -1,0 +1,147 @@
+#pragma once
+// The expert's search options (lacam3's switches and numeric options, docs/search.md)
+// registered once for every front end: expert takes all of them; solve takes them for
+// --mode lacam-star and keeps its own --objective, --no-scatter and --no-lns, which
+// mean the same for lagat and lacam-star. Header-only (CLI11); lagat_cli.
+#include <CLI/CLI.hpp>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lagat/cli/validators.hpp"
+#include "lagat/search/search_flags.hpp"
+
+namespace lagat {
+
+class SearchOptionFlags {
+ public:
+  SearchOptionFlags() = default;
+  SearchOptionFlags(const SearchOptionFlags&) = delete;  // the app holds references into it
+  SearchOptionFlags& operator=(const SearchOptionFlags&) = delete;
+
+  // Registers the options on `app`, all but the `shared` ones ("objective", "scatter",
+  // "refiner": the front end has its own option for these SearchConfig fields); a
+  // non-empty `group` is their heading in --help.
+  void add(CLI::App& app, const std::set<std::string>& shared = {},
+           const std::string& group = "") {
+    auto& s = flags_;
+    auto& c = s.values;
+    add_switch(app, "--no-all", s.no_all,
+               "vanilla LaCAM: every option below off (options given still apply)");
+    add_switch(app, "--no-star", s.no_star, "stop at the first solution (no anytime LaCAM*)");
+    add_switch(app, "--no-swap", s.no_swap, "no swap operation in PIBT");
+    add_switch(app, "--no-multi-thread", s.no_multi_thread,
+               "single thread (also disables refinement)");
+    add_option(app, "--pibt-num", c.pibt_num, "pibt_num",
+               "PIBT samples per expansion (Monte-Carlo generation); 0: 10, or 1 when the "
+               "agents fill at least --crowded-density of the free cells or the map is "
+               "narrow (--narrow-share)")
+        ->check(CLI::Range(0, 1000));
+    add_option(app, "--crowded-density", c.crowded_density, "crowded_density",
+               "--pibt-num 0: agents per free cell from which plain PIBT is used")
+        ->check(CLI::Range(0.0, 1e9));
+    add_option(app, "--narrow-share", c.narrow_share, "narrow_share",
+               "--pibt-num 0: share of free cells with at most 2 free neighbours from which "
+               "plain PIBT is used (above 1: never)")
+        ->check(CLI::Range(0.0, 1e9));
+    if (shared.count("scatter") == 0)
+      add_switch(app, "--no-scatter", s.no_scatter, "no space-utilisation optimisation");
+    add_option(app, "--scatter-margin", c.scatter_margin, "scatter_margin",
+               "SUO path length margin");
+    if (shared.count("refiner") == 0)
+      add_switch(app, "--no-refiner", s.no_refiner,
+                 "no LNS refinement / recursive LaCAM* helpers");
+    add_option(app, "--refiner-num", c.refiner_num, "refiner_num",
+               "helper threads (0: spare hardware threads)")
+        ->check(nonnegative());
+    add_option(app, "--refiner-group-size", c.refiner_group_size, "refiner_group_size",
+               "LNS: most agents replanned in one step")
+        ->check(positive());
+    add_option(app, "--refiner-sipp-max-nodes", c.refiner_sipp_max_nodes,
+               "refiner_sipp_max_nodes", "LNS: SIPP label budget per agent")
+        ->check(positive());
+    if (shared.count("objective") == 0) {
+      auto* objective =
+          app.add_option_function<std::string>(
+                 "--objective", [&c](const std::string& v) { c.objective = parse_objective(v); },
+                 "what picks the answer: soc (sum of costs; the helpers end with SoC refinement) "
+                 "or loss (lacam3's sum_of_loss); the search itself always minimises loss")
+              ->check(CLI::IsMember({"soc", "loss"}))
+              ->default_str(to_string(c.objective));
+      options_.emplace_back(objective, "objective");
+    }
+    add_option(app, "--soc-polish-share", c.soc_polish_share, "soc_polish_share",
+               "with --objective soc: share of the time limit (at its end) the helpers spend on "
+               "SoC refinement")
+        ->check(CLI::Range(0.0, 1.0));
+    add_option(app, "--recursive-rate", c.recursive_rate, "recursive_rate",
+               "share of helper jobs that are recursive LaCAM*")
+        ->check(CLI::Range(0.0, 1.0));
+    add_option(app, "--recursive-pibt-num", c.recursive_pibt_num, "recursive_pibt_num",
+               "PIBT samples in recursive calls (0: --pibt-num)")
+        ->check(CLI::Range(0, 1000));
+    add_switch(
+        app, "--no-recursive-adaptive", s.no_recursive_adaptive,
+        "keep the recursive share at --recursive-rate (no adaptation to what each job removes)");
+    add_option(app, "--recursive-rate-max", c.recursive_rate_max, "recursive_rate_max",
+               "adaptive recursive share: highest")
+        ->check(CLI::Range(0.0, 1.0));
+    add_option(app, "--recursive-time-limit", c.recursive_time_limit_ms,
+               "recursive_time_limit_ms", "ms per recursive call");
+    add_option(app, "--recursive-time-share", c.recursive_time_share, "recursive_time_share",
+               "a recursive call gets at most this share of the time limit")
+        ->check(CLI::Range(0.0, 1.0));
+    add_option(app, "--random-insert-prob1", c.random_insert_prob1, "random_insert_prob1",
+               "push the start node on re-discovery")
+        ->check(CLI::Range(0.0, 1.0));
+    add_option(app, "--random-insert-prob2", c.random_insert_prob2, "random_insert_prob2",
+               "expand a random node after a solution")
+        ->check(CLI::Range(0.0, 1.0));
+    add_switch(app, "--random-insert-init-node", s.random_insert_init_node,
+               "reinsert the start node instead");
+    add_option(app, "--checkpoints-duration", c.checkpoints_duration_ms,
+               "checkpoints_duration_ms", "ms between cost checkpoints");
+    if (group.empty()) return;
+    for (const auto& [option, field] : options_) option->group(group);
+    for (CLI::Option* option : switches_) option->group(group);
+  }
+
+  // After parsing: whether any of these options was on the command line, and their names.
+  bool any_given() const { return !given_names().empty(); }
+  std::vector<std::string> given_names() const {
+    std::vector<std::string> names;
+    for (const auto& [option, field] : options_)
+      if (option->count() > 0) names.push_back(option->get_name());
+    for (const CLI::Option* option : switches_)
+      if (option->count() > 0) names.push_back(option->get_name());
+    return names;
+  }
+
+  // After parsing: the SearchConfig the command line asks for (SearchConfig{} where
+  // nothing was given).
+  SearchConfig config() const {
+    SearchFlags s = flags_;
+    for (const auto& [option, field] : options_)
+      if (option->count() > 0) s.given.insert(field);
+    return to_search_config(s);
+  }
+
+ private:
+  template <class T>
+  CLI::Option* add_option(CLI::App& app, const std::string& name, T& value,
+                          const std::string& field, const std::string& help) {
+    CLI::Option* o = app.add_option(name, value, help)->capture_default_str();
+    options_.emplace_back(o, field);
+    return o;
+  }
+  void add_switch(CLI::App& app, const std::string& name, bool& value, const std::string& help) {
+    switches_.push_back(app.add_flag(name, value, help));
+  }
+
+  SearchFlags flags_;  // CLI11 holds references into it: never copied
+  std::vector<std::pair<CLI::Option*, std::string>> options_;  // option, SearchConfig field
+  std::vector<CLI::Option*> switches_;
+};
+
+}  // namespace lagat
