@@ -11,9 +11,10 @@
 #       [--out /tmp/lagat-solve-bench]
 # Solvers: lagat (the model solve picks: the shipped one fine-tuned on the map, else
 # magat-quick), lagat-pretrained (models/magat-quick), lacam-star, lacam. Each --variant runs
-# `solve --mode lagat --label NAME FLAGS` beside them (an ablation, e.g.
-# --variant "lagat-mc4=--samples 4"). --solve-args go to every run. With lacam-star among the
-# solvers it ends with bench/paired.py: each solver against lacam-star, instance by instance.
+# `solve --mode lagat --label NAME FLAGS` beside them (an ablation, e.g. --variant
+# "lagat-mc4=--samples 4"; FLAGS with a --mode run that mode, e.g. an expert variant:
+# --variant "star-mc10=--mode lacam-star --pibt-num 10"). --solve-args go to every run. With
+# lacam-star among the solvers it ends with bench/paired.py: each solver against lacam-star.
 # The issue's run: the defaults (11 rows x 3 solvers x 4 instances x 30 s, about 66 min).
 set -euo pipefail
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
@@ -50,7 +51,8 @@ for s in "${SOLVER_LIST[@]}"; do
 done
 for v in "${VARIANTS[@]}"; do
   [[ "$v" == *=* ]] || { echo "solve_bench.sh: --variant wants NAME=FLAGS, got '$v'" >&2; exit 2; }
-  runs+=("${v%%=*}=--mode lagat --label ${v%%=*} ${v#*=}")
+  mode="--mode lagat "; [[ " ${v#*=} " == *" --mode "* ]] && mode=""  # FLAGS may pick the mode
+  runs+=("${v%%=*}=${mode}--label ${v%%=*} ${v#*=}")
 done
 # map:agents rows
 rows=()
