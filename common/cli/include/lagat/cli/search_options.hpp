@@ -107,8 +107,7 @@ class SearchOptionFlags {
     for (CLI::Option* option : switches_) option->group(group);
   }
 
-  // After parsing: whether any of these options was on the command line, and their names.
-  bool any_given() const { return !given_names().empty(); }
+  // After parsing: the names of those on the command line (empty: none given).
   std::vector<std::string> given_names() const {
     std::vector<std::string> names;
     for (const auto& [option, field] : options_)
