@@ -23,8 +23,7 @@ class SearchOptionFlags {
   // Registers the options on `app`, all but the `shared` ones ("objective", "scatter",
   // "refiner": the front end has its own option for these SearchConfig fields); a
   // non-empty `group` is their heading in --help.
-  void add(CLI::App& app, const std::set<std::string>& shared = {},
-           const std::string& group = "") {
+  void add(CLI::App& app, const std::set<std::string>& shared = {}, const std::string& group = "") {
     auto& s = flags_;
     auto& c = s.values;
     add_switch(app, "--no-all", s.no_all,
@@ -50,16 +49,15 @@ class SearchOptionFlags {
     add_option(app, "--scatter-margin", c.scatter_margin, "scatter_margin",
                "SUO path length margin");
     if (shared.count("refiner") == 0)
-      add_switch(app, "--no-refiner", s.no_refiner,
-                 "no LNS refinement / recursive LaCAM* helpers");
+      add_switch(app, "--no-refiner", s.no_refiner, "no LNS refinement / recursive LaCAM* helpers");
     add_option(app, "--refiner-num", c.refiner_num, "refiner_num",
                "helper threads (0: spare hardware threads)")
         ->check(nonnegative());
     add_option(app, "--refiner-group-size", c.refiner_group_size, "refiner_group_size",
                "LNS: most agents replanned in one step")
         ->check(positive());
-    add_option(app, "--refiner-sipp-max-nodes", c.refiner_sipp_max_nodes,
-               "refiner_sipp_max_nodes", "LNS: SIPP label budget per agent")
+    add_option(app, "--refiner-sipp-max-nodes", c.refiner_sipp_max_nodes, "refiner_sipp_max_nodes",
+               "LNS: SIPP label budget per agent")
         ->check(positive());
     if (shared.count("objective") == 0) {
       auto* objective =
@@ -87,8 +85,8 @@ class SearchOptionFlags {
     add_option(app, "--recursive-rate-max", c.recursive_rate_max, "recursive_rate_max",
                "adaptive recursive share: highest")
         ->check(CLI::Range(0.0, 1.0));
-    add_option(app, "--recursive-time-limit", c.recursive_time_limit_ms,
-               "recursive_time_limit_ms", "ms per recursive call");
+    add_option(app, "--recursive-time-limit", c.recursive_time_limit_ms, "recursive_time_limit_ms",
+               "ms per recursive call");
     add_option(app, "--recursive-time-share", c.recursive_time_share, "recursive_time_share",
                "a recursive call gets at most this share of the time limit")
         ->check(CLI::Range(0.0, 1.0));
@@ -100,8 +98,8 @@ class SearchOptionFlags {
         ->check(CLI::Range(0.0, 1.0));
     add_switch(app, "--random-insert-init-node", s.random_insert_init_node,
                "reinsert the start node instead");
-    add_option(app, "--checkpoints-duration", c.checkpoints_duration_ms,
-               "checkpoints_duration_ms", "ms between cost checkpoints");
+    add_option(app, "--checkpoints-duration", c.checkpoints_duration_ms, "checkpoints_duration_ms",
+               "ms between cost checkpoints");
     if (group.empty()) return;
     for (const auto& [option, field] : options_) option->group(group);
     for (CLI::Option* option : switches_) option->group(group);
