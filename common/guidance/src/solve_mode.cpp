@@ -77,6 +77,7 @@ std::string SolveOptions::name() const {
 }
 
 std::string describe(const SolveOptions& o) {
+  const std::string changes = expert_changes(o);
   return "kind=" + to_string(o.kind) +
          " deadlock_detection=" + std::to_string(o.deadlock_detection) +
          " dd_depth=" + std::to_string(o.dd_depth) + " lns=" + std::to_string(o.lns) +
@@ -89,7 +90,7 @@ std::string describe(const SolveOptions& o) {
          " max_steps=" + std::to_string(o.max_steps) +
          " encoder_cache=" + std::to_string(o.encoder_cache) +
          " objective=" + lagat::to_string(o.objective) +
-         (expert_changes(o).empty() ? "" : " search=[" + expert_changes(o) + "]");
+         (changes.empty() ? "" : " search=[" + changes + "]");
 }
 
 SearchConfig search_config_for(const SolveOptions& o) {
