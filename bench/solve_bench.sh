@@ -10,7 +10,8 @@
 #       [--variant NAME=FLAGS ...] [--solve-args "..."] [--jobs 1] [--bin build/bin]
 #       [--out /tmp/lagat-solve-bench]
 # Solvers: lagat (the model solve picks: the shipped one fine-tuned on the map, else
-# magat-quick), lagat-pretrained (models/magat-quick), lacam-star, lacam. Each --variant runs
+# magat-2k), lagat-pretrained (models/magat-2k, the fine-tunes' base; magat-quick before
+# 2026-12-21), lacam-star, lacam. Each --variant runs
 # `solve --mode lagat --label NAME FLAGS` beside them (an ablation, e.g. --variant
 # "lagat-mc4=--samples 4"; FLAGS with a --mode run that mode, e.g. an expert variant:
 # --variant "star-mc10=--mode lacam-star --pibt-num 10"). --solve-args go to every run. With
@@ -30,13 +31,13 @@ while [[ $# -gt 0 ]]; do
     --sparse-agents) SPARSE_AGENTS="$2"; shift 2;; --solvers) SOLVERS="$2"; shift 2;;
     --variant) VARIANTS+=("$2"); shift 2;; --solve-args) SOLVE_ARGS="$2"; shift 2;;
     --jobs) JOBS="$2"; shift 2;;
-    -h|--help) sed -n 2,18p "$0"; exit 0;;
+    -h|--help) sed -n 2,19p "$0"; exit 0;;
     *) echo "solve_bench.sh: unknown argument '$1' (see --help)" >&2; exit 2;;
   esac
 done
 PY=python3; [[ -x /usr/bin/python3 ]] && PY=/usr/bin/python3
 OUT="$(realpath -m "$OUT")"; BIN="$(realpath -m "$BIN")"  # solve runs in ROOT (its models/)
-PRETRAINED="$ROOT/models/magat-quick/model.pt"
+PRETRAINED="$ROOT/models/magat-2k/model.pt"
 # name=solve flags, one per solver run
 runs=()
 IFS=',' read -ra SOLVER_LIST <<< "$SOLVERS"

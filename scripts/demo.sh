@@ -2,7 +2,7 @@
 # The main job on an embedded default: installs what is missing, builds, makes
 # dense instances on the built-in dense-warehouse layout (our own generator; no
 # external files), solves them with LaGAT (with the shipped model solve picks for the
-# map: models/dense-warehouse, fine-tuned on it; models/magat-quick on maps without
+# map: models/dense-warehouse, fine-tuned on it; models/magat-2k on maps without
 # one) and with the lacam3-class expert, checks every solution
 # with `solve check`, and prints a table.
 #   scripts/demo.sh [--map dense-warehouse] [--agents 32,64] [--per 2] [--time 10] [--out demo-out]

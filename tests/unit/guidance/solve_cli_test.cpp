@@ -11,6 +11,7 @@
 #include "lagat/guidance/solve_mode.hpp"
 #include "lagat/mapf/grid.hpp"
 #include "lagat/mapf/result_io.hpp"
+#include "lagat/model/model_catalog.hpp"
 #include "lagat/model/model_metadata.hpp"
 #include "lagat/search/search_flags.hpp"
 #include "lagat/util/atomic_file.hpp"
@@ -378,7 +379,13 @@ TEST_F(SolveCli, SolvePicksTheShippedFineTunedModels) {
       "-m " + map + " -i " + scen_a + " -N 4 -t 1 --models-dir " + models.string() + " -o " + other,
       &rc);
   ASSERT_EQ(rc, 0) << out;
-  EXPECT_EQ(*read_result(other).find("model_choice"), "pre-trained");
+  const ResultFile r = read_result(other);
+  EXPECT_EQ(*r.find("model_choice"), "pre-trained");
+  // The default is shipped: models/<kPretrainedModel>/ with both backends' files.
+  EXPECT_NE(r.find("model")->find(std::string(kPretrainedModel) + "/model.pt"), std::string::npos)
+      << *r.find("model");
+  EXPECT_TRUE(fs::exists(models / kPretrainedModel / "model.h5"));
+  EXPECT_TRUE(fs::exists(models / kPretrainedModel / "model.json"));
 }
 
 TEST_F(SolveCli, TraceRecordsTheLagatSearchAndRenderOutlinesReleasedAgents) {
@@ -478,13 +485,13 @@ TEST_F(SolveCli, InferenceBackends) {
 
 // Without --model, solve takes the model of --models-dir fine-tuned on the input map
 // (model.json's target_map.fingerprint, whatever the map file is called),
-// else the pre-trained magat-quick, and says which in its log and result.txt.
+// else the pre-trained default (kPretrainedModel), and says which in its log and result.txt.
 TEST_F(SolveCli, PicksTheModelFineTunedOnTheInputMap) {
   namespace fs = std::filesystem;
   const fs::path shipped = fs::path(__FILE__).parent_path() / "../../../models/magat-quick";
   if (!fs::exists(shipped / "model.h5")) GTEST_SKIP() << "no shipped model";
   const fs::path models = dir.path() + "/models";
-  for (const char* name : {"magat-quick", "tuned-m"}) {
+  for (const char* name : {kPretrainedModel, "tuned-m"}) {
     fs::create_directories(models / name);
     for (const char* f : {"model.pt", "model.h5", "model.json"})
       fs::copy_file(shipped / f, models / name / f);
@@ -498,7 +505,7 @@ TEST_F(SolveCli, PicksTheModelFineTunedOnTheInputMap) {
   other_text[other_text.find("......@.") + 5] = '@';  // (5, 7)
   const std::string other = dir.file("other.map", other_text);
   const std::pair<std::string, std::string> cases[] = {
-      {map, "tuned-m"}, {renamed, "tuned-m"}, {other, "magat-quick"}};
+      {map, "tuned-m"}, {renamed, "tuned-m"}, {other, kPretrainedModel}};
   for (const auto& [m, expected] : cases) {
     const std::string result = dir.path() + "/pick.txt";
     int rc = 0;
@@ -532,7 +539,8 @@ TEST_F(SolveCli, PicksTheModelFineTunedOnTheInputMap) {
   EXPECT_NE(read_file(dir.path() + "/batch/results/lagat/i1.txt").find("model_choice=fine-tuned"),
             std::string::npos);
   out = run("-m " + map + " -i " + scen_a + " -N 4 -t 1 -o " + dir.path() + "/given.txt --model " +
-                (models / "magat-quick/model.pt").string() + " --models-dir " + models.string(),
+                (models / kPretrainedModel / "model.pt").string() + " --models-dir " +
+                models.string(),
             &rc);
   ASSERT_EQ(rc, 0) << out;
   EXPECT_NE(read_file(dir.path() + "/given.txt").find("model_choice=given"), std::string::npos);

@@ -15,6 +15,10 @@ namespace lagat {
 // several, or before model.json recorded it).
 std::string target_map_fingerprint(const ModelMetadata& m);
 
+// The shipped pre-trained model solve takes when none was fine-tuned on the map:
+// models/<kPretrainedModel>/ (docs/model.md, "A longer pre-training run").
+inline constexpr const char* kPretrainedModel = "magat-2k";
+
 struct ModelChoice {
   std::string path;         // DIR/model.pt
   bool fine_tuned = false;  // trained on this very map
