@@ -120,7 +120,7 @@ std::vector<lagat::SolveOptions> solvers(const Flags& f) {
 // map_fingerprint), else the pre-trained default (nullptr grid: the default).
 void pick_model(Flags* f, const lagat::Grid* grid) {
   if (!f->model.empty()) return;
-  const std::string pretrained = f->models_dir + "/" + lagat::kPretrainedModel + "/model.pt";
+  const std::string pretrained = lagat::pretrained_model_path(f->models_dir);
   const lagat::ModelChoice c = grid != nullptr
                                    ? lagat::choose_model(f->models_dir, *grid, pretrained)
                                    : lagat::ModelChoice{pretrained, false, ""};
@@ -344,8 +344,8 @@ void add_model_flags(CLI::App& app, Flags& f) {
   app.add_option("--model", f.model,
                  "model for lagat and cspibt: DIR/model.pt or DIR (model.json beside it; the eigen "
                  "backend reads model.h5, torch model.pt). Default: the model in --models-dir "
-                 "fine-tuned on the input map (matched by its cells), else MODELS_DIR/" +
-                     std::string(lagat::kPretrainedModel) + "/model.pt");
+                 "fine-tuned on the input map (matched by its cells), else " +
+                     lagat::pretrained_model_path("MODELS_DIR"));
   app.add_option("--models-dir", f.models_dir,
                  "where the shipped models are (each DIR/model.json; relative to the working "
                  "directory)")

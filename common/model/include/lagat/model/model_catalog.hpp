@@ -19,6 +19,11 @@ std::string target_map_fingerprint(const ModelMetadata& m);
 // models/<kPretrainedModel>/ (docs/model.md, "A longer pre-training run").
 inline constexpr const char* kPretrainedModel = "magat-2k";
 
+// models_dir/<kPretrainedModel>/model.pt: choose_model's fallback and solve's --help.
+inline std::string pretrained_model_path(const std::string& models_dir) {
+  return models_dir + "/" + kPretrainedModel + "/model.pt";
+}
+
 struct ModelChoice {
   std::string path;         // DIR/model.pt
   bool fine_tuned = false;  // trained on this very map
