@@ -19,13 +19,6 @@ namespace {
 
 using namespace lagat;
 
-Neighborhood parse_neighborhood(const std::string& s) {
-  for (Neighborhood n : {Neighborhood::kAdaptive, Neighborhood::kRandom, Neighborhood::kAgentWalk,
-                         Neighborhood::kMapArea})
-    if (s == to_string(n)) return n;
-  throw Error("unknown neighbourhood '" + s + "' (adaptive, random, agent-walk, map-area)");
-}
-
 struct Row {
   std::string mode;
   long long iterations = 0;
@@ -77,7 +70,7 @@ int main(int argc, char** argv) {
   std::vector<int> agents{100, 200, 300};
   double seconds = 2;
   uint64_t seed = 0;
-  int group = 8;  // the table in docs/refine.md (the search's helpers use 30, lacam3's)
+  int group = 8;  // the table in docs/refine.md and the search's default (lacam3: 30)
   std::vector<std::string> modes{"adaptive", "random"};
   std::string objective_name = "loss";
   std::vector<std::string> starts{

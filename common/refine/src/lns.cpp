@@ -12,11 +12,14 @@ LnsSession::LnsSession(const Instance& ins, const DistTable& dist, const Solutio
       cfg_(cfg),
       ct_(ins.grid->num_vertices()),
       sipp_(*ins.grid),
-      selector_(dist, ins.num_agents()) {
+      selector_(dist, ins.num_agents(),
+                GroupRules{cfg.min_group_size, cfg.max_group_size, cfg.group_size_rule,
+                           cfg.seed_rule, cfg.seed_top_k}) {
   reset(sol);
 }
 
 void LnsSession::reset(const Solution& sol) {
+  last_accepted_ = false;
   for (size_t i = 0; i < paths_.size(); ++i) ct_.clear(static_cast<int>(i), paths_[i]);
   paths_ = to_paths(sol);
   const int n = ins_.num_agents();
@@ -32,11 +35,35 @@ void LnsSession::reset(const Solution& sol) {
   }
 }
 
-int LnsSession::draw_group_size(std::mt19937_64& rng) const {
-  const int n = ins_.num_agents();
-  const int hi = std::clamp(cfg_.max_group_size, 1, n);
-  const int lo = std::clamp(cfg_.min_group_size, 1, hi);
-  return std::uniform_int_distribution<int>(lo, hi)(rng);
+void LnsSession::assign(const std::vector<int>& agents, const Paths& source) {
+  // The table holds one agent per (vertex, time): clear every old path before the new
+  // ones go in, as a new path may cross another agent's old one.
+  for (int agent : agents) ct_.clear(agent, paths_[agent]);
+  for (int agent : agents) {
+    paths_[agent] = source[agent];
+    ct_.enroll(agent, paths_[agent]);
+    total_cost_ -= cost_[agent];
+    cost_[agent] = agent_cost(paths_[agent]);
+    delay_[agent] = cost_[agent] - dist_.get(agent, ins_.starts[agent]);
+    total_cost_ += cost_[agent];
+  }
+  last_accepted_ = false;
+}
+
+void LnsSession::undo_last_step() {
+  if (!last_accepted_) return;
+  last_accepted_ = false;
+  const int m = static_cast<int>(group_.size());
+  for (int k = 0; k < m; ++k) ct_.clear(group_[k], paths_[group_[k]]);
+  for (int k = 0; k < m; ++k) {
+    const int agent = group_[k];
+    paths_[agent].swap(new_paths_[k]);
+    ct_.enroll(agent, paths_[agent]);
+    total_cost_ -= cost_[agent];
+    cost_[agent] = agent_cost(paths_[agent]);
+    delay_[agent] = cost_[agent] - dist_.get(agent, ins_.starts[agent]);
+    total_cost_ += cost_[agent];
+  }
 }
 
 // Undoes a failed or worse replan: the first `replanned` members got new paths.
@@ -47,11 +74,14 @@ void LnsSession::restore(int replanned) {
 
 LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) {
   ++steps_;
+  last_accepted_ = false;
   LnsStepResult res;
   res.cost_before = res.cost_after = total_cost_;
   if (ins_.num_agents() == 0) return res;
-  const int size = draw_group_size(rng);
-  res.neighborhood = selector_.pick(cfg_.neighborhood, size, paths_, delay_, ct_, rng, &group_);
+  // The step's work for the bandits: SIPP expansions (deterministic, unlike time).
+  const long long expansions_before = sipp_.expansions();
+  auto work = [&] { return static_cast<double>(sipp_.expansions() - expansions_before + 1); };
+  res.neighborhood = selector_.pick(cfg_.neighborhood, paths_, delay_, ct_, rng, &group_);
   std::shuffle(group_.begin(), group_.end(), rng);
   const int m = static_cast<int>(group_.size());
   res.group_size = m;
@@ -81,7 +111,7 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
   }
   if (replanned < m || new_cost > old_cost) {
     restore(replanned);
-    selector_.report(res.neighborhood, 0, m);
+    selector_.report(0, work());
     return res;
   }
   for (int k = 0; k < m; ++k) {
@@ -91,8 +121,9 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
     delay_[agent] = cost_[agent] - dist_.get(agent, ins_.starts[agent]);
   }
   total_cost_ += new_cost - old_cost;
-  selector_.report(res.neighborhood, old_cost - new_cost, m);
+  selector_.report(old_cost - new_cost, work());
   res.accepted = true;
+  last_accepted_ = true;
   res.cost_after = total_cost_;
   return res;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "lagat/util/error.hpp"
+
 namespace lagat {
 
 namespace {
@@ -26,18 +28,62 @@ const char* to_string(Neighborhood n) {
       return "agent-walk";
     case Neighborhood::kMapArea:
       return "map-area";
+    case Neighborhood::kBandit:
+      return "bandit";
   }
   return "?";
 }
 
-GroupSelector::GroupSelector(const DistTable& dist, int num_agents)
+const char* to_string(GroupSizeRule r) {
+  return r == GroupSizeRule::kBandit ? "bandit" : "uniform";
+}
+
+const char* to_string(SeedRule r) { return r == SeedRule::kThompson ? "thompson" : "tournament"; }
+
+namespace {
+template <class E>
+E parse_choice(const std::string& name, std::initializer_list<E> all, const char* what) {
+  std::string valid;
+  for (E e : all) {
+    if (name == to_string(e)) return e;
+    valid += std::string(valid.empty() ? "" : ", ") + to_string(e);
+  }
+  throw Error(std::string("unknown ") + what + " '" + name + "' (valid: " + valid + ")");
+}
+}  // namespace
+
+Neighborhood parse_neighborhood(const std::string& name) {
+  return parse_choice(name,
+                      {Neighborhood::kAdaptive, Neighborhood::kBandit, Neighborhood::kRandom,
+                       Neighborhood::kAgentWalk, Neighborhood::kMapArea},
+                      "neighbourhood");
+}
+
+GroupSizeRule parse_group_size_rule(const std::string& name) {
+  return parse_choice(name, {GroupSizeRule::kUniform, GroupSizeRule::kBandit}, "group size rule");
+}
+
+SeedRule parse_seed_rule(const std::string& name) {
+  return parse_choice(name, {SeedRule::kTournament, SeedRule::kThompson}, "seed rule");
+}
+
+GroupSelector::GroupSelector(const DistTable& dist, int num_agents, const GroupRules& rules)
     : dist_(dist),
       grid_(dist.grid()),
       num_agents_(num_agents),
+      rules_(rules),
+      seed_posterior_(num_agents),
       member_stamp_(num_agents, 0),
       vertex_stamp_(dist.grid().num_vertices(), 0),
       order_(num_agents) {
   std::iota(order_.begin(), order_.end(), 0);
+  rules_.max_size = std::clamp(rules_.max_size, 1, std::max(num_agents, 1));
+  rules_.min_size = std::clamp(rules_.min_size, 1, rules_.max_size);
+  // Size arms: the powers of two in [min, max], and max itself.
+  for (int s = 1; s < rules_.max_size; s *= 2)
+    if (s >= rules_.min_size) sizes_.push_back(s);
+  sizes_.push_back(rules_.max_size);
+  for (ThompsonBandit& b : size_bandits_) b.reset(static_cast<int>(sizes_.size()));
 }
 
 bool GroupSelector::add(int agent, std::vector<int>* group) {
@@ -47,16 +93,37 @@ bool GroupSelector::add(int agent, std::vector<int>* group) {
   return true;
 }
 
-Neighborhood GroupSelector::pick(Neighborhood mode, int size, const Paths& paths,
+Neighborhood GroupSelector::draw_heuristic(Neighborhood mode, std::mt19937_64& rng) {
+  if (mode == Neighborhood::kAdaptive) {
+    std::discrete_distribution<int> draw(weights_.begin(), weights_.end());
+    return static_cast<Neighborhood>(draw(rng) + 1);
+  }
+  if (mode == Neighborhood::kBandit)
+    return static_cast<Neighborhood>(heuristic_bandit_.pick(rng) + 1);
+  return mode;
+}
+
+int GroupSelector::draw_size(Neighborhood used, std::mt19937_64& rng) {
+  last_size_arm_ = -1;
+  if (rules_.size_rule == GroupSizeRule::kUniform)
+    return uniform(rng, rules_.min_size, rules_.max_size);
+  last_size_arm_ = size_bandits_[index(used)].pick(rng);
+  return sizes_[last_size_arm_];
+}
+
+Neighborhood GroupSelector::pick(Neighborhood mode, const Paths& paths,
                                  const std::vector<int>& delay, const CollisionTable& ct,
                                  std::mt19937_64& rng, std::vector<int>* group) {
   group->clear();
   ++stamp_;
-  size = std::clamp(size, 1, num_agents_);
-  if (mode == Neighborhood::kAdaptive) {
-    std::discrete_distribution<int> draw(weights_.begin(), weights_.end());
-    mode = static_cast<Neighborhood>(draw(rng) + 1);
-  }
+  last_mode_ = mode;
+  mode = draw_heuristic(mode, rng);
+  if (mode != Neighborhood::kAgentWalk && mode != Neighborhood::kMapArea)
+    mode = Neighborhood::kRandom;
+  last_used_ = mode;
+  last_seed_ = -1;
+  const int size = draw_size(mode, rng);
+  last_size_ = size;
   switch (mode) {
     case Neighborhood::kAgentWalk:
       pick_agent_walk(size, paths, delay, ct, rng, group);
@@ -73,11 +140,52 @@ Neighborhood GroupSelector::pick(Neighborhood mode, int size, const Paths& paths
   return mode;
 }
 
-void GroupSelector::report(Neighborhood used, int improvement, int group_size) {
-  if (used == Neighborhood::kAdaptive) return;
-  double& w = weights_[index(used)];
-  const double gain = static_cast<double>(std::max(improvement, 0)) / std::max(group_size, 1);
+void GroupSelector::report(int improvement, double work) {
+  improvement = std::max(improvement, 0);
+  double& w = weights_[index(last_used_)];
+  const double gain = static_cast<double>(improvement) / std::max(last_size_, 1);
   w = std::max(kMinWeight, (1 - kReaction) * w + kReaction * gain);
+  // The bandits' reward: cost removed per unit of work, on the scale of the best so far.
+  const double rate = improvement / std::max(work, 1.0);
+  if (last_mode_ == Neighborhood::kBandit)
+    heuristic_bandit_.update(index(last_used_), heuristic_scale_(rate));
+  if (last_size_arm_ >= 0)
+    size_bandits_[index(last_used_)].update(last_size_arm_, size_scale_(rate));
+  if (last_seed_ >= 0) seed_posterior_.update(last_seed_, improvement > 0 ? 1.0 : 0.0);
+}
+
+// The agent a delay-based group starts from: the most delayed of a few sampled agents,
+// or (kThompson) the highest posterior draw among the top-K most delayed. -1: nobody
+// is delayed.
+int GroupSelector::pick_seed(const std::vector<int>& delay, std::mt19937_64& rng) {
+  int seed = -1;
+  if (rules_.seed_rule == SeedRule::kTournament) {
+    for (int k = 0; k < kWalkTournament; ++k) {
+      const int a = uniform(rng, 0, num_agents_ - 1);
+      if (delay[a] > 0 && (seed < 0 || delay[a] > delay[seed])) seed = a;
+    }
+    return seed;
+  }
+  top_.clear();
+  for (int a = 0; a < num_agents_; ++a)
+    if (delay[a] > 0) top_.push_back(a);
+  const int k = std::min(static_cast<int>(top_.size()), std::max(rules_.seed_top_k, 1));
+  auto more_delayed = [&delay](int a, int b) {
+    return delay[a] != delay[b] ? delay[a] > delay[b] : a < b;
+  };
+  if (k < static_cast<int>(top_.size()))
+    std::nth_element(top_.begin(), top_.begin() + k, top_.end(), more_delayed);
+  std::sort(top_.begin(), top_.begin() + k, more_delayed);  // a fixed order: draws repeat
+  double best = -1;
+  for (int i = 0; i < k; ++i) {
+    const int a = top_[i];
+    const double d = seed_posterior_.draw(a, rng);
+    if (d > best) {
+      best = d;
+      seed = a;
+    }
+  }
+  return seed;
 }
 
 void GroupSelector::pick_random(int size, std::mt19937_64& rng, std::vector<int>* group) {
@@ -94,12 +202,9 @@ void GroupSelector::pick_random(int size, std::mt19937_64& rng, std::vector<int>
 void GroupSelector::pick_agent_walk(int size, const Paths& paths, const std::vector<int>& delay,
                                     const CollisionTable& ct, std::mt19937_64& rng,
                                     std::vector<int>* group) {
-  int seed = -1;
-  for (int k = 0; k < kWalkTournament; ++k) {
-    const int a = uniform(rng, 0, num_agents_ - 1);
-    if (delay[a] > 0 && (seed < 0 || delay[a] > delay[seed])) seed = a;
-  }
+  const int seed = pick_seed(delay, rng);
   if (seed < 0) return;
+  last_seed_ = seed;
   add(seed, group);
   const int tries = kWalkTriesPerMember * size;
   for (int attempt = 0; attempt < tries && static_cast<int>(group->size()) < size; ++attempt) {

@@ -36,7 +36,9 @@ TEST(LnsSession, StepsAreNeverInvalidNorWorse) {
     ASSERT_FALSE(find_violation(p.ins, p.initial));
     RefinerConfig cfg;
     cfg.max_group_size = 1 + round % 6;
-    cfg.neighborhood = static_cast<Neighborhood>(round % 4);
+    cfg.neighborhood = static_cast<Neighborhood>(round % 5);
+    cfg.group_size_rule = round % 2 ? GroupSizeRule::kBandit : GroupSizeRule::kUniform;
+    cfg.seed_rule = round % 3 ? SeedRule::kThompson : SeedRule::kTournament;
     LnsSession session(p.ins, *p.dist, p.initial, cfg);
     int loss = sum_of_loss(p.initial);
     for (int step = 0; step < 15; ++step) {
@@ -127,7 +129,9 @@ TEST(LnsSession, SocObjectiveNeverRaisesTheSumOfCosts) {
     if (p.initial.empty()) continue;
     RefinerConfig cfg;
     cfg.objective = Objective::kSoc;
-    cfg.neighborhood = static_cast<Neighborhood>(round % 4);
+    cfg.neighborhood = static_cast<Neighborhood>(round % 5);
+    cfg.group_size_rule = round % 2 ? GroupSizeRule::kBandit : GroupSizeRule::kUniform;
+    cfg.seed_rule = round % 3 ? SeedRule::kThompson : SeedRule::kTournament;
     LnsSession session(p.ins, *p.dist, p.initial, cfg);
     EXPECT_EQ(session.cost(), sum_of_costs(p.initial));
     for (int k = 0; k < 100; ++k) {

@@ -13,6 +13,7 @@
 #include "lagat/mapf/instance.hpp"
 #include "lagat/refine/collision_table.hpp"
 #include "lagat/refine/paths.hpp"
+#include "lagat/refine/prioritized.hpp"
 
 namespace lagat::test {
 
@@ -139,6 +140,27 @@ inline Solution delayed(const Solution& sol, int wait) {
   Solution out(wait, sol.front());
   out.insert(out.end(), sol.begin(), sol.end());
   return out;
+}
+
+// A random size x size instance with a valid, wasteful plan: prioritized planning's,
+// delayed by `wait` steps (map seeds are drawn until prioritized planning succeeds).
+struct RefineCase {
+  Instance ins;
+  std::unique_ptr<DistTable> dist;
+  Solution plan;
+};
+
+inline RefineCase refine_case(uint64_t seed, int size, double obstacles, int agents, int wait) {
+  std::mt19937_64 rng(seed);
+  for (;;) {
+    RefineCase c;
+    c.ins = random_instance(random_grid(size, size, obstacles, rng), agents, rng);
+    c.dist = std::make_unique<DistTable>(c.ins);
+    const Solution pp = plan_prioritized(c.ins, *c.dist, rng, 5);
+    if (pp.empty()) continue;
+    c.plan = delayed(pp, wait);
+    return c;
+  }
 }
 
 }  // namespace lagat::test

@@ -34,6 +34,12 @@ class LnsSession {
 
   // Replaces the current plan (e.g. by a better one found elsewhere).
   void reset(const Solution& sol);
+  // Gives these agents their paths in `source` (which fit each other's and the other
+  // agents': e.g. a shared incumbent's). All old paths leave the table first.
+  void assign(const std::vector<int>& agents, const Paths& source);
+  // The agents of the last step (its group), and undoing it when it was accepted.
+  const std::vector<int>& last_group() const { return group_; }
+  void undo_last_step();
   // One LNS step: pick a group, replan it with SIPP in random order against the
   // others, keep the new paths when the cost (cfg.objective) is not worse.
   LnsStepResult step(std::mt19937_64& rng, const StopCondition& stop);
@@ -45,7 +51,6 @@ class LnsSession {
   const GroupSelector& selector() const { return selector_; }
 
  private:
-  int draw_group_size(std::mt19937_64& rng) const;
   void restore(int replanned);
 
   const Instance& ins_;
@@ -62,6 +67,7 @@ class LnsSession {
   std::vector<int> group_;
   Paths new_paths_;
   long long steps_ = 0;
+  bool last_accepted_ = false;  // new_paths_ then holds the group's old paths
 };
 
 }  // namespace lagat

@@ -3,34 +3,67 @@
 // 2021, and lacam3): uniformly random agents (lacam3's choice), agents met by
 // random walks that could shorten a delayed agent's path, or agents passing
 // through a map area around a random junction. kAdaptive draws one of the three
-// by weights that follow the loss each has recently removed (adaptive LNS).
+// by weights that follow the loss each has recently removed (adaptive LNS);
+// kBandit by Thompson sampling (BALANCE's top level). The group size is uniform in
+// [min, max] or, with GroupSizeRule::kBandit, a power of two picked by a Thompson
+// bandit per heuristic (BALANCE's bottom level). agent-walk starts from the most
+// delayed of 8 sampled agents, or (SeedRule::kThompson) from a Thompson draw among the
+// top-K most delayed agents, each with its own success posterior (ADDRESS).
 #include <array>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "lagat/mapf/dist_table.hpp"
+#include "lagat/refine/bandit.hpp"
 #include "lagat/refine/collision_table.hpp"
 #include "lagat/refine/paths.hpp"
 
 namespace lagat {
 
-enum class Neighborhood { kAdaptive, kRandom, kAgentWalk, kMapArea };
+enum class Neighborhood { kAdaptive, kRandom, kAgentWalk, kMapArea, kBandit };
+enum class GroupSizeRule { kUniform, kBandit };
+enum class SeedRule { kTournament, kThompson };
 const char* to_string(Neighborhood n);
+const char* to_string(GroupSizeRule r);
+const char* to_string(SeedRule r);
+// The inverses of to_string; throw lagat::Error naming the valid names on others.
+Neighborhood parse_neighborhood(const std::string& name);
+GroupSizeRule parse_group_size_rule(const std::string& name);
+SeedRule parse_seed_rule(const std::string& name);
+
+struct GroupRules {
+  int min_size = 1, max_size = 30;  // capped at the agent count
+  GroupSizeRule size_rule = GroupSizeRule::kUniform;
+  SeedRule seed_rule = SeedRule::kTournament;
+  int seed_top_k = 32;  // kThompson: the seed is one of this many most delayed agents
+};
 
 class GroupSelector {
  public:
-  GroupSelector(const DistTable& dist, int num_agents);
+  GroupSelector(const DistTable& dist, int num_agents, const GroupRules& rules = {});
 
-  // Fills `group` with up to `size` distinct agents and returns the strategy
-  // used (never kAdaptive). `delay[i]` = path loss of i minus its lower bound.
-  Neighborhood pick(Neighborhood mode, int size, const Paths& paths, const std::vector<int>& delay,
+  // Fills `group` with distinct agents (as many as the drawn size, at most the agent
+  // count) and returns the strategy used (never kAdaptive or kBandit). `delay[i]` =
+  // path cost of i minus its lower bound.
+  Neighborhood pick(Neighborhood mode, const Paths& paths, const std::vector<int>& delay,
                     const CollisionTable& ct, std::mt19937_64& rng, std::vector<int>* group);
-  // Feeds back what a step with `used` achieved (loss removed, >= 0).
-  void report(Neighborhood used, int improvement, int group_size);
+  // Feeds back what the last pick achieved: `improvement` (cost removed, >= 0) for
+  // `work` (the step's SIPP expansions: deterministic, unlike its time).
+  void report(int improvement, double work);
   double weight(Neighborhood n) const { return weights_[index(n)]; }
+  int last_size() const { return last_size_; }
+  int last_seed() const { return last_seed_; }  // agent-walk's seed agent (-1: none)
+  const std::vector<int>& size_arms() const { return sizes_; }
+  const ThompsonBandit& size_bandit(Neighborhood used) const { return size_bandits_[index(used)]; }
+  const ThompsonBandit& heuristic_bandit() const { return heuristic_bandit_; }
+  double seed_success(int agent) const { return seed_posterior_.mean(agent); }
 
  private:
   static int index(Neighborhood n) { return static_cast<int>(n) - 1; }
+  Neighborhood draw_heuristic(Neighborhood mode, std::mt19937_64& rng);
+  int draw_size(Neighborhood used, std::mt19937_64& rng);
+  int pick_seed(const std::vector<int>& delay, std::mt19937_64& rng);
   bool add(int agent, std::vector<int>* group);
   void pick_random(int size, std::mt19937_64& rng, std::vector<int>* group);
   void pick_agent_walk(int size, const Paths& paths, const std::vector<int>& delay,
@@ -41,9 +74,19 @@ class GroupSelector {
   const DistTable& dist_;
   const Grid& grid_;
   int num_agents_;
+  GroupRules rules_;
   std::array<double, 3> weights_{1.0, 1.0, 1.0};  // kRandom, kAgentWalk, kMapArea
-  std::vector<int> member_stamp_;                 // per agent: stamp_ when in the group
-  std::vector<int> vertex_stamp_;                 // per vertex: stamp_ when seen by BFS
+  ThompsonBandit heuristic_bandit_{3};            // the same three
+  std::vector<int> sizes_;                        // GroupSizeRule::kBandit's arms
+  std::array<ThompsonBandit, 3> size_bandits_;    // per heuristic
+  ThompsonBandit seed_posterior_;                 // per agent: did seeding a group pay?
+  RewardScale heuristic_scale_, size_scale_;
+  std::vector<int> top_;  // kThompson: candidate seeds
+  // The last pick, for report().
+  Neighborhood last_mode_ = Neighborhood::kRandom, last_used_ = Neighborhood::kRandom;
+  int last_size_ = 0, last_size_arm_ = -1, last_seed_ = -1;
+  std::vector<int> member_stamp_;  // per agent: stamp_ when in the group
+  std::vector<int> vertex_stamp_;  // per vertex: stamp_ when seen by BFS
   std::vector<VertexId> queue_;
   std::vector<int> order_;  // agent permutation for random picks
   int stamp_ = 0;

@@ -10,15 +10,22 @@
 namespace lagat {
 
 struct RefinerConfig {
-  // Largest group replanned in one step: lacam3's 30, what the search's helpers use
-  // (SearchConfig::refiner_group_size takes its default from here). Alone, groups of at
-  // most 8 (as MAPF-LNS) removed more loss per second in bench/refine_bench
-  // (docs/refine.md).
-  int max_group_size = 30;
-  // Group size drawn uniformly in [min_group_size, max_group_size] (capped at N) per step.
+  // Largest group replanned in one step: 8, as MAPF-LNS (lacam3's is 30); the search's
+  // helpers use it (SearchConfig::refiner_group_size takes its default from here). Groups
+  // of at most 8 removed more cost per second than 30 in bench/refine_bench and at 30 s
+  // in bench/peers.sh (docs/refine.md, docs/peers.md).
+  int max_group_size = 8;
+  // Group size drawn uniformly in [min_group_size, max_group_size] (capped at N) per step,
+  // or with GroupSizeRule::kBandit a power of two in that range picked by a Thompson
+  // bandit per destroy heuristic (BALANCE).
   int min_group_size = 1;
+  GroupSizeRule group_size_rule = GroupSizeRule::kUniform;
   // How groups are picked; kRandom is lacam3's choice (see neighborhood.hpp).
   Neighborhood neighborhood = Neighborhood::kAdaptive;
+  // agent-walk's seed agent: the most delayed of 8 sampled, or (kThompson) a Thompson
+  // draw among the seed_top_k most delayed (ADDRESS).
+  SeedRule seed_rule = SeedRule::kTournament;
+  int seed_top_k = 32;
   // SIPP label budget per replanned agent (SippRequest::max_nodes); a replan
   // that runs out of it counts as failed.
   long long sipp_max_nodes = 1'000'000;
