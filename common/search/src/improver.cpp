@@ -9,17 +9,24 @@
 #include "lagat/mapf/solution.hpp"
 #include "lagat/refine/lns.hpp"
 #include "lagat/refine/refiner.hpp"
+#include "lagat/refine/shared_incumbent.hpp"
 
 namespace lagat {
 
 Improver::Improver(const Instance& ins, const DistTable& dist, const SearchConfig& cfg,
-                   uint64_t seed, RecursiveCall recursive)
-    : ins_(ins), dist_(dist), cfg_(cfg), seed_(seed), recursive_(std::move(recursive)) {}
+                   uint64_t seed, RecursiveCall recursive, bool refine_only)
+    : ins_(ins),
+      dist_(dist),
+      cfg_(cfg),
+      seed_(seed),
+      recursive_(std::move(recursive)),
+      refine_only_(refine_only) {}
 
 Improver::~Improver() { stop(); }
 
 void Improver::start(const Solution& best, const Deadline& deadline, int threads) {
   publish(best, sum_of_loss(best));
+  helpers_ = threads;
   for (int k = 0; k < threads; ++k) threads_.emplace_back(&Improver::run, this, k, deadline);
 }
 
@@ -29,6 +36,18 @@ void Improver::publish(const Solution& best, int loss) {
     best_ = best;
     best_loss_ = loss;
     ++best_version_;
+  }
+  offer_soc(best);
+}
+
+// The SoC phase's shared incumbent: the lowest-SoC complete plan published or posted.
+void Improver::offer_soc(const Solution& plan) {
+  if (cfg_.objective != Objective::kSoc || plan.empty() || plan.front() != ins_.starts) return;
+  const int c = sum_of_costs(plan);
+  if (soc_best_.empty() || c < soc_best_cost_) {
+    soc_best_ = plan;
+    soc_best_cost_ = c;
+    ++soc_best_version_;
   }
 }
 
@@ -43,8 +62,23 @@ bool Improver::take(std::vector<Solution>* out) {
 
 void Improver::post(Solution sol) {
   std::lock_guard<std::mutex> lock(mu_);
+  offer_soc(sol);
   results_.push_back(std::move(sol));
   pending_ = true;
+}
+
+SharedIncumbent* Improver::join_shared(const Solution& plan) {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (shared_ == nullptr) {
+    const bool theirs = !soc_best_.empty() && soc_best_cost_ < sum_of_costs(plan);
+    shared_ = std::make_unique<SharedIncumbent>(theirs ? soc_best_ : plan, Objective::kSoc);
+  }
+  return shared_.get();
+}
+
+long long Improver::shared_conflicts() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return shared_ != nullptr ? shared_->conflicts() : 0;
 }
 
 void Improver::stop() {
@@ -83,15 +117,21 @@ class Improver::Helper {
         stop_{&deadline, &owner.stop_} {
     rc_.max_group_size = owner.cfg_.refiner_group_size;
     rc_.sipp_max_nodes = owner.cfg_.refiner_sipp_max_nodes;
+    rc_.neighborhood = owner.cfg_.refiner_neighborhood;
+    rc_.group_size_rule = owner.cfg_.refiner_size_rule;
+    rc_.seed_rule = owner.cfg_.refiner_seed_rule;
+    rc_.seed_top_k = owner.cfg_.refiner_seed_top_k;
     last_post_ms_ = started_ms_ = deadline.elapsed_ms();
   }
 
   void run() {
     while (!o_.stop_ && !deadline_.expired()) {
-      if (objective_ == Objective::kLoss && have_local_ &&
-          deadline_.elapsed_ms() >= polish_from_ms_)
-        start_polish();
       adopt_search_best();
+      if (objective_ == Objective::kLoss && have_local_ &&
+          deadline_.elapsed_ms() >= polish_from_ms_) {
+        start_polish();
+        continue;  // adopt the shared SoC incumbent first
+      }
       if (recurse_now())
         recursive_job();
       else
@@ -107,26 +147,45 @@ class Improver::Helper {
 
  private:
   // The SoC phase: hand over what the loss phase found, then LNS on the SoC.
+  // With refine_only and several helpers they refine one SharedIncumbent together.
   void start_polish() {
     if (unposted_) post_local();
     rc_.objective = Objective::kSoc;
     session_.reset();
     objective_ = Objective::kSoc;
     local_cost_ = solution_cost(local_, objective_);
-    seen_version_ = 0;  // look at the search's best again, by SoC
+    seen_version_ = 0;  // look at the shared SoC incumbent
+    if (o_.refine_only_ && o_.helpers_ > 1 && o_.cfg_.refiner_share) {
+      shared_ = o_.join_shared(local_);
+      local_ = shared_->snapshot(&shared_seen_);
+      local_cost_ = solution_cost(local_, objective_);
+    }
   }
 
-  // Takes the search's best solution when it is better than the helper's own.
+  // Takes the search's best solution when it is better than the helper's own; in the
+  // SoC phase the best any helper has posted (helpers refine one shared incumbent).
   void adopt_search_best() {
+    if (shared_ != nullptr) return;  // the shared incumbent is the best there is
     std::lock_guard<std::mutex> lock(o_.mu_);
+    if (objective_ == Objective::kSoc) {
+      if (o_.soc_best_version_ == seen_version_) return;
+      seen_version_ = o_.soc_best_version_;
+      if (have_local_ && o_.soc_best_cost_ >= local_cost_) return;
+      adopt(o_.soc_best_, o_.soc_best_cost_);
+      return;
+    }
     if (o_.best_version_ == seen_version_) return;
     seen_version_ = o_.best_version_;
     const int c =
         objective_ == Objective::kLoss ? o_.best_loss_ : solution_cost(o_.best_, objective_);
     if (have_local_ && c >= local_cost_) return;
+    adopt(o_.best_, c);
+  }
+
+  void adopt(const Solution& plan, int cost) {
     have_local_ = true;
-    local_ = o_.best_;
-    local_cost_ = c;
+    local_ = plan;
+    local_cost_ = cost;
     unposted_ = false;
     if (session_) session_->reset(local_);
   }
@@ -170,8 +229,13 @@ class Improver::Helper {
   void refine_job() {
     if (!session_) session_ = std::make_unique<LnsSession>(o_.ins_, o_.dist_, local_, rc_);
     const double t0 = deadline_.elapsed_ms();
-    const LnsStepResult res = session_->step(rng_, stop_);
+    if (shared_ != nullptr) shared_->sync(session_.get(), &shared_seen_);
+    LnsStepResult res = session_->step(rng_, stop_);
     ++o_.refine_steps_;
+    if (shared_ != nullptr && res.accepted) {
+      if (!shared_->commit(session_.get(), shared_seen_)) res.accepted = false;
+      res.cost_after = shared_->cost();
+    }
     yield_.refine_ms += deadline_.elapsed_ms() - t0;
     if (res.accepted && res.cost_after < local_cost_) {
       yield_.refine_gain += local_cost_ - res.cost_after;
@@ -184,7 +248,10 @@ class Improver::Helper {
 
   // Posts the helper's solution (the session's paths when it is ahead of `local_`).
   void post_local() {
-    if (session_) local_ = session_->solution();
+    if (shared_ != nullptr)
+      local_ = shared_->solution();
+    else if (session_)
+      local_ = session_->solution();
     o_.post(local_);
     unposted_ = false;
     last_post_ms_ = deadline_.elapsed_ms();
@@ -201,6 +268,8 @@ class Improver::Helper {
   const StopCondition stop_;
   RefinerConfig rc_;
   std::unique_ptr<LnsSession> session_;  // paths + collision table, kept across steps
+  SharedIncumbent* shared_ = nullptr;    // refine_only with several helpers: the plan
+  uint64_t shared_seen_ = 0;             // ... version the session is synced to
   Objective objective_ = Objective::kLoss;
   Solution local_;
   int local_cost_ = 0;         // in objective_

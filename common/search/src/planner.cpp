@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
 #include <climits>
 #include <thread>
 
@@ -25,6 +26,11 @@ uint64_t mix_seed(uint64_t seed, uint64_t k) {
 }
 
 int hardware_threads() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+// The run's threads (cfg.threads, 0: the hardware's).
+int run_threads(const SearchConfig& cfg) {
+  return cfg.threads > 0 ? cfg.threads : hardware_threads();
+}
 
 }  // namespace
 
@@ -89,8 +95,9 @@ bool Planner::generate(HNode* h, const LNode& constraint, Config* out) {
     sample_f_[k] = ok ? edge_cost(h->config(), q) + heuristic(q) : INT_MAX;
   };
   // Once helpers run they own the spare cores; samples then run on this thread.
+  const int threads = run_threads(cfg_);
   const bool parallel =
-      cfg_.multi_thread && k_max > 1 && (improver_ == nullptr || hardware_threads() > 2);
+      cfg_.multi_thread && k_max > 1 && threads > 1 && (improver_ == nullptr || threads > 2);
   if (parallel) {
     tbb::parallel_for(0, k_max, sample);
   } else {
@@ -158,6 +165,7 @@ void Planner::consider(const Solution& plan) {
   if (c < best_soc_cost_) {
     best_soc_cost_ = c;
     best_soc_ = plan;
+    best_soc_loss_ = sum_of_loss(plan);
   }
 }
 
@@ -180,7 +188,9 @@ void Planner::publish_if_better() {
 
 void Planner::start_improver(const Deadline& deadline) {
   if (!cfg_.refiner || !cfg_.multi_thread) return;
-  const int threads = cfg_.refiner_num > 0 ? cfg_.refiner_num : std::max(1, hardware_threads() - 1);
+  const int threads = cfg_.refiner_num > 0 ? cfg_.refiner_num
+                      : refine_only()      ? run_threads(cfg_)
+                                           : std::max(1, run_threads(cfg_) - 1);
   auto recursive = [this](const Config& start, const Deadline& d, uint64_t seed,
                           const std::atomic<bool>* cancel) {
     Instance sub = ins_;
@@ -202,7 +212,8 @@ void Planner::start_improver(const Deadline& deadline) {
     Planner p(sub, dist_, c, seed, hk);
     return p.solve(d).solution;
   };
-  improver_ = std::make_unique<Improver>(ins_, dist_, cfg_, mix_seed(seed_, 77), recursive);
+  improver_ =
+      std::make_unique<Improver>(ins_, dist_, cfg_, mix_seed(seed_, 77), recursive, refine_only());
   published_cost_ = goal_->g();
   Solution plan = backtrack(goal_);
   consider(plan);
@@ -212,7 +223,11 @@ void Planner::start_improver(const Deadline& deadline) {
 void Planner::update_checkpoints(double now_ms) {
   if (cfg_.checkpoints_duration_ms <= 0) return;
   while (now_ms >= checkpoint_next_ms_) {
-    result_.checkpoints.push_back(goal_ != nullptr ? goal_->f() : -1);
+    // The best loss known: the graph's, or that of the lowest-SoC plan when lower (with
+    // refine_only the graph stops at the first solution).
+    const int graph = goal_ != nullptr ? goal_->f() : INT_MAX;
+    const int best = std::min(graph, best_soc_loss_);
+    result_.checkpoints.push_back(best == INT_MAX ? -1 : best);
     checkpoint_next_ms_ = result_.checkpoints.size() * cfg_.checkpoints_duration_ms;
   }
 }
@@ -335,6 +350,10 @@ bool Planner::search_loop(const Deadline& deadline) {
   Config q;
   double last_ms = deadline.elapsed_ms();
   while (!open_.empty()) {
+    if (goal_ != nullptr && improver_ != nullptr && refine_only()) {
+      wait_for_helpers(deadline);
+      return true;
+    }
     const double now_ms = deadline.elapsed_ms();
     longest_iteration_ms_ = std::max(longest_iteration_ms_, now_ms - last_ms);
     last_ms = now_ms;
@@ -386,6 +405,30 @@ void Planner::expand(HNode* h, bool front, LNode* constraint, Config* q) {
   }
 }
 
+bool Planner::refine_only() const { return cfg_.refine_only || run_threads(cfg_) == 1; }
+
+// refine_only: the helpers own every thread; this one keeps the best plan they hand
+// over until the deadline (with kSoc without merging it into the graph, which would
+// grow it by every new configuration of every plan).
+void Planner::wait_for_helpers(const Deadline& deadline) {
+  while (!deadline.expired() &&
+         (hooks_.cancel == nullptr || !hooks_.cancel->load(std::memory_order_relaxed))) {
+    update_checkpoints(deadline.elapsed_ms());
+    if (!improver_->has_results()) {
+      const double ms = std::clamp(deadline.remaining_ms(), 0.0, 2.0);
+      std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(ms));
+      continue;
+    }
+    if (cfg_.objective != Objective::kSoc) {
+      merge_improvements();
+      continue;
+    }
+    std::vector<Solution> sols;
+    improver_->take(&sols);
+    for (const Solution& s : sols) consider(s);
+  }
+}
+
 // Joins the helpers. Returns the answer when it is not the graph's best path: with
 // kLoss a helper's last word that beats the graph, with kSoc the lowest-SoC complete
 // solution seen (empty: the graph's).
@@ -412,6 +455,7 @@ Solution Planner::stop_helpers(const Deadline& deadline) {
   }
   result_.refine_steps = improver_->refine_steps();
   result_.recursive_calls = improver_->recursive_calls();
+  result_.refine_conflicts = improver_->shared_conflicts();
   return helper_best;
 }
 

@@ -14,6 +14,7 @@ namespace {
 // SearchConfig's numeric fields that have a command-line option.
 // clang-format off
 #define LAGAT_SEARCH_OPTION_FIELDS(X) \
+  X(threads)                          \
   X(pibt_num)                         \
   X(crowded_density)                  \
   X(narrow_share)                     \
@@ -21,6 +22,10 @@ namespace {
   X(refiner_num)                      \
   X(refiner_group_size)               \
   X(refiner_sipp_max_nodes)           \
+  X(refiner_neighborhood)             \
+  X(refiner_size_rule)                \
+  X(refiner_seed_rule)                \
+  X(refiner_seed_top_k)               \
   X(recursive_rate)                   \
   X(recursive_time_limit_ms)          \
   X(recursive_time_share)             \
@@ -69,6 +74,8 @@ SearchConfig to_search_config(const SearchFlags& f) {
   if (f.no_scatter) c.scatter = false;
   if (f.no_refiner) c.refiner = false;
   if (f.no_recursive_adaptive) c.recursive_adaptive = false;
+  if (f.no_refine_only) c.refine_only = false;
+  if (f.refiner_share) c.refiner_share = true;
   if (f.random_insert_init_node) c.random_insert_init_node = true;
   return c;
 }
@@ -78,7 +85,7 @@ std::string describe(const SearchConfig& c) {
   auto put = [&o](const char* name, const auto& v) {
     using T = std::decay_t<decltype(v)>;
     o << (o.tellp() > 0 ? " " : "") << name << "=";
-    if constexpr (std::is_same_v<T, Objective>) {
+    if constexpr (std::is_enum_v<T>) {
       o << to_string(v);
     } else if constexpr (std::is_floating_point_v<T>) {
       char buf[32];  // the shortest text that reads back as the same double
@@ -93,6 +100,8 @@ std::string describe(const SearchConfig& c) {
   put("multi_thread", c.multi_thread);
   put("scatter", c.scatter);
   put("refiner", c.refiner);
+  put("refine_only", c.refine_only);
+  put("refiner_share", c.refiner_share);
   put("recursive_adaptive", c.recursive_adaptive);
   put("random_insert_init_node", c.random_insert_init_node);
   put("shortcut", c.shortcut);

@@ -43,7 +43,8 @@ std::vector<std::pair<std::string, std::string>> result_extra_fields(const Searc
           {"search_iteration_initial", std::to_string(r.iterations_initial)},
           {"num_high_level_node_initial", std::to_string(r.high_level_nodes_initial)},
           {"refine_steps", std::to_string(r.refine_steps)},
-          {"recursive_calls", std::to_string(r.recursive_calls)}};
+          {"recursive_calls", std::to_string(r.recursive_calls)},
+          {"refine_conflicts", std::to_string(r.refine_conflicts)}};
 }
 
 SolveStats solve_stats(const SearchResult& r, const std::string& solver, int seed) {

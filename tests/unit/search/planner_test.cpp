@@ -115,6 +115,37 @@ TEST(Planner, SocObjectiveLowersTheSumOfCosts) {
   EXPECT_LT(sum_of_costs(r.solution), sum_of_costs(r0.solution));
 }
 
+// refine_only (and a one-thread run, which implies it): after the first solution the
+// graph stops growing and the helpers' LNS lowers the SoC; with two helpers they share
+// one plan (SharedIncumbent) or each refine a copy, and every answer is valid.
+TEST(Planner, RefineOnlyStopsTheGraphAndRefines) {
+  const Instance ins = test::random_instance(16, 16, 0.15, 70, 8);
+  struct Mode {
+    int threads, helpers;
+    bool refine_only, share;
+  };
+  for (const Mode m : {Mode{1, 0, false, true}, Mode{2, 1, true, true}, Mode{3, 2, true, true},
+                       Mode{3, 2, true, false}}) {
+    SearchConfig cfg;
+    cfg.threads = m.threads;
+    cfg.refiner_num = m.helpers;
+    cfg.refine_only = m.refine_only;
+    cfg.refiner_share = m.share;
+    cfg.soc_polish_share = 1;
+    cfg.refiner_group_size = 8;
+    const auto r = solve_lacam(ins, cfg, 2, Deadline(800));
+    ASSERT_TRUE(r.solved()) << m.threads;
+    EXPECT_FALSE(find_violation(ins, r.solution)) << m.threads;
+    EXPECT_EQ(r.high_level_nodes, r.high_level_nodes_initial) << m.threads;  // no expansion
+    EXPECT_GT(r.refine_steps, 0) << m.threads;
+    EXPECT_EQ(r.cost, sum_of_loss(r.solution));
+    EXPECT_FALSE(r.exhausted);
+    if (!m.share) {
+      EXPECT_EQ(r.refine_conflicts, 0);
+    }
+  }
+}
+
 TEST(Planner, RecursiveHelpersWithEitherGenerationGiveValidSolutions) {
   const Instance ins = test::random_instance(12, 12, 0.1, 70, 4);  // crowded
   for (int recursive_pibt_num : {1, 0}) {
@@ -330,7 +361,7 @@ TEST(Planner, ResultFieldsFollowLacam3) {
                       "checkpoints", "comp_time_initial_solution", "cost_initial_solution",
                       "search_iteration", "num_high_level_node", "num_low_level_node",
                       "search_iteration_initial", "num_high_level_node_initial", "refine_steps",
-                      "recursive_calls"}));
+                      "recursive_calls", "refine_conflicts"}));
   EXPECT_EQ(extra[2].second, std::to_string(r.cost_initial));
   // The counts at the first solution: some search happened, and not more than in all.
   EXPECT_GT(r.iterations_initial, 0);

@@ -4,6 +4,7 @@
 // --mode lacam-star and keeps its own --objective, --no-scatter and --no-lns, which
 // mean the same for lagat and lacam-star. Header-only (CLI11); lagat_cli.
 #include <CLI/CLI.hpp>
+#include <initializer_list>
 #include <set>
 #include <string>
 #include <utility>
@@ -32,6 +33,10 @@ class SearchOptionFlags {
     add_switch(app, "--no-swap", s.no_swap, "no swap operation in PIBT");
     add_switch(app, "--no-multi-thread", s.no_multi_thread,
                "single thread (also disables refinement)");
+    add_option(app, "--search-threads", c.threads, "threads",
+               "threads of the search and its helpers together (0: the hardware's); with 1 "
+               "that thread refines after the first solution")
+        ->check(nonnegative());
     add_option(app, "--pibt-num", c.pibt_num, "pibt_num",
                "PIBT samples per expansion (Monte-Carlo generation); 0: 10, or 1 when the "
                "agents fill at least --crowded-density of the free cells or the map is "
@@ -53,8 +58,32 @@ class SearchOptionFlags {
     add_option(app, "--refiner-num", c.refiner_num, "refiner_num",
                "helper threads (0: spare hardware threads)")
         ->check(nonnegative());
+    add_switch(app, "--no-refine-only", s.no_refine_only,
+               "keep the LaCAM* graph search going beside the helpers after the first "
+               "solution (lacam3's way; the graph's memory grows); by default every thread "
+               "refines (LNS) then");
+    add_switch(app, "--refiner-share", s.refiner_share,
+               "several helpers refine one shared plan (optimistic commits) instead of each "
+               "its own copy, adopting the best posted");
     add_option(app, "--refiner-group-size", c.refiner_group_size, "refiner_group_size",
                "LNS: most agents replanned in one step")
+        ->check(positive());
+    add_choice(app, "--refiner-neighborhood", "refiner_neighborhood", c.refiner_neighborhood,
+               parse_neighborhood,
+               {Neighborhood::kAdaptive, Neighborhood::kBandit, Neighborhood::kRandom,
+                Neighborhood::kAgentWalk, Neighborhood::kMapArea},
+               "LNS destroy heuristic: adaptive (weights follow the gain, MAPF-LNS), bandit "
+               "(Thompson sampling, BALANCE), or one of random, agent-walk, map-area");
+    add_choice(app, "--refiner-size-rule", "refiner_size_rule", c.refiner_size_rule,
+               parse_group_size_rule, {GroupSizeRule::kUniform, GroupSizeRule::kBandit},
+               "LNS group size: uniform in 1..--refiner-group-size, or bandit (a power of two "
+               "picked by Thompson sampling per heuristic, BALANCE)");
+    add_choice(app, "--refiner-seed-rule", "refiner_seed_rule", c.refiner_seed_rule,
+               parse_seed_rule, {SeedRule::kTournament, SeedRule::kThompson},
+               "agent-walk's first agent: the most delayed of 8 sampled (tournament), or a "
+               "Thompson draw among the --refiner-seed-top-k most delayed (ADDRESS)");
+    add_option(app, "--refiner-seed-top-k", c.refiner_seed_top_k, "refiner_seed_top_k",
+               "--refiner-seed-rule thompson: candidate seeds")
         ->check(positive());
     add_option(app, "--refiner-sipp-max-nodes", c.refiner_sipp_max_nodes, "refiner_sipp_max_nodes",
                "LNS: SIPP label budget per agent")
@@ -131,6 +160,19 @@ class SearchOptionFlags {
     CLI::Option* o = app.add_option(name, value, help)->capture_default_str();
     options_.emplace_back(o, field);
     return o;
+  }
+  // An enum option named by to_string, parsed back by `parse`.
+  template <class E>
+  void add_choice(CLI::App& app, const std::string& name, const std::string& field, E& value,
+                  E (*parse)(const std::string&), std::initializer_list<E> all,
+                  const std::string& help) {
+    std::vector<std::string> names;
+    for (E e : all) names.emplace_back(to_string(e));
+    CLI::Option* o = app.add_option_function<std::string>(
+                            name, [&value, parse](const std::string& v) { value = parse(v); }, help)
+                         ->check(CLI::IsMember(names))
+                         ->default_str(to_string(value));
+    options_.emplace_back(o, field);
   }
   void add_switch(CLI::App& app, const std::string& name, bool& value, const std::string& help) {
     switches_.push_back(app.add_flag(name, value, help));

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -20,6 +21,8 @@
 #include "lagat/util/deadline.hpp"
 
 namespace lagat {
+
+class SharedIncumbent;
 
 // What one helper's jobs have achieved: loss removed and time spent per kind.
 struct HelperYield {
@@ -38,8 +41,9 @@ class Improver {
   using RecursiveCall = std::function<Solution(const Config& start, const Deadline& deadline,
                                                uint64_t seed, const std::atomic<bool>* cancel)>;
 
+  // refine_only: the search only collects the helpers' plans (Planner::refine_only).
   Improver(const Instance& ins, const DistTable& dist, const SearchConfig& cfg, uint64_t seed,
-           RecursiveCall recursive);
+           RecursiveCall recursive, bool refine_only = false);
   ~Improver();
   Improver(const Improver&) = delete;
   Improver& operator=(const Improver&) = delete;
@@ -54,16 +58,22 @@ class Improver {
   void stop();  // signals and joins; idempotent
   long long refine_steps() const { return refine_steps_; }
   long long recursive_calls() const { return recursive_calls_; }
+  long long shared_conflicts() const;  // commits refused on the shared incumbent
 
  private:
   class Helper;  // one helper thread's loop and state (improver.cpp)
   void run(int worker, Deadline deadline);
   void post(Solution sol);
+  void offer_soc(const Solution& plan);  // with mu_ held
+  SharedIncumbent* join_shared(const Solution& plan);
   const Instance& ins_;
   const DistTable& dist_;
   SearchConfig cfg_;
   uint64_t seed_;
   RecursiveCall recursive_;
+  bool refine_only_;
+  int helpers_ = 0;
+  std::unique_ptr<SharedIncumbent> shared_;  // refine_only, several helpers, SoC phase
   std::vector<std::thread> threads_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> pending_{false};
@@ -72,6 +82,9 @@ class Improver {
   Solution best_;
   int best_loss_ = 0;
   uint64_t best_version_ = 0;  // bumped by every publish that replaced best_
+  Solution soc_best_;          // with cfg.objective = kSoc: the lowest-SoC plan seen
+  int soc_best_cost_ = 0;
+  uint64_t soc_best_version_ = 0;
   std::vector<Solution> results_;
 };
 

@@ -108,6 +108,8 @@ class Planner {
   void publish_if_better();
   void shortcut_best();
   void start_improver(const Deadline& deadline);
+  bool refine_only() const;  // cfg.refine_only, or a one-thread run
+  void wait_for_helpers(const Deadline& deadline);
   void update_checkpoints(double now_ms);
   bool on_first_solution(FirstSolutionFrom from, HNode* goal, const Deadline& deadline);
   bool adopt_rival_solution(const Deadline& deadline);
@@ -139,6 +141,7 @@ class Planner {
   // With cfg.objective = kSoc: the complete solution of lowest SoC seen (graph or helpers).
   Solution best_soc_;
   int best_soc_cost_ = INT_MAX;
+  int best_soc_loss_ = INT_MAX;  // its sum_of_loss
   std::unique_ptr<class Improver> improver_;
   std::unique_ptr<class UnguidedRival> rival_;  // cfg.unguided_rival with a preference
   Solution initial_;                            // set_initial_solution's plan (empty: none)

@@ -10,6 +10,9 @@ struct SearchConfig {
   bool star = true;          // LaCAM*: keep searching after the first solution (anytime)
   bool swap = true;          // lacam3's swap operation inside PIBT
   bool multi_thread = true;  // Monte-Carlo samples in parallel (TBB) and helper threads
+  // Threads for the whole run, search and helpers together (0: the hardware's). With one,
+  // that thread refines after the first solution (as refine_only).
+  int threads = 0;
   // Monte-Carlo configuration generation: PIBT samples per expansion. 0 = auto:
   // lacam3's 10, but plain PIBT (1) when the agents fill at least
   // crowded_density of the free cells, or when at least narrow_share of the free
@@ -25,11 +28,25 @@ struct SearchConfig {
   bool scatter = true;      // space-utilisation optimisation (SUO)
   int scatter_margin = 10;  // SUO allows paths up to dist + margin
   bool refiner = true;      // anytime improvement helpers (LNS refinement + recursive LaCAM*)
-  int refiner_num = 0;      // helper threads; 0 = one per spare hardware thread (at least 1)
+  int refiner_num = 0;      // helper threads; 0 = one per spare thread (every thread: refine_only)
+  // After the first solution the helpers own every thread and the LaCAM* graph search
+  // stops expanding: its memory stays that of the first solution's graph (lagat's
+  // addition; at 30 s LNS alone beat LNS beside the growing graph, docs/peers.md).
+  bool refine_only = true;
+  // With refine_only and two or more helpers in the SoC phase: true, they refine one
+  // SharedIncumbent (shared_incumbent.hpp); false, each its own copy, adopting the best
+  // any helper posts (every 100 ms), which measured better (docs/peers.md).
+  bool refiner_share = false;
   // LNS: agents replanned together (at most), and SIPP's label budget per replanned
-  // agent; the defaults are RefinerConfig's (lacam3's 30; 1e6).
+  // agent; the defaults are RefinerConfig's (8, MAPF-LNS's; 1e6).
   int refiner_group_size = RefinerConfig{}.max_group_size;
   long long refiner_sipp_max_nodes = RefinerConfig{}.sipp_max_nodes;
+  // LNS group choice (RefinerConfig's: neighborhood.hpp): destroy heuristic, group size
+  // rule, and agent-walk's seed rule with its top-K.
+  Neighborhood refiner_neighborhood = RefinerConfig{}.neighborhood;
+  GroupSizeRule refiner_size_rule = RefinerConfig{}.group_size_rule;
+  SeedRule refiner_seed_rule = RefinerConfig{}.seed_rule;
+  int refiner_seed_top_k = RefinerConfig{}.seed_top_k;
   double recursive_rate = 0.2;            // share of helper time spent in recursive LaCAM* calls
   double recursive_time_limit_ms = 1000;  // budget of one recursive call, at most ...
   // ... this share of the whole time limit (lagat's addition: a recursive call runs
@@ -48,13 +65,13 @@ struct SearchConfig {
   double random_insert_prob1 = 0.001;    // on re-discovery, push the start node instead
   double random_insert_prob2 = 0.01;     // after a solution, expand a random OPEN node
   bool random_insert_init_node = false;  // ... the start node instead of a random one
-  // What picks the answer (lagat's addition; lacam3: loss). The search graph and
-  // the helpers work on sum_of_loss, LaCAM*'s (Markovian) edge cost; with kSoc the
-  // helpers spend the last soc_polish_share of the time limit refining the best
-  // solution's sum of costs (LNS with the SoC objective) and the planner returns
-  // the complete solution of lowest SoC it has seen (docs/search.md).
+  // What picks the answer (lagat's addition; lacam3: loss). The search graph works on
+  // sum_of_loss, LaCAM*'s (Markovian) edge cost; with kSoc the helpers spend the last
+  // soc_polish_share of the time limit (by default all of it) refining the best
+  // solution's sum of costs (LNS with the SoC objective), the rest on the loss, and the
+  // planner returns the complete solution of lowest SoC it has seen (docs/search.md).
   Objective objective = Objective::kSoc;
-  double soc_polish_share = 0.2;
+  double soc_polish_share = 1.0;
   bool shortcut = true;  // merge shortcuts of the best solution into the graph (lagat's addition)
   int shortcut_window = 32;               // ... looking this many steps ahead
   double checkpoints_duration_ms = 5000;  // cost snapshot interval (result.txt checkpoints)

@@ -4,7 +4,8 @@
 //   --no-all   vanilla LaCAM (SearchConfig::vanilla()); options given on the command
 //              line still apply on top of it (e.g. --no-all --pibt-num 10)
 //   --no-star, --no-swap, --no-multi-thread, --no-scatter, --no-refiner,
-//   --no-recursive-adaptive, --random-insert-init-node: one switch each
+//   --no-recursive-adaptive, --random-insert-init-node, --no-refine-only,
+//   --refiner-share: one switch each
 #include <set>
 #include <string>
 
@@ -15,7 +16,7 @@ namespace lagat {
 struct SearchFlags {
   bool no_all = false, no_star = false, no_swap = false, no_multi_thread = false,
        no_scatter = false, no_refiner = false, no_recursive_adaptive = false,
-       random_insert_init_node = false;
+       random_insert_init_node = false, no_refine_only = false, refiner_share = false;
   // The numeric options as parsed (SearchConfig's defaults where not given) ...
   SearchConfig values;
   // ... and the SearchConfig fields given on the command line (search_option_fields()
