@@ -59,6 +59,9 @@ if(Python3_Interpreter_FOUND)
   # bench/bench_table.py (bench/solve_bench.sh's tables) likewise.
   add_test(NAME bench_table_py COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/bench_table_test.py)
   set_tests_properties(bench_table_py PROPERTIES LABELS unit TIMEOUT 120)
+  # bench/peers.py (side by side with the public solvers) likewise.
+  add_test(NAME peers_py COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/peers_test.py)
+  set_tests_properties(peers_py PROPERTIES LABELS unit TIMEOUT 120)
 endif()
 
 # The model tests compare libtorch with the Eigen engine on configurations of a

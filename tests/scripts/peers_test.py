@@ -1,0 +1,84 @@
+#!/usr/bin/env python3
+"""Unit tests of bench/peers.py's pure parts: the peers' path files as result.txt, the tables."""
+import os
+import tempfile
+import unittest
+
+from results_csv import load, run_script
+
+peers = load("peers", "bench/peers.py")
+
+
+def rec(solver, row, iid, soc, lb=100, solved=True, first=5.0, rss=10.0):
+    return {"solver": solver, "row": row, "instance": iid, "limit_s": 30, "solved": solved,
+            "soc": soc, "soc_lb": lb, "first_ms": first, "peak_rss_mb": rss}
+
+
+class PathsToResult(unittest.TestCase):
+    def convert(self, text, agents):
+        with tempfile.TemporaryDirectory() as d:
+            src, out = os.path.join(d, "paths.txt"), os.path.join(d, "result.txt")
+            with open(src, "w") as f:
+                f.write(text)
+            peers.lns_paths_to_result(src, agents, out)
+            with open(out) as f:
+                return f.read().splitlines()
+
+    def test_rows_and_columns_become_x_y_and_short_paths_wait_at_their_end(self):
+        lines = self.convert("Agent 0:(0,1)->(1,1)->(2,1)->\nAgent 1:(3,4)->\n", 2)
+        self.assertEqual(lines[:3], ["agents=2", "solved=1", "solution="])
+        self.assertEqual(lines[3:], ["0:(1,0),(4,3),", "1:(1,1),(4,3),", "2:(1,2),(4,3),"])
+
+    def test_a_bad_line_names_the_file_and_line(self):
+        with self.assertRaisesRegex(ValueError, r"paths.txt:2: expected 'Agent i:"):
+            self.convert("Agent 0:(0,0)->\nagent one\n", 1)
+
+    def test_missing_agents_are_an_error(self):
+        with self.assertRaisesRegex(ValueError, "paths for 1 agents, the instance has 2"):
+            self.convert("Agent 0:(0,0)->\n", 2)
+
+
+class Tables(unittest.TestCase):
+    def test_cells_count_solved_runs_and_mean_only_those(self):
+        solvers = [peers.Solver("lns", "lns"), peers.Solver("expert", "expert")]
+        records = [rec("lns", "r", "a", 120), rec("lns", "r", "b", 0, solved=False, rss=30.0),
+                   rec("expert", "r", "a", 110), rec("expert", "r", "b", 130)]
+        lines = peers.summarise(records, solvers, ["r"], 30)
+        self.assertIn("| r | 1/2 **1.200** 5 ms 30 MB | 2/2 **1.200** 5 ms 10 MB |", lines)
+
+    def test_against_the_best_peer_on_the_instances_both_solved(self):
+        records = [rec("lns", "r", "a", 120), rec("tackle", "r", "a", 125),
+                   rec("tackle", "r", "b", 150), rec("expert", "r", "a", 108),
+                   rec("expert", "r", "b", 140)]
+        lines = peers.paired_to_best_peer(records, "expert", ["lns", "tackle"], ["r"], 30)
+        self.assertIn("| r | 1.080 | 1.200 (lns) | 0.900 |", lines)
+        self.assertIn("| mean | | | 0.900 |", lines)
+
+    def test_paired_ratios_and_counts(self):
+        records = [rec("ref", "r", i, 100) for i in "abcd"]
+        records += [rec("x", "r", i, s) for i, s in zip("abcd", (90, 95, 90, 105))]
+        lines = peers.paired_to(records, "ref", ["ref", "x"], 30)
+        row = [l for l in lines if l.startswith("| x |")][0]
+        self.assertTrue(row.startswith("| x | 4 | 0.948 |"), row)
+        self.assertTrue(row.endswith("| 3 / 1 |"), row)
+
+
+class Cli(unittest.TestCase):
+    def test_missing_binaries_are_a_clear_error(self):
+        with tempfile.TemporaryDirectory() as d:
+            r = run_script("bench/peers.py", ["--bin", d, "--out", d])
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("build lagat first", r.stderr)
+
+    def test_a_bad_variant_is_rejected(self):
+        with tempfile.TemporaryDirectory() as d:
+            for b in ("expert", "solve", "gen_instances"):
+                open(os.path.join(d, b), "w").close()
+            r = run_script("bench/peers.py", ["--bin", d, "--out", d, "--solvers", "",
+                                              "--variant", "x=lacam3 -t 1"])
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--variant wants NAME=expert FLAGS", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
