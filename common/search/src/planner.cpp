@@ -38,6 +38,9 @@ Planner::Planner(const Instance& ins, const DistTable& dist, const SearchConfig&
                  PlannerHooks hooks)
     : ins_(ins), dist_(dist), cfg_(cfg), seed_(seed), hooks_(hooks), rng_(mix_seed(seed, 1000003)) {
   cfg_.pibt_num = resolved_pibt_num(cfg_, ins);
+  cfg_.anytime = resolved_anytime(cfg_, ins);
+  if (cfg_.soc_polish_share < 0)
+    cfg_.soc_polish_share = cfg_.anytime == AnytimeMode::kRefine ? 1 : 0.2;
   rows_.resize(ins.num_agents());
   for (int i = 0; i < ins.num_agents(); ++i) rows_[i] = dist.table(i).data();
 }
@@ -405,7 +408,7 @@ void Planner::expand(HNode* h, bool front, LNode* constraint, Config* q) {
   }
 }
 
-bool Planner::refine_only() const { return cfg_.refine_only || run_threads(cfg_) == 1; }
+bool Planner::refine_only() const { return cfg_.anytime == AnytimeMode::kRefine; }
 
 // refine_only: the helpers own every thread; this one keeps the best plan they hand
 // over until the deadline (with kSoc without merging it into the graph, which would
@@ -481,12 +484,23 @@ void Planner::finish_result(const Deadline& deadline, bool stopped_early, Soluti
         result_.refine_steps, result_.recursive_calls, result_.improvements_applied);
 }
 
+namespace {
+bool crowded(const SearchConfig& cfg, const Instance& ins) {
+  const int free_cells = ins.grid->num_vertices();
+  return free_cells > 0 && ins.num_agents() >= cfg.crowded_density * free_cells;
+}
+}  // namespace
+
 int resolved_pibt_num(const SearchConfig& cfg, const Instance& ins) {
   if (cfg.pibt_num > 0) return cfg.pibt_num;
-  const int free_cells = ins.grid->num_vertices();
-  const bool crowded = free_cells > 0 && ins.num_agents() >= cfg.crowded_density * free_cells;
   const bool narrow = ins.grid->corridor_share() >= cfg.narrow_share;
-  return crowded || narrow ? 1 : 10;
+  return crowded(cfg, ins) || narrow ? 1 : 10;
+}
+
+AnytimeMode resolved_anytime(const SearchConfig& cfg, const Instance& ins) {
+  if (run_threads(cfg) == 1) return AnytimeMode::kRefine;  // one thread: no search beside
+  if (cfg.anytime != AnytimeMode::kAuto) return cfg.anytime;
+  return crowded(cfg, ins) ? AnytimeMode::kSearch : AnytimeMode::kRefine;
 }
 
 SearchResult solve_lacam(const Instance& ins, const SearchConfig& cfg, uint64_t seed,

@@ -15,6 +15,7 @@ namespace {
 // clang-format off
 #define LAGAT_SEARCH_OPTION_FIELDS(X) \
   X(threads)                          \
+  X(anytime)                          \
   X(pibt_num)                         \
   X(crowded_density)                  \
   X(narrow_share)                     \
@@ -53,6 +54,23 @@ bool copy_field(const std::string& name, const SearchConfig& from, SearchConfig*
 
 }  // namespace
 
+const char* to_string(AnytimeMode m) {
+  switch (m) {
+    case AnytimeMode::kRefine:
+      return "refine";
+    case AnytimeMode::kSearch:
+      return "search";
+    default:
+      return "auto";
+  }
+}
+
+AnytimeMode parse_anytime_mode(const std::string& name) {
+  for (AnytimeMode m : {AnytimeMode::kAuto, AnytimeMode::kRefine, AnytimeMode::kSearch})
+    if (name == to_string(m)) return m;
+  throw Error("unknown anytime mode '" + name + "' (valid: auto, refine, search)");
+}
+
 const std::set<std::string>& search_option_fields() {
 #define LAGAT_NAME(f) #f,
   static const std::set<std::string> names = {LAGAT_SEARCH_OPTION_FIELDS(LAGAT_NAME)};
@@ -74,7 +92,6 @@ SearchConfig to_search_config(const SearchFlags& f) {
   if (f.no_scatter) c.scatter = false;
   if (f.no_refiner) c.refiner = false;
   if (f.no_recursive_adaptive) c.recursive_adaptive = false;
-  if (f.no_refine_only) c.refine_only = false;
   if (f.refiner_share) c.refiner_share = true;
   if (f.random_insert_init_node) c.random_insert_init_node = true;
   return c;
@@ -100,7 +117,6 @@ std::string describe(const SearchConfig& c) {
   put("multi_thread", c.multi_thread);
   put("scatter", c.scatter);
   put("refiner", c.refiner);
-  put("refine_only", c.refine_only);
   put("refiner_share", c.refiner_share);
   put("recursive_adaptive", c.recursive_adaptive);
   put("random_insert_init_node", c.random_insert_init_node);

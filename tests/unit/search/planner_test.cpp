@@ -7,6 +7,7 @@
 #include <set>
 
 #include "lagat/mapf/solution.hpp"
+#include "lagat/search/search_flags.hpp"
 #include "lagat/util/error.hpp"
 #include "search_cases.hpp"
 
@@ -115,7 +116,7 @@ TEST(Planner, SocObjectiveLowersTheSumOfCosts) {
   EXPECT_LT(sum_of_costs(r.solution), sum_of_costs(r0.solution));
 }
 
-// refine_only (and a one-thread run, which implies it): after the first solution the
+// AnytimeMode::kRefine (and a one-thread run, which implies it): after the first solution the
 // graph stops growing and the helpers' LNS lowers the SoC; with two helpers they share
 // one plan (SharedIncumbent) or each refine a copy, and every answer is valid.
 TEST(Planner, RefineOnlyStopsTheGraphAndRefines) {
@@ -129,7 +130,7 @@ TEST(Planner, RefineOnlyStopsTheGraphAndRefines) {
     SearchConfig cfg;
     cfg.threads = m.threads;
     cfg.refiner_num = m.helpers;
-    cfg.refine_only = m.refine_only;
+    cfg.anytime = m.refine_only ? AnytimeMode::kRefine : AnytimeMode::kSearch;
     cfg.refiner_share = m.share;
     cfg.soc_polish_share = 1;
     cfg.refiner_group_size = 8;
@@ -144,6 +145,23 @@ TEST(Planner, RefineOnlyStopsTheGraphAndRefines) {
       EXPECT_EQ(r.refine_conflicts, 0);
     }
   }
+}
+
+TEST(Planner, AutoAnytimeSearchesOnCrowdedInstancesAndRefinesElsewhere) {
+  const Instance sparse = test::random_instance(16, 16, 0.1, 20, 1);
+  const Instance crowded = test::random_instance(12, 12, 0.1, 100, 1);  // > 0.6 of free cells
+  SearchConfig cfg;
+  cfg.threads = 2;
+  EXPECT_EQ(resolved_anytime(cfg, sparse), AnytimeMode::kRefine);
+  EXPECT_EQ(resolved_anytime(cfg, crowded), AnytimeMode::kSearch);
+  cfg.anytime = AnytimeMode::kRefine;
+  EXPECT_EQ(resolved_anytime(cfg, crowded), AnytimeMode::kRefine);
+  cfg.anytime = AnytimeMode::kSearch;
+  EXPECT_EQ(resolved_anytime(cfg, sparse), AnytimeMode::kSearch);
+  cfg.threads = 1;  // one thread: nothing can search beside the refinement
+  EXPECT_EQ(resolved_anytime(cfg, sparse), AnytimeMode::kRefine);
+  EXPECT_EQ(parse_anytime_mode(to_string(AnytimeMode::kSearch)), AnytimeMode::kSearch);
+  EXPECT_THROW(parse_anytime_mode("lns"), Error);
 }
 
 TEST(Planner, RecursiveHelpersWithEitherGenerationGiveValidSolutions) {

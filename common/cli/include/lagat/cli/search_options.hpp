@@ -58,10 +58,12 @@ class SearchOptionFlags {
     add_option(app, "--refiner-num", c.refiner_num, "refiner_num",
                "helper threads (0: spare hardware threads)")
         ->check(nonnegative());
-    add_switch(app, "--no-refine-only", s.no_refine_only,
-               "keep the LaCAM* graph search going beside the helpers after the first "
-               "solution (lacam3's way; the graph's memory grows); by default every thread "
-               "refines (LNS) then");
+    add_choice(app, "--anytime", "anytime", c.anytime, parse_anytime_mode,
+               {AnytimeMode::kAuto, AnytimeMode::kRefine, AnytimeMode::kSearch},
+               "after the first solution: refine (every thread refines it by LNS; the graph "
+               "stops growing), search (lacam3's: the graph search goes on beside LNS and "
+               "recursive LaCAM* helpers), auto (search on crowded instances, --crowded-density, "
+               "else refine)");
     add_switch(app, "--refiner-share", s.refiner_share,
                "several helpers refine one shared plan (optimistic commits) instead of each "
                "its own copy, adopting the best posted");
@@ -100,8 +102,8 @@ class SearchOptionFlags {
     }
     add_option(app, "--soc-polish-share", c.soc_polish_share, "soc_polish_share",
                "with --objective soc: share of the time limit (at its end) the helpers spend on "
-               "SoC refinement")
-        ->check(CLI::Range(0.0, 1.0));
+               "SoC refinement (-1: all of it with --anytime refine, 0.2 with search)")
+        ->check(CLI::Range(-1.0, 1.0));
     add_option(app, "--recursive-rate", c.recursive_rate, "recursive_rate",
                "share of helper jobs that are recursive LaCAM*")
         ->check(CLI::Range(0.0, 1.0));

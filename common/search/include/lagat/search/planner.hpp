@@ -108,7 +108,7 @@ class Planner {
   void publish_if_better();
   void shortcut_best();
   void start_improver(const Deadline& deadline);
-  bool refine_only() const;  // cfg.refine_only, or a one-thread run
+  bool refine_only() const;  // cfg.anytime (resolved) is kRefine
   void wait_for_helpers(const Deadline& deadline);
   void update_checkpoints(double now_ms);
   bool on_first_solution(FirstSolutionFrom from, HNode* goal, const Deadline& deadline);
@@ -152,6 +152,8 @@ class Planner {
 
 // PIBT samples per expansion that cfg.pibt_num means on `ins` (resolves 0 = auto).
 int resolved_pibt_num(const SearchConfig& cfg, const Instance& ins);
+// cfg.anytime for `ins`: kRefine with one thread, kAuto as SearchConfig says, else as given.
+AnytimeMode resolved_anytime(const SearchConfig& cfg, const Instance& ins);
 
 // One call: plans from ins.starts with a fresh distance table.
 SearchResult solve_lacam(const Instance& ins, const SearchConfig& cfg, uint64_t seed,

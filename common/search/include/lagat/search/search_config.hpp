@@ -6,12 +6,21 @@
 
 namespace lagat {
 
+// What runs after the first solution (lagat's addition). kRefine: every thread refines it
+// by LNS and the LaCAM* graph search stops expanding (its memory stays that of the first
+// solution's graph). kSearch: lacam3's way, the graph search goes on beside helpers (LNS
+// and recursive LaCAM*) whose plans it merges. kAuto: kSearch on crowded instances (the
+// agents fill at least crowded_density of the free cells), where recursive LaCAM*
+// shortens a first plan of makespan ~1600 far faster than LNS, else kRefine
+// (docs/search.md, docs/peers.md).
+enum class AnytimeMode { kAuto, kRefine, kSearch };
+
 struct SearchConfig {
   bool star = true;          // LaCAM*: keep searching after the first solution (anytime)
   bool swap = true;          // lacam3's swap operation inside PIBT
   bool multi_thread = true;  // Monte-Carlo samples in parallel (TBB) and helper threads
   // Threads for the whole run, search and helpers together (0: the hardware's). With one,
-  // that thread refines after the first solution (as refine_only).
+  // that thread refines after the first solution (as AnytimeMode::kRefine).
   int threads = 0;
   // Monte-Carlo configuration generation: PIBT samples per expansion. 0 = auto:
   // lacam3's 10, but plain PIBT (1) when the agents fill at least
@@ -28,12 +37,9 @@ struct SearchConfig {
   bool scatter = true;      // space-utilisation optimisation (SUO)
   int scatter_margin = 10;  // SUO allows paths up to dist + margin
   bool refiner = true;      // anytime improvement helpers (LNS refinement + recursive LaCAM*)
-  int refiner_num = 0;      // helper threads; 0 = one per spare thread (every thread: refine_only)
-  // After the first solution the helpers own every thread and the LaCAM* graph search
-  // stops expanding: its memory stays that of the first solution's graph (lagat's
-  // addition; at 30 s LNS alone beat LNS beside the growing graph, docs/peers.md).
-  bool refine_only = true;
-  // With refine_only and two or more helpers in the SoC phase: true, they refine one
+  int refiner_num = 0;      // helper threads; 0 = one per spare thread (kRefine: every thread)
+  AnytimeMode anytime = AnytimeMode::kAuto;
+  // With kRefine and two or more helpers in the SoC phase: true, they refine one
   // SharedIncumbent (shared_incumbent.hpp); false, each its own copy, adopting the best
   // any helper posts (every 100 ms), which measured better (docs/peers.md).
   bool refiner_share = false;
@@ -67,11 +73,12 @@ struct SearchConfig {
   bool random_insert_init_node = false;  // ... the start node instead of a random one
   // What picks the answer (lagat's addition; lacam3: loss). The search graph works on
   // sum_of_loss, LaCAM*'s (Markovian) edge cost; with kSoc the helpers spend the last
-  // soc_polish_share of the time limit (by default all of it) refining the best
-  // solution's sum of costs (LNS with the SoC objective), the rest on the loss, and the
-  // planner returns the complete solution of lowest SoC it has seen (docs/search.md).
+  // soc_polish_share of the time limit refining the best solution's sum of costs (LNS
+  // with the SoC objective), the rest on the loss, and the planner returns the complete
+  // solution of lowest SoC it has seen (docs/search.md). -1: all of it with kRefine, the
+  // last 0.2 with kSearch.
   Objective objective = Objective::kSoc;
-  double soc_polish_share = 1.0;
+  double soc_polish_share = -1;
   bool shortcut = true;  // merge shortcuts of the best solution into the graph (lagat's addition)
   int shortcut_window = 32;               // ... looking this many steps ahead
   double checkpoints_duration_ms = 5000;  // cost snapshot interval (result.txt checkpoints)

@@ -4,8 +4,7 @@
 //   --no-all   vanilla LaCAM (SearchConfig::vanilla()); options given on the command
 //              line still apply on top of it (e.g. --no-all --pibt-num 10)
 //   --no-star, --no-swap, --no-multi-thread, --no-scatter, --no-refiner,
-//   --no-recursive-adaptive, --random-insert-init-node, --no-refine-only,
-//   --refiner-share: one switch each
+//   --no-recursive-adaptive, --random-insert-init-node, --refiner-share: one switch each
 #include <set>
 #include <string>
 
@@ -16,13 +15,16 @@ namespace lagat {
 struct SearchFlags {
   bool no_all = false, no_star = false, no_swap = false, no_multi_thread = false,
        no_scatter = false, no_refiner = false, no_recursive_adaptive = false,
-       random_insert_init_node = false, no_refine_only = false, refiner_share = false;
+       random_insert_init_node = false, refiner_share = false;
   // The numeric options as parsed (SearchConfig's defaults where not given) ...
   SearchConfig values;
   // ... and the SearchConfig fields given on the command line (search_option_fields()
   // names); with no_all only these override vanilla().
   std::set<std::string> given;
 };
+
+const char* to_string(AnytimeMode m);
+AnytimeMode parse_anytime_mode(const std::string& name);  // throws lagat::Error on others
 
 // The names of SearchConfig's numeric (non-switch) fields that have an option.
 const std::set<std::string>& search_option_fields();
