@@ -414,7 +414,9 @@ bool Planner::refine_only() const { return cfg_.anytime == AnytimeMode::kRefine;
 // over until the deadline (with kSoc without merging it into the graph, which would
 // grow it by every new configuration of every plan).
 void Planner::wait_for_helpers(const Deadline& deadline) {
-  while (!deadline.expired() &&
+  // A plan at the SoC lower bound cannot be beaten: stop there (small instances).
+  const int soc_lb = sum_of_costs_lower_bound(ins_, dist_);
+  while (!deadline.expired() && !(cfg_.objective == Objective::kSoc && best_soc_cost_ <= soc_lb) &&
          (hooks_.cancel == nullptr || !hooks_.cancel->load(std::memory_order_relaxed))) {
     update_checkpoints(deadline.elapsed_ms());
     if (!improver_->has_results()) {

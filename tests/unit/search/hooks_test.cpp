@@ -232,6 +232,7 @@ struct CountingGuides {
 TEST(Hooks, RecursiveCallsGetTheirOwnGuide) {
   const Instance ins = test::random_instance(12, 12, 0.1, 60, 4);  // crowded
   SearchConfig cfg;
+  cfg.anytime = AnytimeMode::kSearch;  // recursive calls: the search mode's loss phase
   cfg.refiner_num = 1;
   cfg.recursive_rate = 1;  // helper time goes to recursive calls only
   cfg.recursive_time_limit_ms = 100;
