@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "lagat/util/error.hpp"
+#include "lagat/util/enum_names.hpp"
 
 namespace lagat {
 
@@ -40,31 +40,20 @@ const char* to_string(GroupSizeRule r) {
 
 const char* to_string(SeedRule r) { return r == SeedRule::kThompson ? "thompson" : "tournament"; }
 
-namespace {
-template <class E>
-E parse_choice(const std::string& name, std::initializer_list<E> all, const char* what) {
-  std::string valid;
-  for (E e : all) {
-    if (name == to_string(e)) return e;
-    valid += std::string(valid.empty() ? "" : ", ") + to_string(e);
-  }
-  throw Error(std::string("unknown ") + what + " '" + name + "' (valid: " + valid + ")");
-}
-}  // namespace
-
 Neighborhood parse_neighborhood(const std::string& name) {
-  return parse_choice(name,
-                      {Neighborhood::kAdaptive, Neighborhood::kBandit, Neighborhood::kRandom,
-                       Neighborhood::kAgentWalk, Neighborhood::kMapArea},
-                      "neighbourhood");
+  return parse_enum_name(name,
+                         {Neighborhood::kAdaptive, Neighborhood::kBandit, Neighborhood::kRandom,
+                          Neighborhood::kAgentWalk, Neighborhood::kMapArea},
+                         "neighbourhood");
 }
 
 GroupSizeRule parse_group_size_rule(const std::string& name) {
-  return parse_choice(name, {GroupSizeRule::kUniform, GroupSizeRule::kBandit}, "group size rule");
+  return parse_enum_name(name, {GroupSizeRule::kUniform, GroupSizeRule::kBandit},
+                         "group size rule");
 }
 
 SeedRule parse_seed_rule(const std::string& name) {
-  return parse_choice(name, {SeedRule::kTournament, SeedRule::kThompson}, "seed rule");
+  return parse_enum_name(name, {SeedRule::kTournament, SeedRule::kThompson}, "seed rule");
 }
 
 GroupSelector::GroupSelector(const DistTable& dist, int num_agents, const GroupRules& rules)

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "lagat/util/enum_names.hpp"
 #include "lagat/util/error.hpp"
 
 namespace lagat {
@@ -66,9 +67,8 @@ const char* to_string(AnytimeMode m) {
 }
 
 AnytimeMode parse_anytime_mode(const std::string& name) {
-  for (AnytimeMode m : {AnytimeMode::kAuto, AnytimeMode::kRefine, AnytimeMode::kSearch})
-    if (name == to_string(m)) return m;
-  throw Error("unknown anytime mode '" + name + "' (valid: auto, refine, search)");
+  return parse_enum_name(name, {AnytimeMode::kAuto, AnytimeMode::kRefine, AnytimeMode::kSearch},
+                         "anytime mode");
 }
 
 const std::set<std::string>& search_option_fields() {
