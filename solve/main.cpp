@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <thread>
+#include <set>
 
 #include "lagat/batch/solve_batch.hpp"
 #include "lagat/cli/search_options.hpp"
@@ -14,12 +14,11 @@
 #include "lagat/cli/vocabulary.hpp"
 #include "lagat/gen/layouts.hpp"
 #include "lagat/guidance/solve_runner.hpp"
-#include "lagat/inference/policy.hpp"
+#include "lagat/inference/open_policy.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/instance_index.hpp"
 #include "lagat/mapf/result_io.hpp"
-#include "lagat/model_spec/model_catalog.hpp"
-#include "lagat/render/svg.hpp"
+#include "lagat/render/result_report.hpp"
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/log.hpp"
@@ -30,9 +29,9 @@
 
 namespace {
 
-// What `solve check` and `solve render` read: -m MAP -i SCEN [-N n] RESULT, loaded and
-// checked (the instance's agents: -N, else the result's agents=).
-struct CheckedResult {
+// What `solve check` and `solve render` read: -m MAP -i SCEN [-N n] RESULT (the
+// instance's agents: -N, else the result's agents=).
+struct ResultInput {
   std::string map, scen, result;
   int agents = 0;
 
@@ -43,49 +42,18 @@ struct CheckedResult {
     lagat::add_old_name(*cmd, "--agents", "-N/--num", agents);
     cmd->add_option("RESULT", result, "lacam3 result.txt")->required()->check(CLI::ExistingFile);
   }
-
-  struct Loaded {
-    lagat::ResultFile file;
-    lagat::gen::ResolvedMap map;
-    lagat::Instance instance;
-    lagat::ResultCheck check;
-  };
-  Loaded load() const {
-    Loaded l;
-    l.file = lagat::read_result(result);
-    const int n = agents > 0 ? agents : static_cast<int>(l.file.get_int("agents", result));
-    l.map = lagat::gen::resolve_map(map);
-    l.instance = lagat::load_instance(l.map.grid, scen, n);
-    l.check = lagat::check_result(l.instance, l.file);
-    return l;
+  lagat::CheckedResult load() const {
+    return lagat::load_checked_result(map, scen, agents, result);
   }
 };
-
-int run_check(const CheckedResult& in) {
-  const CheckedResult::Loaded l = in.load();
-  const lagat::ResultCheck& c = l.check;
-  if (!c.valid) {
-    std::printf("invalid: %s: %s\n", in.result.c_str(), c.problem.c_str());
-    return lagat::kExitFailed;
-  }
-  std::printf(
-      "valid: agents=%d soc=%d soc_lb=%d soc/lb=%.3f makespan=%d makespan_lb=%d sum_of_loss=%d\n",
-      l.instance.num_agents(), c.metrics.soc, c.metrics.soc_lb,
-      c.metrics.soc_lb > 0 ? static_cast<double>(c.metrics.soc) / c.metrics.soc_lb : 1.0,
-      c.metrics.makespan, c.metrics.makespan_lb, c.metrics.sum_of_loss);
-  return 0;
-}
 
 struct Flags {
   lagat::InstanceFlags instance;
   lagat::BatchFlags batch;
   std::string modes = "lagat", label;
-  std::string model, models_dir, device = "cpu", backend = "eigen";  // models_dir "": default
-  std::string model_choice = "given";  // given, fine-tuned, pre-trained
-  std::string trace;                   // --trace FILE (one lagat instance)
-  std::string init_plan;               // --init-plan RESULT (one instance, a search mode)
-  int threads = 1;
-  bool channels_last = true;
+  lagat::PolicySource model;  // --model, --models-dir, --backend, --device, --threads, ...
+  std::string trace;          // --trace FILE (one lagat instance)
+  std::string init_plan;      // --init-plan RESULT (one instance, a search mode)
   std::vector<std::string> search_options;  // the expert's search options given
   lagat::SolveOptions base;                 // every mode's settings but its kind
 };
@@ -111,62 +79,19 @@ std::vector<lagat::SolveOptions> solvers(const Flags& f) {
   return out;
 }
 
-// Without --model: the model in --models-dir fine-tuned on `grid` (matched by
-// map_fingerprint), else the pre-trained default (nullptr grid: the default).
-void pick_model(Flags* f, const lagat::Grid* grid) {
-  const lagat::ModelChoice c = lagat::resolve_model(f->model, f->models_dir, grid, "solve");
-  f->model = c.path;
-  f->model_choice = c.choice();
-}
-
-// The one grid every instance of the index is on, or nullptr (several maps).
-std::shared_ptr<const lagat::Grid> single_grid_of_index(const std::string& index_path) {
-  const lagat::InstanceIndex index = lagat::read_index(index_path);
-  std::shared_ptr<const lagat::Grid> grid;
-  std::string print, path;
-  for (const auto& r : index.rows) {
-    if (r.map == path) continue;
-    path = r.map;
-    auto g = lagat::gen::resolve_map(index.map_path(r)).grid;
-    const std::string p = lagat::map_fingerprint(*g);
-    if (grid != nullptr && p != print) return nullptr;
-    grid = std::move(g);
-    print = p;
-  }
-  return grid;
-}
-
 bool any_needs_model(const std::vector<lagat::SolveOptions>& s) {
   for (const auto& o : s)
     if (o.needs_model()) return true;
   return false;
 }
 
-std::shared_ptr<const lagat::Policy> load_policy(const Flags& f) {
-  if (!lagat::model_present(f.model, f.backend == "eigen"))
-    throw lagat::Error("model " + f.model +
-                       " not found (give --model DIR/model.pt; see docs/solve.md)");
-  lagat::PolicyOptions po;
-  po.device = f.device;
-  po.channels_last = f.channels_last;
-  po.threads = f.threads;
-  if (f.backend == "torch") {
-#ifdef LAGAT_HAVE_TORCH
-    return std::make_shared<const lagat::Policy>(
-        lagat::load_torch_policy(f.model, lagat::ModelExpectation{}, po));
-#else
-    throw lagat::Error(
-        "--backend torch: this solve was built without libtorch (use --backend eigen)");
-#endif
-  }
-  if (f.device != "cpu")
-    throw lagat::Error("--device " + f.device +
-                       " needs --backend torch (the Eigen backend is CPU)");
-  return std::make_shared<const lagat::Policy>(f.model, lagat::ModelExpectation{}, po);
-}
-
 std::unique_ptr<lagat::ActionModel> action_model(std::shared_ptr<const lagat::Policy> policy) {
   return std::make_unique<lagat::PolicyActionModel<lagat::Policy>>(std::move(policy));
+}
+
+void set_model_fields(const lagat::OpenedPolicy& p, lagat::ResultFile* r) {
+  r->set("model", p.choice.path);
+  r->set("model_choice", p.choice.choice());
 }
 
 // --init-plan: the result file's solution, checked against the instance.
@@ -179,8 +104,7 @@ std::shared_ptr<const lagat::Solution> read_initial_plan(const std::string& path
   return std::make_shared<const lagat::Solution>(lagat::to_solution(*ins.grid, file.solution));
 }
 
-int solve_one(const Flags& flags, const lagat::SolveOptions& options) {
-  Flags f = flags;
+int solve_one(const Flags& f, const lagat::SolveOptions& options) {
   const lagat::gen::ResolvedMap map = lagat::gen::resolve_map(f.instance.map);
   lagat::Instance ins = lagat::load_instance(map.grid, f.instance.scen, f.instance.agents);
   ins.map_path = f.instance.map;
@@ -190,12 +114,12 @@ int solve_one(const Flags& flags, const lagat::SolveOptions& options) {
     spdlog::info("solve: warm start from {} (sum_of_loss {})", f.init_plan,
                  lagat::sum_of_loss(*o.initial_plan));
   }
+  lagat::OpenedPolicy policy;
   std::unique_ptr<lagat::ActionModel> model;
   if (o.needs_model()) {
-    pick_model(&f, map.grid.get());
-    const auto policy = load_policy(f);
-    spdlog::info("solve: model {} ({} backend)", f.model, policy->backend());
-    model = action_model(policy);
+    policy = lagat::open_policy(f.model, map.grid.get(), "solve");
+    spdlog::info("solve: model {} ({} backend)", policy.choice.path, policy.policy->backend());
+    model = action_model(policy.policy);
   }
   spdlog::info("solve: {} with {} agents on {}, limit {} s", o.name(), ins.num_agents(), map.name,
                f.instance.time_limit_s);
@@ -208,10 +132,7 @@ int solve_one(const Flags& flags, const lagat::SolveOptions& options) {
     trace.write_csv(f.trace);
     spdlog::info("solve: trace of {} high-level node events in {}", trace.rows().size(), f.trace);
   }
-  if (o.needs_model()) {
-    run.result.set("model", f.model);
-    run.result.set("model_choice", f.model_choice);
-  }
+  if (o.needs_model()) set_model_fields(policy, &run.result);
   lagat::write_result(f.instance.out, run.result);
   const auto& s = run.search;
   if (o.needs_model())
@@ -233,20 +154,22 @@ int solve_one(const Flags& flags, const lagat::SolveOptions& options) {
   return 0;
 }
 
-int solve_batch(const Flags& flags, const std::vector<lagat::SolveOptions>& s) {
-  Flags f = flags;
+int solve_batch(const Flags& f, const std::vector<lagat::SolveOptions>& s) {
   lagat::SolveBatchOptions o;
   static_cast<lagat::BatchInput&>(o) = f.batch.input();
   o.solvers = s;
   o.time_limit_s = f.instance.time_limit_s;
   if (any_needs_model(s)) {
-    if (f.model.empty()) pick_model(&f, single_grid_of_index(f.batch.index).get());
-    o.model_fields = {{"model", f.model}, {"model_choice", f.model_choice}};
     // One policy (its weights read once) for every job: a forward pass is const and
     // thread-safe.
-    const auto policy = load_policy(f);
-    spdlog::info("solve: model {} ({} backend)", f.model, policy->backend());
-    o.make_model = [policy] { return action_model(policy); };
+    const lagat::OpenedPolicy p = lagat::open_policy(
+        f.model,
+        f.model.model.empty() ? lagat::single_grid(lagat::read_index(f.batch.index)).get()
+                              : nullptr,
+        "solve");
+    o.model_fields = {{"model", p.choice.path}, {"model_choice", p.choice.choice()}};
+    spdlog::info("solve: model {} ({} backend)", p.choice.path, p.policy->backend());
+    o.make_model = [policy = p.policy] { return action_model(policy); };
   }
   const lagat::BatchSummary r = lagat::run_solve_batch(o);
   spdlog::info("solve: {}", r.describe());
@@ -255,7 +178,7 @@ int solve_batch(const Flags& flags, const std::vector<lagat::SolveOptions>& s) {
 
 // `solve check -m MAP -i SCEN [-N n] RESULT`.
 struct CheckCommand {
-  CheckedResult in;
+  ResultInput in;
   CLI::App* cmd = nullptr;
 
   void add(CLI::App& app) {
@@ -264,11 +187,17 @@ struct CheckCommand {
                              "the first violation otherwise");
     in.add_options(cmd);
   }
+
+  int run() const {
+    const lagat::CheckedResult r = in.load();
+    std::printf("%s\n", lagat::check_line(r).c_str());
+    return r.check.valid ? 0 : lagat::kExitFailed;
+  }
 };
 
 // `solve render`: an animated SVG of a valid solution (lagat/render/svg.hpp).
 struct RenderCommand {
-  CheckedResult in;
+  ResultInput in;
   std::string out = "solution.svg", trace;
   double seconds_per_step = 0.3;
   CLI::App* cmd = nullptr;
@@ -289,28 +218,15 @@ struct RenderCommand {
   }
 
   int run() const {
-    const CheckedResult::Loaded l = in.load();
-    const lagat::ResultFile& r = l.file;
-    const lagat::gen::ResolvedMap& m = l.map;
-    const lagat::Instance& ins = l.instance;
-    const lagat::ResultCheck& c = l.check;
-    const int n = ins.num_agents();
-    if (!c.valid) throw lagat::Error(in.result + ": not a valid solution: " + c.problem);
+    const lagat::CheckedResult r = in.load();
     lagat::SvgOptions o;
     o.seconds_per_step = seconds_per_step;
-    const std::string* solver = r.find("solver");
-    o.title = m.name + ", " + std::to_string(n) + " agents, soc " + std::to_string(c.metrics.soc) +
-              " (lb " + std::to_string(c.metrics.soc_lb) + ")" + (solver ? ", " + *solver : "");
-    if (!trace.empty()) {
-      o.marked.assign(static_cast<size_t>(n), false);
-      for (const int a : lagat::released_agents(trace))
-        if (a < n) o.marked[static_cast<size_t>(a)] = true;
-      o.marked_label = "released from guidance by deadlock detection";
-    }
+    o.marked_label = "released from guidance by deadlock detection";
+    const std::set<int> released = trace.empty() ? std::set<int>{} : lagat::released_agents(trace);
     lagat::write_file_atomically(
-        out, lagat::render_solution_svg(*ins.grid, lagat::cells_of(*ins.grid, ins.goals),
-                                        r.solution, o));
-    std::printf("wrote %s: %d agents, %zu timesteps\n", out.c_str(), n, r.solution.size());
+        out, lagat::render_checked_result(r, o, trace.empty() ? nullptr : &released));
+    std::printf("wrote %s: %d agents, %zu timesteps\n", out.c_str(), r.instance.num_agents(),
+                r.file.solution.size());
     return 0;
   }
 };
@@ -323,27 +239,27 @@ void add_instance_flags(CLI::App& app, Flags& f) {
 }
 
 void add_model_flags(CLI::App& app, Flags& f) {
-  app.add_option("--model", f.model,
+  app.add_option("--model", f.model.model,
                  "model for lagat and cspibt: DIR/model.pt or DIR (model.json beside it; the eigen "
                  "backend reads model.h5, torch model.pt). Default: the model in --models-dir "
                  "fine-tuned on the input map (matched by its cells), else " +
                      lagat::pretrained_model_path("MODELS_DIR"));
-  app.add_option("--models-dir", f.models_dir,
+  app.add_option("--models-dir", f.model.models_dir,
                  "where the shipped models are (each DIR/model.json). Default: $LAGAT_MODELS, "
                  "else beside this binary (PREFIX/share/lagat/models installed, the source "
                  "tree's models/ in a build tree)");
-  app.add_option(
-         "--backend", f.backend,
-         "model inference: eigen (CPU, torch-free) or torch (libtorch; CPU or --device cuda)")
-      ->check(CLI::IsMember({"eigen", "torch"}))
+  app.add_option("--backend", f.model.backend,
+                 "model inference: eigen (CPU, torch-free) or torch (libtorch; CPU or --device "
+                 "cuda). Default: eigen, torch with --device cuda")
+      ->check(CLI::IsMember({"eigen", "torch"}));
+  app.add_option("--device", f.model.options.device, "torch backend: cpu or cuda[:K]")
       ->capture_default_str();
-  app.add_option("--device", f.device, "torch backend: cpu or cuda[:K]")->capture_default_str();
-  app.add_option("--threads", f.threads,
+  app.add_option("--threads", f.model.options.threads,
                  "model inference threads (eigen: agent chunks; torch: intra-op; 0: all cores; 1 "
                  "leaves the other core to the search's helpers)")
       ->capture_default_str()
       ->check(lagat::nonnegative());
-  app.add_option("--channels-last", f.channels_last,
+  app.add_option("--channels-last", f.model.options.channels_last,
                  "torch backend: NHWC convolutions (faster on CPU, docs/model.md)")
       ->capture_default_str();
   app.add_option("--encoder-cache", f.base.encoder_cache,
@@ -399,20 +315,6 @@ void add_solver_flags(CLI::App& app, Flags& f) {
                  "solver name in outputs (e.g. lagat-no-finetune for another model)");
 }
 
-// The model backend's process-wide settings (threads, allocator), from the flags.
-void set_up_backend(CLI::App& app, Flags* f) {
-  // A GPU is libtorch's: --device cuda without --backend picks it.
-  if (f->device != "cpu" && app.count("--backend") == 0) f->backend = "torch";
-  if (f->threads == 0)
-    f->threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-#ifdef LAGAT_HAVE_TORCH
-  if (f->backend == "torch") {
-    lagat::set_torch_threads(f->threads);
-    lagat::tune_allocator_for_torch();
-  }
-#endif
-}
-
 int run(const Flags& f) {
   const std::vector<lagat::SolveOptions> s = solvers(f);
   if (!f.trace.empty() &&
@@ -458,6 +360,7 @@ int main(int argc, char** argv) {
   RenderCommand render;
   render.add(app);
   Flags f;
+  f.model.options.channels_last = true;  // NHWC convolutions: faster on CPU (docs/model.md)
   add_instance_flags(app, f);
   add_model_flags(app, f);
   add_solver_flags(app, f);
@@ -467,8 +370,11 @@ int main(int argc, char** argv) {
   lagat::add_batch_flags(app, f.batch, "batch: output folder (results/, results.csv)");
   lagat::MergeFlags merge;
   lagat::add_merge_command(app, merge, "results");
+#ifdef LAGAT_HAVE_TORCH
+  lagat::register_torch_policy_backend();
+#endif
   return lagat::run_main(app, argc, argv, [&] {
-    if (*check.cmd) return run_check(check.in);
+    if (*check.cmd) return check.run();
     if (*render.cmd) return render.run();
     lagat::init_logging(f.instance.verbose);
     if (merge.given()) {
@@ -478,7 +384,6 @@ int main(int argc, char** argv) {
     }
     f.base.search = search.config();
     f.search_options = search.given_names();
-    set_up_backend(app, &f);
     return run(f);
   });
 }

@@ -28,12 +28,12 @@
 #include "lagat/guidance/action_model.hpp"
 #include "lagat/guidance/solve_mode.hpp"
 #include "lagat/guidance/solve_runner.hpp"
-#include "lagat/inference/policy.hpp"
+#include "lagat/inference/open_policy.hpp"
 #include "lagat/mapf/grid.hpp"
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/result_io.hpp"
 #include "lagat/model_spec/model_catalog.hpp"
-#include "lagat/render/svg.hpp"
+#include "lagat/render/result_report.hpp"
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 
@@ -261,10 +261,7 @@ std::shared_ptr<const lagat::Policy> cached_policy(const std::string& path) {
   std::lock_guard<std::mutex> lock(mu);
   auto it = cache.find(path);
   if (it != cache.end()) return it->second;
-  if (!lagat::model_present(path, /*eigen=*/true))
-    throw lagat::Error("model " + path + " not found");
-  auto policy = std::make_shared<const lagat::Policy>(path, lagat::ModelExpectation{},
-                                                      lagat::PolicyOptions{});
+  auto policy = lagat::load_policy(path, "eigen", lagat::PolicyOptions{});
   cache.emplace(path, policy);
   return policy;
 }
@@ -363,11 +360,8 @@ void render_svg(const PyInstance& p, const py::handle& paths, const fs::path& ou
   if (!(step_seconds > 0)) throw py::value_error("step_seconds must be positive");
   lagat::SvgOptions o;
   o.seconds_per_step = step_seconds;
-  o.title = title.empty() ? std::to_string(p.ins.num_agents()) + " agents, soc " +
-                                std::to_string(c.metrics.soc) + " (lb " +
-                                std::to_string(c.metrics.soc_lb) + ")"
-                          : title;
-  write_text(out, lagat::render_solution_svg(*p.ins.grid, f.goals, f.solution, o));
+  o.title = title.empty() ? lagat::solution_title(p.ins, c) : title;
+  write_text(out, lagat::render_checked_solution(p.ins, c, f.solution, o));
 }
 
 }  // namespace

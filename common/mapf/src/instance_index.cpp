@@ -147,4 +147,19 @@ std::string index_fingerprint(const InstanceIndex& index) {
   return hex16(h);
 }
 
+std::shared_ptr<const Grid> single_grid(const InstanceIndex& index) {
+  std::shared_ptr<const Grid> grid;
+  std::string print, path;
+  for (const auto& r : index.rows) {
+    if (r.map == path) continue;
+    path = r.map;
+    auto g = std::make_shared<const Grid>(load_grid(index.map_path(r)));
+    const std::string p = map_fingerprint(*g);
+    if (grid != nullptr && p != print) return nullptr;
+    grid = std::move(g);
+    print = p;
+  }
+  return grid;
+}
+
 }  // namespace lagat

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "lagat/inference/model_weights.hpp"
+#include "lagat/inference/open_policy.hpp"
 #include "lagat/model/model_io.hpp"
 #include "lagat/util/error.hpp"
 
@@ -112,6 +113,14 @@ Policy load_torch_policy(const std::string& model_path, const ModelExpectation& 
   ModelMetadata metadata = loaded.metadata;
   return Policy(std::make_unique<TorchBackend>(std::move(loaded), device, options.channels_last),
                 std::move(metadata));
+}
+
+void register_torch_policy_backend() {
+  register_policy_backend("torch", [](const std::string& path, const PolicyOptions& options) {
+    set_torch_threads(options.threads);
+    tune_allocator_for_torch();
+    return load_torch_policy(path, ModelExpectation{}, options);
+  });
 }
 
 std::string export_model_weights(const std::string& model_pt) {

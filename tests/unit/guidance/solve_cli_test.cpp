@@ -463,7 +463,7 @@ TEST_F(SolveCli, InferenceBackends) {
   std::string out = run("-m " + map + " -i " + scen_a + " -N 4 -t 2 -o " + result +
                             " --mode lagat --backend torch --model " + model,
                         &rc);
-  if (out.find("built without libtorch") != std::string::npos) {
+  if (out.find("has no libtorch") != std::string::npos) {
     EXPECT_EQ(rc, 2) << out;
   } else {
     ASSERT_EQ(rc, 0) << out;

@@ -10,9 +10,11 @@
 // - agents is an integer >= 1; seed an integer >= 0.
 // A row that breaks a rule throws lagat::ParseError naming the file and line.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "lagat/mapf/grid.hpp"
 #include "lagat/util/csv.hpp"
 #include "lagat/util/shard.hpp"
 
@@ -44,6 +46,10 @@ InstanceIndex index_from_table(const CsvTable& table);
 // Sorted by id, written atomically (so a sharded run merged with merge_index is
 // byte-identical to the unsharded run). Throws lagat::Error on a duplicate id.
 void write_index(const std::string& path, std::vector<IndexRow> rows);
+
+// The one map (by map_fingerprint: the same cells) every instance of `index` is on,
+// or nullptr when they are on several (e.g. to pick the model fine-tuned on it).
+std::shared_ptr<const Grid> single_grid(const InstanceIndex& index);
 
 // 16 hex digits over the rows' id, map, scen, agents and seed (what a batch table's
 // settings record, so tables of different indexes are never merged).

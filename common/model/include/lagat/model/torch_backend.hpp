@@ -13,6 +13,11 @@ namespace lagat {
 Policy load_torch_policy(const std::string& model_path, const ModelExpectation& expected,
                          const PolicyOptions& options = {});
 
+// Makes "torch" a backend of open_policy/load_policy (lagat/inference/open_policy.hpp):
+// it sets torch's threads to options.threads and tunes the allocator
+// (tune_allocator_for_torch), then load_torch_policy. Call once from main().
+void register_torch_policy_backend();
+
 // Writes DIR/model.h5 (the weights for the Eigen backend and any HDF5 reader)
 // from DIR/model.pt + model.json; returns its path. Atomic.
 std::string export_model_weights(const std::string& model_pt);
