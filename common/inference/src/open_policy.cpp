@@ -49,7 +49,8 @@ std::shared_ptr<const Policy> load_policy(const std::string& path, const std::st
                                           const PolicyOptions& options) {
   const std::string name = backend_for(backend, options);
   PolicyOptions o = options;
-  if (o.threads <= 0) o.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (o.threads <= 0)
+    o.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (name != "eigen" && name != "torch")
     throw Error("backend " + name + ": unknown (eigen or torch)");
   if (!model_present(path, name == "eigen"))

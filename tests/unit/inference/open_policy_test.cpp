@@ -58,8 +58,7 @@ TEST(OpenPolicy, ClearErrors) {
     load_policy(shipped_model(), "eigen", cuda);
     FAIL() << "the Eigen backend took a GPU";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("needs the torch backend"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("needs the torch backend"), std::string::npos) << e.what();
   }
   if (!policy_backend_available("torch")) {
     EXPECT_THROW(load_policy(shipped_model(), "torch", PolicyOptions{}), Error);

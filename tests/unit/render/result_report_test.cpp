@@ -42,10 +42,9 @@ TEST(ResultReport, AValidResultGetsItsMetricsLine) {
   EXPECT_EQ(line.rfind("valid: agents=" + std::to_string(c.starts.size()) + " soc=", 0), 0u)
       << line;
   EXPECT_NE(line.find("soc_lb=" + std::to_string(r.check.metrics.soc_lb)), std::string::npos);
-  EXPECT_EQ(solution_title(r.instance, r.check),
-            std::to_string(c.starts.size()) + " agents, soc " +
-                std::to_string(r.check.metrics.soc) + " (lb " +
-                std::to_string(r.check.metrics.soc_lb) + ")");
+  EXPECT_EQ(solution_title(r.instance, r.check), std::to_string(c.starts.size()) + " agents, soc " +
+                                                     std::to_string(r.check.metrics.soc) + " (lb " +
+                                                     std::to_string(r.check.metrics.soc_lb) + ")");
 }
 
 TEST(ResultReport, AnInvalidResultNamesItsFileAndViolationAndHasNoPicture) {

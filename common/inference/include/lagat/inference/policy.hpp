@@ -2,8 +2,8 @@
 // The learned PIBT preference provider: all agents of one configuration in one
 // batched forward pass, returning per-agent action probabilities. The forward
 // pass is an InferenceBackend: Eigen on the CPU (the default, torch-free:
-// eigen_magat.hpp) or libtorch (CPU or CUDA: make_torch_backend in
-// lagat/model/torch_backend.hpp). Torch-free header.
+// eigen_magat.hpp) or libtorch (CPU or CUDA: load_torch_policy in
+// lagat/model/torch_backend.hpp); open_policy.hpp picks and opens one. Torch-free header.
 #include <array>
 #include <cstdint>
 #include <memory>

@@ -12,8 +12,8 @@
 namespace lagat {
 
 struct CheckedResult {
-  std::string path;       // the result file
-  std::string map_name;   // the map's name (a built-in layout's, or the file's stem)
+  std::string path;      // the result file
+  std::string map_name;  // the map's name (a built-in layout's, or the file's stem)
   ResultFile file;
   Instance instance;
   ResultCheck check;
