@@ -23,9 +23,6 @@
 #include "lagat/util/error.hpp"
 #include "lagat/util/log.hpp"
 #include "lagat/util/strings.hpp"
-#ifdef LAGAT_HAVE_TORCH
-#include "lagat/model/torch_backend.hpp"
-#endif
 
 namespace {
 
@@ -370,9 +367,6 @@ int main(int argc, char** argv) {
   lagat::add_batch_flags(app, f.batch, "batch: output folder (results/, results.csv)");
   lagat::MergeFlags merge;
   lagat::add_merge_command(app, merge, "results");
-#ifdef LAGAT_HAVE_TORCH
-  lagat::register_torch_policy_backend();
-#endif
   return lagat::run_main(app, argc, argv, [&] {
     if (*check.cmd) return check.run();
     if (*render.cmd) return render.run();

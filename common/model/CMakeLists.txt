@@ -37,11 +37,26 @@ target_compile_options(lagat_model PUBLIC ${LAGAT_TORCH_FLAGS})
 target_precompile_headers(lagat_model PRIVATE <torch/nn.h> <torch/serialize.h>)
 message(STATUS "lagat_model: libtorch ${Torch_VERSION} from ${Torch_DIR}")
 
+# liblagat_torch.so: --backend torch for solve, loaded only when asked for
+# (open_policy.cpp), so that solve itself does not map libtorch. Built into
+# build/lib/lagat/ and installed into PREFIX/lib/lagat/: beside the binary's ../lib/lagat.
+add_library(lagat_torch MODULE src/torch_plugin.cpp)
+target_link_libraries(lagat_torch PRIVATE lagat_model)
+set_target_properties(lagat_torch PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/lagat)
+# The lagat libraries inside the plugin stay its own (not exported to solve's).
+target_link_options(lagat_torch PRIVATE -Wl,--exclude-libs,ALL)
+foreach(lib lagat_model lagat_inference lagat_model_spec lagat_obs lagat_mapf lagat_util lagat_h5)
+  if(TARGET ${lib})
+    set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
+endforeach()
+include(GNUInstallDirs)
+install(TARGETS lagat_torch LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lagat)
+
 # Inference benchmark (bench/model_bench.cpp), built with the library it measures.
 if(EXISTS ${PROJECT_SOURCE_DIR}/bench/model_bench.cpp)
   add_executable(model_bench ${PROJECT_SOURCE_DIR}/bench/model_bench.cpp)
   # --train times the trainer's step (lagat_training, defined later in common/).
   target_link_libraries(model_bench PRIVATE lagat_model lagat_training lagat_dataset lagat_gen
                         lagat_search CLI11::CLI11)
-  target_precompile_headers(model_bench REUSE_FROM lagat_model)
 endif()

@@ -45,4 +45,14 @@ grep -q "^model=$prefix/share/lagat/models/dense-warehouse/model.pt$" <("$prefix
   || { echo "FAIL: the installed solve did not read PREFIX/share/lagat/models"; exit 1; }
 LAGAT_MODELS="$work/none" "$prefix/bin/solve" -m dense-warehouse -i a.scen -N 32 --mode lagat -t 1 -o r2.txt 2>err.txt && { echo "FAIL: LAGAT_MODELS=missing accepted"; exit 1; }
 grep -q "LAGAT_MODELS=$work/none is not a folder" err.txt || { echo "FAIL: unclear error:"; cat err.txt; exit 1; }
+# --backend torch: the installed solve loads PREFIX/lib/lagat/liblagat_torch.so (built
+# with libtorch only); solve itself never links libtorch.
+if ldd "$prefix/bin/solve" | grep -q libtorch; then echo "FAIL: solve links libtorch"; exit 1; fi
+if [ -f "$build/lib/lagat/liblagat_torch.so" ]; then
+  test -f "$prefix/lib/lagat/liblagat_torch.so" || { echo "FAIL: the torch plugin not installed"; exit 1; }
+  "$prefix/bin/solve" -m dense-warehouse -i a.scen -N 32 --mode lagat --backend torch -t 1 -o r3.txt
+  grep -q "^model_backend=torch-cpu$" r3.txt || { echo "FAIL: --backend torch did not run torch"; exit 1; }
+  LAGAT_PLUGIN_DIR="$work/none" "$build/bin/solve" -m dense-warehouse -i a.scen -N 32 --mode lagat \
+    --backend torch -t 1 -o r4.txt >/dev/null 2>&1 || { echo "FAIL: the build tree's plugin not found"; exit 1; }
+fi
 echo "installed layout: ok"
