@@ -11,7 +11,6 @@
 #include <thread>
 
 #include "lagat/inference/model_weights.hpp"
-#include "lagat/inference/open_policy.hpp"
 #include "lagat/model/model_io.hpp"
 #include "lagat/util/error.hpp"
 
@@ -115,12 +114,12 @@ Policy load_torch_policy(const std::string& model_path, const ModelExpectation& 
                 std::move(metadata));
 }
 
-void register_torch_policy_backend() {
-  register_policy_backend("torch", [](const std::string& path, const PolicyOptions& options) {
+PolicyLoader torch_policy_loader() {
+  return [](const std::string& path, const PolicyOptions& options) {
     set_torch_threads(options.threads);
     tune_allocator_for_torch();
     return load_torch_policy(path, ModelExpectation{}, options);
-  });
+  };
 }
 
 std::string export_model_weights(const std::string& model_pt) {

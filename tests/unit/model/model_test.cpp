@@ -16,6 +16,7 @@
 #include "lagat/gen/agents.hpp"
 #include "lagat/gen/layouts.hpp"
 #include "lagat/inference/eigen_magat.hpp"
+#include "lagat/inference/open_policy.hpp"
 #include "lagat/inference/policy.hpp"
 #include "lagat/mapf/dist_table.hpp"
 #include "lagat/model/magat.hpp"
@@ -347,6 +348,26 @@ TEST(ModelIo, MismatchedModelFilesAreRejected) {
   expect_error(ModelExpectation{}, "torch archive");
   std::filesystem::remove(json_path);
   expect_error(ModelExpectation{}, "model.json");
+}
+
+// The torch backend as open_policy takes it (the plugin solve loads hands over this
+// loader): load_policy with "torch", and with a device other than the CPU by default.
+TEST(TorchPolicyLoader, IsTheTorchBackendOfLoadPolicy) {
+  test::ScratchDir dir;
+  Magat model = make_model({}, 42);
+  const std::string path = dir.path() + "/m/model.pt";
+  save_model(model, path, {});
+  register_policy_backend("torch", torch_policy_loader());
+  PolicyOptions o;
+  o.threads = 1;
+  const auto policy = load_policy(path, "torch", o);
+  ASSERT_NE(policy, nullptr);
+  EXPECT_EQ(policy->backend(), "torch-cpu");
+  EXPECT_EQ(torch_threads(), 1);
+  if (!torch::cuda::is_available()) {
+    o.device = "cuda";
+    EXPECT_THROW(load_policy(path, "", o), Error);  // a GPU means torch; this one has none
+  }
 }
 
 TEST(Policy, ChecksItsInputAndHandlesEdgeCases) {

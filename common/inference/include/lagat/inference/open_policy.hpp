@@ -36,7 +36,8 @@ std::shared_ptr<const Policy> load_policy(const std::string& path, const std::st
                                           const PolicyOptions& options);
 
 // A backend other than Eigen, provided by the library that implements it
-// (lagat_model: register_torch_policy_backend()). `load` reads the model at
+// (libtorch: lagat_model's torch_policy_loader(), which solve gets from the plugin
+// liblagat_torch.so, loaded on first use). `load` reads the model at
 // `path` (DIR or DIR/model.pt) and may set up process-wide state first.
 using PolicyLoader = std::function<Policy(const std::string& path, const PolicyOptions& options)>;
 void register_policy_backend(const std::string& name, PolicyLoader load);

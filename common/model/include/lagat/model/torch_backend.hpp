@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "lagat/inference/open_policy.hpp"
 #include "lagat/inference/policy.hpp"
 
 namespace lagat {
@@ -13,10 +14,11 @@ namespace lagat {
 Policy load_torch_policy(const std::string& model_path, const ModelExpectation& expected,
                          const PolicyOptions& options = {});
 
-// Makes "torch" a backend of open_policy/load_policy (lagat/inference/open_policy.hpp):
-// it sets torch's threads to options.threads and tunes the allocator
-// (tune_allocator_for_torch), then load_torch_policy. Call once from main().
-void register_torch_policy_backend();
+// The "torch" backend of open_policy/load_policy (lagat/inference/open_policy.hpp), as
+// the plugin liblagat_torch.so hands it over: sets torch's threads to
+// options.threads, tunes the allocator (tune_allocator_for_torch), then
+// load_torch_policy.
+PolicyLoader torch_policy_loader();
 
 // Writes DIR/model.h5 (the weights for the Eigen backend and any HDF5 reader)
 // from DIR/model.pt + model.json; returns its path. Atomic.
