@@ -117,12 +117,15 @@ TEST(DeadlineSplit, NoModelCallsPastTheGuidedShare) {
   test::StayModel model;
   SolveOptions o;
   o.guide_share = 0;
+  // No unguided rival: on a loaded machine it could find the first solution before the
+  // search expanded a node, and the refinement expands none.
+  o.fallback = false;
   const SolveRun run = run_solver(ins, o, &model, 0, 800);
   ASSERT_TRUE(run.search.solved());
   EXPECT_FALSE(find_violation(ins, run.search.solution));
   EXPECT_EQ(model.calls, 0);
   EXPECT_GT(std::stoll(*run.result.find("nodes_unguided")), 0);
-  EXPECT_EQ(*run.result.find("solver"), "lagat-guided0");
+  EXPECT_EQ(*run.result.find("solver"), "lagat-no-fallback-guided0");
 }
 
 TEST(SearchLevers, MonteCarloAndScatterSolveAndValidate) {
