@@ -8,6 +8,24 @@ foreach(d ${LAGAT_COMMON_DIRS})
   endif()
 endforeach()
 
+# A static lagat library linked into a shared object (the Python module, the torch
+# plugin) must be position-independent: lagat_make_pic(target) gives it and every
+# lagat library it reaches PIC (the binaries are unaffected).
+function(lagat_make_pic target)
+  get_target_property(type ${target} TYPE)
+  get_target_property(done ${target} LAGAT_PIC_SET)
+  if(done OR NOT type STREQUAL "STATIC_LIBRARY")
+    return()
+  endif()
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON LAGAT_PIC_SET ON)
+  get_target_property(deps ${target} LINK_LIBRARIES)
+  foreach(d ${deps})
+    if(TARGET ${d} AND d MATCHES "^lagat_")
+      lagat_make_pic(${d})
+    endif()
+  endforeach()
+endfunction()
+
 # Eigen's kernels are chosen at compile time: without -march the GEMMs run SSE2
 # (3.5x slower here than AVX-512). Only the kernel translation units get the flag
 # (the Eigen inference engine, the fused training attention; Eigen is used nowhere

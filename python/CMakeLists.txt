@@ -9,22 +9,8 @@ target_compile_definitions(_lagat PRIVATE LAGAT_VERSION="${PROJECT_VERSION}")
 set(LAGAT_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/lagat)
 set_target_properties(_lagat PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${LAGAT_PYTHON_PACKAGE_DIR})
 
-# A static library linked into the module must be position-independent: every
-# lagat library the module reaches gets PIC (the binaries are unaffected).
-function(lagat_make_pic target)
-  get_target_property(type ${target} TYPE)
-  get_target_property(done ${target} LAGAT_PIC_SET)
-  if(done OR NOT type STREQUAL "STATIC_LIBRARY")
-    return()
-  endif()
-  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON LAGAT_PIC_SET ON)
-  get_target_property(deps ${target} LINK_LIBRARIES)
-  foreach(d ${deps})
-    if(TARGET ${d} AND d MATCHES "^lagat_")
-      lagat_make_pic(${d})
-    endif()
-  endforeach()
-endfunction()
+# A static library linked into the module must be position-independent
+# (lagat_make_pic, common/CMakeLists.txt).
 foreach(d lagat_guidance lagat_inference lagat_gen lagat_render lagat_mapf lagat_model_spec lagat_util)
   lagat_make_pic(${d})
 endforeach()

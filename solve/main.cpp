@@ -115,7 +115,6 @@ int solve_one(const Flags& f, const lagat::SolveOptions& options) {
   std::unique_ptr<lagat::ActionModel> model;
   if (o.needs_model()) {
     policy = lagat::open_policy(f.model, map.grid.get(), "solve");
-    spdlog::info("solve: model {} ({} backend)", policy.choice.path, policy.policy->backend());
     model = action_model(policy.policy);
   }
   spdlog::info("solve: {} with {} agents on {}, limit {} s", o.name(), ins.num_agents(), map.name,
@@ -165,7 +164,6 @@ int solve_batch(const Flags& f, const std::vector<lagat::SolveOptions>& s) {
                               : nullptr,
         "solve");
     o.model_fields = {{"model", p.choice.path}, {"model_choice", p.choice.choice()}};
-    spdlog::info("solve: model {} ({} backend)", p.choice.path, p.policy->backend());
     o.make_model = [policy = p.policy] { return action_model(policy); };
   }
   const lagat::BatchSummary r = lagat::run_solve_batch(o);

@@ -45,11 +45,7 @@ target_link_libraries(lagat_torch PRIVATE lagat_model)
 set_target_properties(lagat_torch PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/lagat)
 # The lagat libraries inside the plugin stay its own (not exported to solve's).
 target_link_options(lagat_torch PRIVATE -Wl,--exclude-libs,ALL)
-foreach(lib lagat_model lagat_inference lagat_model_spec lagat_obs lagat_mapf lagat_util lagat_h5)
-  if(TARGET ${lib})
-    set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  endif()
-endforeach()
+lagat_make_pic(lagat_model)
 include(GNUInstallDirs)
 install(TARGETS lagat_torch LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/lagat)
 

@@ -1,6 +1,7 @@
 #include "lagat/inference/open_policy.hpp"
 
 #include <dlfcn.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -114,6 +115,7 @@ OpenedPolicy open_policy(const PolicySource& source, const Grid* grid, const std
   OpenedPolicy out;
   out.choice = resolve_model(source.model, source.models_dir, grid, who);
   out.policy = load_policy(out.choice.path, source.backend, source.options);
+  spdlog::info("{}: model {} ({} backend)", who, out.choice.path, out.policy->backend());
   return out;
 }
 

@@ -27,8 +27,8 @@ struct OpenedPolicy {
 
 // The model `source` names, or the one chosen for `grid` (nullptr: instances on
 // several maps, so the pre-trained default), loaded on its backend. Logs the
-// choice under `who`. lagat::Error for a missing model, an unknown backend, a
-// backend this build lacks, or a device the backend cannot use.
+// choice and the backend under `who`. lagat::Error for a missing model, an unknown
+// backend, a backend this build lacks, or a device the backend cannot use.
 OpenedPolicy open_policy(const PolicySource& source, const Grid* grid, const std::string& who);
 
 // The model at `path` on `backend` ("" as in PolicySource), without the catalog.
