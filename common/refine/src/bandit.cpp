@@ -15,8 +15,9 @@ double sample_beta(double a, double b, std::mt19937_64& rng) {
   return x + y > 0 ? x / (x + y) : 0.5;
 }
 
-double ThompsonBandit::draw(int arm, std::mt19937_64& rng) const {
-  return sample_beta(alpha_[arm], beta_[arm], rng);
+double ThompsonBandit::draw(int arm, std::mt19937_64& rng, double extra_alpha,
+                            double extra_beta) const {
+  return sample_beta(alpha_[arm] + extra_alpha, beta_[arm] + extra_beta, rng);
 }
 
 int ThompsonBandit::pick(std::mt19937_64& rng, int limit) const {

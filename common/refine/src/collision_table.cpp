@@ -18,7 +18,8 @@ CollisionTable::CollisionTable(int num_vertices)
       num_vertices_(num_vertices),
       rest_from_(num_vertices, kNever),
       rest_agent_(num_vertices, -1),
-      version_(num_vertices, 0) {
+      version_(num_vertices, 0),
+      visits_(num_vertices, 0) {
   reserve_times(64);
 }
 
@@ -42,6 +43,7 @@ void CollisionTable::enroll(int agent, const Path& path) {
     assert(agent_at(path[t], t) < 0 || agent_at(path[t], t) == agent);
     cell = agent;
     ++version_[path[t]];
+    ++visits_[path[t]];
   }
   const VertexId goal = path.back();
   assert(rest_from_[goal] == kNever);
@@ -61,6 +63,7 @@ void CollisionTable::clear(int agent, const Path& path) {
     (void)agent;
     cell = -1;
     ++version_[path[t]];
+    --visits_[path[t]];
   }
   const VertexId goal = path.back();
   rest_from_[goal] = kNever;

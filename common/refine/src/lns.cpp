@@ -16,7 +16,7 @@ LnsSession::LnsSession(const Instance& ins, const DistTable& dist, const Solutio
       sipp_(*ins.grid),
       selector_(dist, ins.num_agents(),
                 GroupRules{cfg.min_group_size, cfg.max_group_size, cfg.group_size_rule,
-                           cfg.seed_rule, cfg.seed_top_k}) {
+                           cfg.seed_rule, cfg.seed_top_k, cfg.seed_prior}) {
   reset(sol);
 }
 
@@ -68,6 +68,20 @@ void LnsSession::undo_last_step() {
   }
 }
 
+// Takes group_'s paths out of the table (they stay in paths_) and returns their cost;
+// *lower_bound = the sum of the members' distances.
+int LnsSession::take_out_group(int* lower_bound) {
+  int cost = 0;
+  *lower_bound = 0;
+  for (int agent : group_) {
+    cost += cost_[agent];
+    *lower_bound += dist_.get(agent, ins_.starts[agent]);
+    ct_.clear(agent, paths_[agent]);
+  }
+  if (new_paths_.size() < group_.size()) new_paths_.resize(group_.size());
+  return cost;
+}
+
 // Replans group_ in its current order against the others within `budget` (the
 // group's cost at most; lower_bound the sum of its members' distances). On success
 // the new paths are in new_paths_ and the table, and their cost is returned; on
@@ -109,13 +123,8 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
   const int m = static_cast<int>(group_.size());
   res.group_size = m;
 
-  int old_cost = 0, lower_bound_rest = 0;
-  for (int agent : group_) {
-    old_cost += cost_[agent];
-    lower_bound_rest += dist_.get(agent, ins_.starts[agent]);
-    ct_.clear(agent, paths_[agent]);
-  }
-  if (static_cast<int>(new_paths_.size()) < m) new_paths_.resize(m);
+  int lower_bound_rest = 0;
+  const int old_cost = take_out_group(&lower_bound_rest);
   int slack = 0;
   if (temperature_ > 0) {
     const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
@@ -164,6 +173,33 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
   last_accepted_ = true;
   res.cost_after = total_cost_;
   return res;
+}
+
+std::vector<SeedTrial> LnsSession::try_seeds(const std::vector<int>& seeds, int size,
+                                             std::mt19937_64& rng, const StopCondition& stop) {
+  last_accepted_ = false;
+  std::vector<SeedTrial> trials;
+  const std::mt19937_64 start = rng;
+  for (int seed : seeds) {
+    rng = start;
+    SeedTrial trial;
+    trial.seed = seed;
+    selector_.pick_agent_walk_from(seed, size, paths_, ct_, rng, &group_);
+    std::shuffle(group_.begin(), group_.end(), rng);
+    const int m = static_cast<int>(group_.size());
+    trial.group_size = m;
+    int lower_bound = 0;
+    const int old_cost = take_out_group(&lower_bound);
+    const int new_cost = replan_group(old_cost, lower_bound, stop);
+    if (new_cost >= 0) {
+      trial.replanned = true;
+      trial.gain = old_cost - new_cost;
+      for (int k = 0; k < m; ++k) ct_.clear(group_[k], new_paths_[k]);
+    }
+    for (int agent : group_) ct_.enroll(agent, paths_[agent]);
+    trials.push_back(trial);
+  }
+  return trials;
 }
 
 }  // namespace lagat

@@ -12,6 +12,7 @@ constexpr double kReaction = 0.1;    // adaptive weights: share of the newest ou
 constexpr double kMinWeight = 1e-3;  // no strategy is ever ruled out
 constexpr int kWalkTournament = 8;   // agents sampled to find a delayed one to start from
 constexpr int kWalkTriesPerMember = 4;
+constexpr long long kPriorRefresh = 16;  // kLearned: picks a candidate's features stay valid
 
 int uniform(std::mt19937_64& rng, int lo, int hi) {  // inclusive
   return std::uniform_int_distribution<int>(lo, hi)(rng);
@@ -27,7 +28,8 @@ constexpr EnumName<Neighborhood> kNeighborhoodNames[] = {{Neighborhood::kAdaptiv
 constexpr EnumName<GroupSizeRule> kGroupSizeRuleNames[] = {{GroupSizeRule::kUniform, "uniform"},
                                                            {GroupSizeRule::kBandit, "bandit"}};
 constexpr EnumName<SeedRule> kSeedRuleNames[] = {{SeedRule::kTournament, "tournament"},
-                                                 {SeedRule::kThompson, "thompson"}};
+                                                 {SeedRule::kThompson, "thompson"},
+                                                 {SeedRule::kLearned, "learned"}};
 }  // namespace
 
 const char* to_string(Neighborhood n) { return enum_name(n, kNeighborhoodNames); }
@@ -52,6 +54,8 @@ GroupSelector::GroupSelector(const DistTable& dist, int num_agents, const GroupR
       num_agents_(num_agents),
       rules_(rules),
       seed_posterior_(num_agents),
+      prior_features_(rules.seed_rule == SeedRule::kLearned && rules.prior ? num_agents : 0),
+      prior_pick_(prior_features_.size(), -1),
       member_stamp_(num_agents, 0),
       vertex_stamp_(dist.grid().num_vertices(), 0),
       order_(num_agents) {
@@ -95,12 +99,14 @@ Neighborhood GroupSelector::pick(Neighborhood mode, const Paths& paths,
                                  std::mt19937_64& rng, std::vector<int>* group) {
   group->clear();
   ++stamp_;
+  ++picks_;
   last_mode_ = mode;
   mode = draw_heuristic(mode, rng);
   if (mode != Neighborhood::kAgentWalk && mode != Neighborhood::kMapArea)
     mode = Neighborhood::kRandom;
   last_used_ = mode;
   last_seed_ = -1;
+  last_seed_source_ = -1;
   const int size = draw_size(mode, rng);
   last_size_ = size;
   switch (mode) {
@@ -131,12 +137,46 @@ void GroupSelector::report(int improvement, double work) {
   if (last_size_arm_ >= 0)
     size_bandits_[index(last_used_)].update(last_size_arm_, size_scale_(rate));
   if (last_seed_ >= 0) seed_posterior_.update(last_seed_, improvement > 0 ? 1.0 : 0.0);
+  if (last_seed_source_ >= 0)
+    seed_source_bandit_.update(last_seed_source_, improvement > 0 ? 1.0 : 0.0);
+  // Members' paths may have changed: their prior features are stale.
+  if (!prior_pick_.empty())
+    for (int a = 0; a < num_agents_; ++a)
+      if (member_stamp_[a] == stamp_) prior_pick_[a] = -1;
+}
+
+void most_delayed(const std::vector<int>& delay, int k, std::vector<int>* out) {
+  out->clear();
+  for (int a = 0; a < static_cast<int>(delay.size()); ++a)
+    if (delay[a] > 0) out->push_back(a);
+  k = std::min(static_cast<int>(out->size()), std::max(k, 0));
+  auto more_delayed = [&delay](int a, int b) {
+    return delay[a] != delay[b] ? delay[a] > delay[b] : a < b;
+  };
+  if (k < static_cast<int>(out->size()))
+    std::nth_element(out->begin(), out->begin() + k, out->end(), more_delayed);
+  out->resize(k);
+  std::sort(out->begin(), out->end(), more_delayed);  // a fixed order: draws repeat
+}
+
+double GroupSelector::prior_probability(int agent, int rank, const Paths& paths,
+                                        const std::vector<int>& delay, const CollisionTable& ct) {
+  const int k = static_cast<int>(top_.size());
+  if (prior_pick_[agent] < 0 || picks_ - prior_pick_[agent] >= kPriorRefresh) {
+    prior_features_[agent] = seed_features(agent, paths, delay, dist_, ct, rank, k);
+    prior_pick_[agent] = picks_;
+  }
+  SeedFeatures& f = prior_features_[agent];
+  f[7] = static_cast<float>(k > 1 ? static_cast<double>(rank) / k : 0.0);  // rank: this pick's
+  return rules_.prior->probability(f);
 }
 
 // The agent a delay-based group starts from: the most delayed of a few sampled agents,
-// or (kThompson) the highest posterior draw among the top-K most delayed. -1: nobody
-// is delayed.
-int GroupSelector::pick_seed(const std::vector<int>& delay, std::mt19937_64& rng) {
+// or (kThompson, kLearned) the highest posterior draw among the top-K most delayed,
+// kLearned's posteriors lent the prior's pseudo-counts when its bandit says so. -1:
+// nobody is delayed.
+int GroupSelector::pick_seed(const Paths& paths, const std::vector<int>& delay,
+                             const CollisionTable& ct, std::mt19937_64& rng) {
   int seed = -1;
   if (rules_.seed_rule == SeedRule::kTournament) {
     for (int k = 0; k < kWalkTournament; ++k) {
@@ -145,20 +185,20 @@ int GroupSelector::pick_seed(const std::vector<int>& delay, std::mt19937_64& rng
     }
     return seed;
   }
-  top_.clear();
-  for (int a = 0; a < num_agents_; ++a)
-    if (delay[a] > 0) top_.push_back(a);
-  const int k = std::min(static_cast<int>(top_.size()), std::max(rules_.seed_top_k, 1));
-  auto more_delayed = [&delay](int a, int b) {
-    return delay[a] != delay[b] ? delay[a] > delay[b] : a < b;
-  };
-  if (k < static_cast<int>(top_.size()))
-    std::nth_element(top_.begin(), top_.begin() + k, top_.end(), more_delayed);
-  std::sort(top_.begin(), top_.begin() + k, more_delayed);  // a fixed order: draws repeat
+  most_delayed(delay, std::max(rules_.seed_top_k, 1), &top_);
+  const bool learned = rules_.seed_rule == SeedRule::kLearned && rules_.prior && !top_.empty();
+  if (learned) last_seed_source_ = seed_source_bandit_.pick(rng);
+  const bool with_prior = learned && last_seed_source_ == 1;
   double best = -1;
-  for (int i = 0; i < k; ++i) {
+  for (int i = 0; i < static_cast<int>(top_.size()); ++i) {
     const int a = top_[i];
-    const double d = seed_posterior_.draw(a, rng);
+    double extra_alpha = 0, extra_beta = 0;
+    if (with_prior) {
+      const double p = prior_probability(a, i, paths, delay, ct);
+      extra_alpha = rules_.prior->strength * p;
+      extra_beta = rules_.prior->strength * (1 - p);
+    }
+    const double d = seed_posterior_.draw(a, rng, extra_alpha, extra_beta);
     if (d > best) {
       best = d;
       seed = a;
@@ -181,9 +221,27 @@ void GroupSelector::pick_random(int size, std::mt19937_64& rng, std::vector<int>
 void GroupSelector::pick_agent_walk(int size, const Paths& paths, const std::vector<int>& delay,
                                     const CollisionTable& ct, std::mt19937_64& rng,
                                     std::vector<int>* group) {
-  const int seed = pick_seed(delay, rng);
+  const int seed = pick_seed(paths, delay, ct, rng);
   if (seed < 0) return;
   last_seed_ = seed;
+  walk_from(seed, size, paths, ct, rng, group);
+}
+
+void GroupSelector::pick_agent_walk_from(int seed, int size, const Paths& paths,
+                                         const CollisionTable& ct, std::mt19937_64& rng,
+                                         std::vector<int>* group) {
+  group->clear();
+  ++stamp_;
+  size = std::clamp(size, 1, std::max(num_agents_, 1));
+  walk_from(seed, size, paths, ct, rng, group);
+  // The top-up from a fresh permutation: the same random state gives the same group,
+  // whatever was picked before.
+  std::iota(order_.begin(), order_.end(), 0);
+  if (static_cast<int>(group->size()) < size) pick_random(size, rng, group);
+}
+
+void GroupSelector::walk_from(int seed, int size, const Paths& paths, const CollisionTable& ct,
+                              std::mt19937_64& rng, std::vector<int>* group) {
   add(seed, group);
   const int tries = kWalkTriesPerMember * size;
   for (int attempt = 0; attempt < tries && static_cast<int>(group->size()) < size; ++attempt) {

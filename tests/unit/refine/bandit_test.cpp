@@ -140,7 +140,10 @@ TEST(GroupSelector, BanditHeuristicIsOneOfTheThreeAndIsReported) {
   CollisionTable ct(c.ins.grid->num_vertices());
   for (int i = 0; i < c.ins.num_agents(); ++i) ct.enroll(i, paths[i]);
   const std::vector<int> d = delays(c, paths);
-  GroupSelector sel(*c.dist, c.ins.num_agents(), GroupRules{1, 6});
+  GroupRules rules;
+  rules.min_size = 1;
+  rules.max_size = 6;
+  GroupSelector sel(*c.dist, c.ins.num_agents(), rules);
   std::mt19937_64 rng(2);
   std::vector<int> group;
   int map_area = 0;
@@ -160,6 +163,7 @@ TEST(GroupSelector, NamesParseBack) {
     EXPECT_EQ(parse_neighborhood(to_string(n)), n);
   EXPECT_EQ(parse_group_size_rule("bandit"), GroupSizeRule::kBandit);
   EXPECT_EQ(parse_seed_rule("thompson"), SeedRule::kThompson);
+  EXPECT_EQ(parse_seed_rule("learned"), SeedRule::kLearned);
   EXPECT_THROW(parse_seed_rule("best"), Error);
 }
 

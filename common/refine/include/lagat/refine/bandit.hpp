@@ -19,8 +19,9 @@ class ThompsonBandit {
   int pick(std::mt19937_64& rng, int limit = -1) const;
   // Adds one outcome; r is clamped to [0, 1].
   void update(int arm, double r);
-  // One posterior draw of an arm.
-  double draw(int arm, std::mt19937_64& rng) const;
+  // One posterior draw of an arm; extra_alpha/extra_beta (>= 0) add pseudo-counts of a
+  // prior to this draw only (a learned prior that the arm's own outcomes outweigh).
+  double draw(int arm, std::mt19937_64& rng, double extra_alpha = 0, double extra_beta = 0) const;
   // The posterior mean of an arm.
   double mean(int arm) const { return alpha_[arm] / (alpha_[arm] + beta_[arm]); }
 

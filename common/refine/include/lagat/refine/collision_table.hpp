@@ -45,6 +45,9 @@ class CollisionTable {
     return cells_.data() + static_cast<size_t>(v) * capacity_;
   }
   int num_vertices() const { return num_vertices_; }
+  // Times at which some enrolled path is at v (resting after its end not included): how
+  // busy a cell is over the whole plan.
+  int visits(VertexId v) const { return visits_[v]; }
   // Changes whenever anything at v changes, so callers can cache per-vertex data;
   // with id(), which tells tables apart.
   uint32_t version(VertexId v) const { return version_[v]; }
@@ -62,6 +65,7 @@ class CollisionTable {
   std::vector<int> rest_agent_;
   std::vector<int> paths_of_length_;  // enrolled path count per path length
   std::vector<uint32_t> version_;
+  std::vector<int> visits_;
 };
 
 }  // namespace lagat

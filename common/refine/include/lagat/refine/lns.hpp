@@ -26,6 +26,14 @@ struct LnsStepResult {
   Neighborhood neighborhood = Neighborhood::kRandom;
 };
 
+// What replanning the group seeded by one agent would have removed (seed_oracle).
+struct SeedTrial {
+  int seed = -1;
+  int gain = 0;            // cost removed (0 when the replan failed or was not better)
+  bool replanned = false;  // the replan succeeded within the group's old cost
+  int group_size = 0;
+};
+
 class LnsSession {
  public:
   // `sol` must be a valid solution of `ins`; `ins` and `dist` must outlive the session.
@@ -51,13 +59,23 @@ class LnsSession {
   // the best plan seen.
   void set_temperature(double t) { temperature_ = t; }
 
+  // The counterfactual oracle behind the learned seed prior's labels: for each seed, the
+  // group an agent-walk from it picks (`size` agents, every seed from the same random
+  // state), replanned as a step would (same order rule and budget) and then taken back.
+  // The plan is unchanged afterwards; `rng` advances as by one of those replans.
+  std::vector<SeedTrial> try_seeds(const std::vector<int>& seeds, int size, std::mt19937_64& rng,
+                                   const StopCondition& stop);
+
   int cost() const { return total_cost_; }  // in cfg.objective: sum_of_loss or SoC
   const Paths& paths() const { return paths_; }
   Solution solution() const { return to_solution(paths_); }
   long long steps() const { return steps_; }
   const GroupSelector& selector() const { return selector_; }
+  const std::vector<int>& delays() const { return delay_; }  // cost minus lower bound
+  const CollisionTable& collision_table() const { return ct_; }
 
  private:
+  int take_out_group(int* lower_bound);
   int replan_group(int budget, int lower_bound, const StopCondition& stop);
 
   const Instance& ins_;

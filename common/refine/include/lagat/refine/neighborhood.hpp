@@ -8,8 +8,12 @@
 // [min, max] or, with GroupSizeRule::kBandit, a power of two picked by a Thompson
 // bandit per heuristic (BALANCE's bottom level). agent-walk starts from the most
 // delayed of 8 sampled agents, or (SeedRule::kThompson) from a Thompson draw among the
-// top-K most delayed agents, each with its own success posterior (ADDRESS).
+// top-K most delayed agents, each with its own success posterior (ADDRESS), or
+// (SeedRule::kLearned) the same with a learned prior (seed_prior.hpp) lent to each
+// candidate's posterior, a two-armed bandit choosing per group between the prior and
+// none, so a useless prior costs little.
 #include <array>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -18,12 +22,14 @@
 #include "lagat/refine/bandit.hpp"
 #include "lagat/refine/collision_table.hpp"
 #include "lagat/refine/paths.hpp"
+#include "lagat/refine/seed_features.hpp"
+#include "lagat/refine/seed_prior.hpp"
 
 namespace lagat {
 
 enum class Neighborhood { kAdaptive, kRandom, kAgentWalk, kMapArea, kBandit };
 enum class GroupSizeRule { kUniform, kBandit };
-enum class SeedRule { kTournament, kThompson };
+enum class SeedRule { kTournament, kThompson, kLearned };
 const char* to_string(Neighborhood n);
 const char* to_string(GroupSizeRule r);
 const char* to_string(SeedRule r);
@@ -36,8 +42,12 @@ struct GroupRules {
   int min_size = 1, max_size = 30;  // capped at the agent count
   GroupSizeRule size_rule = GroupSizeRule::kUniform;
   SeedRule seed_rule = SeedRule::kTournament;
-  int seed_top_k = 32;  // kThompson: the seed is one of this many most delayed agents
+  int seed_top_k = 32;  // kThompson, kLearned: the seed is one of this many most delayed agents
+  std::shared_ptr<const SeedPrior> prior;  // kLearned's (without one: as kThompson)
 };
+
+// The k most delayed agents with delay > 0, most delayed first (ties: lower index).
+void most_delayed(const std::vector<int>& delay, int k, std::vector<int>* out);
 
 class GroupSelector {
  public:
@@ -51,6 +61,10 @@ class GroupSelector {
   // Feeds back what the last pick achieved: `improvement` (cost removed, >= 0) for
   // `work` (the step's SIPP expansions: deterministic, unlike its time).
   void report(int improvement, double work);
+  // The group an agent-walk from `seed` would pick (topped up with random agents to
+  // `size`), for counterfactual labels (seed_oracle.hpp): no bandit is consulted or fed.
+  void pick_agent_walk_from(int seed, int size, const Paths& paths, const CollisionTable& ct,
+                            std::mt19937_64& rng, std::vector<int>* group);
   double weight(Neighborhood n) const { return weights_[index(n)]; }
   int last_size() const { return last_size_; }
   int last_seed() const { return last_seed_; }  // agent-walk's seed agent (-1: none)
@@ -58,12 +72,20 @@ class GroupSelector {
   const ThompsonBandit& size_bandit(Neighborhood used) const { return size_bandits_[index(used)]; }
   const ThompsonBandit& heuristic_bandit() const { return heuristic_bandit_; }
   double seed_success(int agent) const { return seed_posterior_.mean(agent); }
+  // kLearned: arm 0 = the candidates' own posteriors, arm 1 = with the learned prior.
+  const ThompsonBandit& seed_source_bandit() const { return seed_source_bandit_; }
+  int last_seed_source() const { return last_seed_source_; }  // -1: not kLearned
 
  private:
   static int index(Neighborhood n) { return static_cast<int>(n) - 1; }
   Neighborhood draw_heuristic(Neighborhood mode, std::mt19937_64& rng);
   int draw_size(Neighborhood used, std::mt19937_64& rng);
-  int pick_seed(const std::vector<int>& delay, std::mt19937_64& rng);
+  int pick_seed(const Paths& paths, const std::vector<int>& delay, const CollisionTable& ct,
+                std::mt19937_64& rng);
+  double prior_probability(int agent, int rank, const Paths& paths, const std::vector<int>& delay,
+                           const CollisionTable& ct);
+  void walk_from(int seed, int size, const Paths& paths, const CollisionTable& ct,
+                 std::mt19937_64& rng, std::vector<int>* group);
   bool add(int agent, std::vector<int>* group);
   void pick_random(int size, std::mt19937_64& rng, std::vector<int>* group);
   void pick_agent_walk(int size, const Paths& paths, const std::vector<int>& delay,
@@ -80,11 +102,17 @@ class GroupSelector {
   std::vector<int> sizes_;                        // GroupSizeRule::kBandit's arms
   std::array<ThompsonBandit, 3> size_bandits_;    // per heuristic
   ThompsonBandit seed_posterior_;                 // per agent: did seeding a group pay?
+  ThompsonBandit seed_source_bandit_{2};          // kLearned: without / with the prior
+  // kLearned's per-agent features, recomputed when the agent was in a group since or
+  // they are kPriorRefresh picks old (others' paths change the path's heat slowly).
+  std::vector<SeedFeatures> prior_features_;
+  std::vector<long long> prior_pick_;  // the pick they were computed at (-1: never)
+  long long picks_ = 0;
   RewardScale heuristic_scale_, size_scale_;
   std::vector<int> top_;  // kThompson: candidate seeds
   // The last pick, for report().
   Neighborhood last_mode_ = Neighborhood::kRandom, last_used_ = Neighborhood::kRandom;
-  int last_size_ = 0, last_size_arm_ = -1, last_seed_ = -1;
+  int last_size_ = 0, last_size_arm_ = -1, last_seed_ = -1, last_seed_source_ = -1;
   std::vector<int> member_stamp_;  // per agent: stamp_ when in the group
   std::vector<int> vertex_stamp_;  // per vertex: stamp_ when seen by BFS
   std::vector<VertexId> queue_;

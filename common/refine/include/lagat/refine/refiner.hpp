@@ -4,6 +4,8 @@
 // paths, and keep the result when its cost (sum_of_loss, or SoC) is not worse.
 // The steps are LnsSession's (lns.hpp); the search's helper threads run them
 // (common/search, Improver).
+#include <memory>
+
 #include "lagat/mapf/solution.hpp"
 #include "lagat/refine/neighborhood.hpp"
 
@@ -26,6 +28,8 @@ struct RefinerConfig {
   // draw among the seed_top_k most delayed (ADDRESS).
   SeedRule seed_rule = SeedRule::kTournament;
   int seed_top_k = 32;
+  // SeedRule::kLearned's prior (seed_prior.hpp); without one kLearned acts as kThompson.
+  std::shared_ptr<const SeedPrior> seed_prior;
   // SIPP label budget per replanned agent (SippRequest::max_nodes); a replan
   // that runs out of it counts as failed.
   long long sipp_max_nodes = 1'000'000;

@@ -1,0 +1,33 @@
+#pragma once
+// A learned prior for agent-walk's seed (SeedRule::kLearned): logistic regression over
+// an agent's SeedFeatures, the probability that a group seeded by that agent lowers the
+// plan's cost. Trained per map from counterfactual labels (`dataset lns-log`, `train
+// selector`); read and written by lagat/selector/seed_prior_file.hpp. Microseconds per
+// decision: one dot product per candidate.
+#include <array>
+#include <string>
+
+#include "lagat/refine/seed_features.hpp"
+
+namespace lagat {
+
+struct SeedPrior {
+  std::string map_fingerprint;  // the map it was trained on (map_fingerprint)
+  std::string map_name;
+  std::string source;            // the file it was read from (result.txt's selector=)
+  SeedFeatures mean{}, scale{};  // standardisation: (x - mean) / scale, scale > 0
+  SeedFeatures weights{};
+  double bias = 0;
+  // Pseudo-counts the prior lends each candidate's Beta posterior (ADDRESS's success
+  // counts): a candidate's own outcomes outweigh it after a few groups.
+  double strength = 4;
+
+  double logit(const SeedFeatures& f) const {
+    double z = bias;
+    for (int k = 0; k < kSeedFeatureCount; ++k) z += weights[k] * (f[k] - mean[k]) / scale[k];
+    return z;
+  }
+  double probability(const SeedFeatures& f) const;
+};
+
+}  // namespace lagat
