@@ -2,6 +2,7 @@
 //   dataset pack --index DIR/index.csv --solutions DIR -o data.h5
 //   dataset merge A.h5 B.h5 -o C.h5
 //   dataset inspect data.h5
+//   dataset lns-log --index DIR/index.csv -o seed_labels.h5
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +11,8 @@
 #include "lagat/dataset/inspect.hpp"
 #include "lagat/dataset/pack.hpp"
 #include "lagat/dataset/store.hpp"
+#include "lagat/mapf/instance_index.hpp"
+#include "lagat/selector/seed_labels.hpp"
 #include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/log.hpp"
@@ -63,6 +66,36 @@ int run_pack(const PackArgs& a) {
   return 0;
 }
 
+struct LnsLogArgs {
+  std::string index, out;
+  lagat::SeedLogOptions options;
+  bool force = false, progress = true;
+};
+
+int run_lns_log(const LnsLogArgs& a) {
+  if (fs::exists(a.out) && !a.force) {
+    spdlog::info("{} exists: nothing to do (--force rebuilds it)", a.out);
+    return 0;
+  }
+  const lagat::InstanceIndex index = lagat::read_index(a.index);
+  const size_t n = a.options.max_instances > 0
+                       ? std::min(index.rows.size(), static_cast<size_t>(a.options.max_instances))
+                       : index.rows.size();
+  spdlog::info("lns-log: {} instances, {} s of LNS each, a decision every {} steps, top {}", n,
+               a.options.seconds, a.options.sample_every, a.options.top_k);
+  const lagat::SeedLabels labels = lagat::collect_seed_labels(index, a.options, a.progress);
+  if (labels.rows() == 0) {
+    spdlog::error("no decisions logged (no instance had two delayed agents)");
+    return lagat::kExitFailed;
+  }
+  lagat::write_seed_labels(a.out, labels);
+  int64_t improved = 0;
+  for (int32_t g : labels.gain) improved += g > 0;
+  spdlog::info("wrote {}: {} decisions, {} trials, {:.1f}% of them improved the plan", a.out,
+               labels.decisions(), labels.rows(), 100.0 * improved / labels.rows());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,9 +144,40 @@ int main(int argc, char** argv) {
   i->add_option("file", inspect_path, "the HDF5 file")->required()->check(CLI::ExistingFile);
   i->add_option("--maps", max_maps, "rows in the per-map table")->capture_default_str();
 
+  LnsLogArgs lns;
+  auto* l = app.add_subcommand(
+      "lns-log",
+      "counterfactual labels for the learned seed prior (train selector): refine each "
+      "instance's first solution by LNS and, every --sample-every steps, replan the group "
+      "each of the --top-k most delayed agents would seed; writes features and gains to HDF5");
+  l->add_option("--index", lns.index, "index.csv of the instances (all on one map)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  lagat::add_output_file(*l, lns.out, "the HDF5 file to write")->required();
+  l->add_option("--seconds", lns.options.seconds, "LNS time per instance")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  l->add_option("--sample-every", lns.options.sample_every, "LNS steps per decision")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  l->add_option("--top-k", lns.options.top_k, "candidate seeds per decision")
+      ->check(CLI::Range(2, 1 << 20))
+      ->capture_default_str();
+  l->add_option("--group-size", lns.options.max_group_size, "groups 1..this (the search's)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  lagat::add_seed_option(*l, lns.options.seed, "random seed (instance k uses seed + k)");
+  l->add_option("--instances", lns.options.max_instances,
+                "only the index's first this many instances (0: all)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  l->add_flag("--force", lns.force, "rebuild --out if it exists");
+  l->add_flag("!--no-progress", lns.progress, "no per-instance progress");
+
   return lagat::run_main(app, argc, argv, [&] {
     lagat::init_logging(verbosity);
     if (*p) return run_pack(pack);
+    if (*l) return run_lns_log(lns);
     if (*m) {
       if (fs::exists(merge_out) && !merge_force) {
         spdlog::info("{} exists: nothing to do (--force overwrites it)", merge_out);

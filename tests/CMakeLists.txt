@@ -115,3 +115,8 @@ endif()
 if(TARGET unit_dataset)
   target_link_libraries(unit_dataset PRIVATE lagat_h5)
 endif()
+# The seed-label tests write a file of another kind through the HDF5 layer; the shipped
+# priors are checked against the built-in layouts.
+if(TARGET unit_selector)
+  target_link_libraries(unit_selector PRIVATE lagat_h5 lagat_gen lagat_model_spec)
+endif()

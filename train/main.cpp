@@ -14,6 +14,8 @@
 
 #include "lagat/cli/vocabulary.hpp"
 #include "lagat/model/torch_backend.hpp"
+#include "lagat/selector/seed_fit.hpp"
+#include "lagat/selector/seed_prior_file.hpp"
 #include "lagat/training/train_cli.hpp"
 #include "lagat/training/trainer.hpp"
 #include "lagat/util/error.hpp"
@@ -42,14 +44,76 @@ int export_h5(int argc, char** argv) {
   });
 }
 
+// `train selector`: the learned seed prior of the LNS refinement (torch-free: logistic
+// regression on `dataset lns-log`'s labels).
+int train_selector(int argc, char** argv) {
+  CLI::App app{
+      "train selector: fit the LNS refinement's learned seed prior (logistic regression on "
+      "the counterfactual labels of `dataset lns-log`) and write selector.json, which expert "
+      "and solve use on that map (put it in models/<map>/, beside the map's MAGAT* model)",
+      "train selector"};
+  std::vector<std::string> labels_paths;
+  std::string out;
+  lagat::SeedFitOptions o;
+  int verbosity = 1;
+  app.add_option("--labels", labels_paths, "seed_labels.h5 of `dataset lns-log` (repeatable)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  lagat::add_output_file(app, out, "selector.json to write")->required();
+  app.add_option_function<std::string>(
+         "--target", [&o](const std::string& v) { o.target = lagat::parse_seed_fit_target(v); },
+         "what ranks the candidates: gain (a regression of the gain, calibrated on success) "
+         "or success (a logistic regression of success)")
+      ->check(CLI::IsMember({"gain", "success"}))
+      ->default_str("gain");
+  app.add_option("--l2", o.l2, "L2 penalty on the standardised weights")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--holdout", o.holdout, "share of the instances held out to measure the fit")
+      ->check(CLI::Range(0.0, 0.9))
+      ->capture_default_str();
+  app.add_option("--strength", o.strength,
+                 "pseudo-counts the prior lends each candidate's posterior")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  lagat::add_verbose_option(app, verbosity);
+  return lagat::run_main(app, argc, argv, [&] {
+    lagat::init_logging(verbosity);
+    lagat::SeedLabels labels;
+    for (const std::string& p : labels_paths) labels.append(lagat::read_seed_labels(p));
+    lagat::SeedFitReport report;
+    const lagat::SeedPrior prior = lagat::fit_seed_prior(labels, o, &report);
+    nlohmann::json training = {{"labels", labels_paths},
+                               {"map", labels.map_name},
+                               {"instances", labels.instances.size()},
+                               {"decisions", labels.decisions()},
+                               {"target", lagat::to_string(o.target)},
+                               {"l2", o.l2},
+                               {"holdout", o.holdout},
+                               {"metrics", report.to_json()}};
+    lagat::save_seed_prior(out, prior, training);
+    spdlog::info(
+        "wrote {}: {} training rows (improved {:.1f}%), held out {} rows: log loss {:.4f} (base "
+        "rate {:.4f}), AUC {:.3f}; gain per held-out decision: prior's first {:.2f}, most "
+        "delayed {:.2f}, random {:.2f}, best {:.2f}",
+        out, report.train_rows, 100 * report.base_rate, report.test_rows, report.test_log_loss,
+        report.test_log_loss_base, report.test_auc, report.gain_prior_first,
+        report.gain_most_delayed, report.gain_random, report.gain_oracle);
+    return 0;
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "export-h5") == 0) return export_h5(argc - 1, argv + 1);
+  if (argc > 1 && std::strcmp(argv[1], "selector") == 0) return train_selector(argc - 1, argv + 1);
   CLI::App app{
       "train: pre-train MAGAT* (cross-entropy on expert actions, AdamW, cosine lr, DAgger with "
       "--index) on a dataset packed by `dataset pack`; checkpoints every epoch, --resume continues "
       "exactly.\n`train export-h5 --model DIR/model.pt` writes model.h5 for an existing model.\n"
+      "`train selector --labels L.h5 -o models/<map>/selector.json` fits the LNS refinement's "
+      "learned seed prior.\n"
       "Exit status: 0 done (or --stop-after reached), 1 failed, 2 bad input, 75 stopped by "
       "SIGTERM/SIGINT (the last epoch's checkpoint is kept: rerun with --resume).",
       "train"};
