@@ -77,6 +77,15 @@ head -c 1000 /dev/urandom > "$fx/garbage-pt/model.pt"
 cp "$fx/garbage-pt/model.pt" "$fx/garbage-pt/model.h5"
 echo "a file" > "$fx/a-file"
 mkdir -p "$fx/read-only" && chmod 555 "$fx/read-only"
+# seed priors: one of another map (its fingerprint changed), one with a NaN weight
+mkdir -p "$fx/prior"
+cat > "$fx/prior/other-map.json" <<'JSON'
+{"format": "lagat-seed-prior", "version": 1, "target_map": {"fingerprint": "3x3-0000000000000000", "name": "elsewhere.map"},
+ "features": ["log_delay", "delay_ratio", "log_distance", "wait_share", "log_path_heat", "mean_degree", "corridor_share", "delay_rank", "log_goal_traffic"],
+ "mean": [0, 0, 0, 0, 0, 0, 0, 0, 0], "scale": [1, 1, 1, 1, 1, 1, 1, 1, 1], "weights": [0, 0, 0, 0, 0, 0, 0, 0, 0],
+ "bias": -3, "strength": 4, "training": {}}
+JSON
+sed 's/"weights": \[0, 0,/"weights": [0, NaN,/' "$fx/prior/other-map.json" > "$fx/prior/nan.json"
 
 # --- the cases
 pass=0 fail=0 skip=0
@@ -170,6 +179,12 @@ case_ dataset-inspect-other-schema "model\.h5: " -- dataset inspect "$MODEL/mode
 case_ dataset-merge-missing-input "nosuch\.h5" -- dataset merge -o o.h5 "$fx/store.h5" "$fx/nosuch.h5"
 case_ dataset-merge-out-read-only "read-only" -- dataset merge -o "$fx/read-only/o.h5" "$fx/store.h5"
 # train, finetune
+case_ dataset-lns-log-bad-index "ragged\.csv:2" -- dataset lns-log --index "$I/ragged.csv" -o o.h5
+case_ train-selector-text-labels "text\.h5: .*not an HDF5 file" -- train selector --labels "$fx/text.h5" -o s.json
+case_ train-selector-other-labels "store\.h5: not lagat seed labels" -- train selector --labels "$fx/store.h5" -o s.json
+case_ expert-seed-prior-other-map "other-map\.json: a seed prior trained on map elsewhere\.map" -- expert -m "$MAP" -i "$SCEN" -N 4 -t 1 -o r.txt --seed-prior "$fx/prior/other-map.json"
+case_ expert-seed-prior-nan "nan\.json: not a lagat seed prior: bad JSON at byte" -- expert -m "$MAP" -i "$SCEN" -N 4 -t 1 -o r.txt --seed-prior "$fx/prior/nan.json"
+case_ expert-learned-without-prior "--refiner-seed-rule learned needs --seed-prior" -- expert -m "$MAP" -i "$SCEN" -N 4 -t 1 -o r.txt --refiner-seed-rule learned
 case_ train-missing-data "nosuch\.h5" -- train --data "$fx/nosuch.h5" --out o --epochs 1
 case_ train-text-data "text\.h5: .*not an HDF5 file" -- train --data "$fx/text.h5" --out o --epochs 1
 case_ train-negative-lr "--lr: must be a positive number, got '-1'" -- train --data "$fx/store.h5" --out o --epochs 1 --lr -1

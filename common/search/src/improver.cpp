@@ -122,6 +122,7 @@ class Improver::Helper {
     rc_.group_size_rule = owner.cfg_.refiner_size_rule;
     rc_.seed_rule = owner.cfg_.refiner_seed_rule;
     rc_.seed_top_k = owner.cfg_.refiner_seed_top_k;
+    rc_.seed_prior = owner.cfg_.refiner_seed_prior;
     rc_.replan_orders = owner.cfg_.refiner_orders;
     last_post_ms_ = started_ms_ = deadline.elapsed_ms();
   }

@@ -41,11 +41,30 @@ Planner::Planner(const Instance& ins, const DistTable& dist, const SearchConfig&
   cfg_.anytime = resolved_anytime(cfg_, ins);
   if (cfg_.soc_polish_share < 0)
     cfg_.soc_polish_share = cfg_.anytime == AnytimeMode::kRefine ? 1 : 0.2;
+  if (cfg_.depth == 0 && cfg_.refiner_seed_rule == SeedRule::kLearned) choose_seed_prior();
   rows_.resize(ins.num_agents());
   for (int i = 0; i < ins.num_agents(); ++i) rows_[i] = dist.table(i).data();
 }
 
 Planner::~Planner() = default;
+
+void Planner::choose_seed_prior() {
+  const std::string fp = map_fingerprint(*ins_.grid);
+  cfg_.refiner_seed_prior = nullptr;
+  for (const auto& prior : cfg_.refiner_seed_priors)
+    if (prior && prior->map_fingerprint == fp) {
+      cfg_.refiner_seed_prior = prior;
+      result_.selector = prior->source;
+      return;
+    }
+  if (cfg_.refiner_seed_prior_named && !cfg_.refiner_seed_priors.empty()) {
+    const SeedPrior& p = *cfg_.refiner_seed_priors.front();
+    throw Error(p.source + ": a seed prior trained on map " + p.map_name + " (" +
+                p.map_fingerprint + "), not on this instance's map " + ins_.grid->name() + " (" +
+                fp + ")");
+  }
+  cfg_.refiner_seed_rule = SeedRule::kTournament;  // no prior for this map
+}
 
 int Planner::edge_cost(const Config& a, const Config& b) const {
   int c = 0;

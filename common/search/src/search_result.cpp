@@ -53,6 +53,7 @@ std::vector<std::pair<std::string, std::string>> result_extra_fields(const Searc
       {"refine_conflicts", std::to_string(r.refine_conflicts)}};
   if (!r.checkpoints_soc.empty())  // after lacam3's fields and ours
     out.emplace_back("checkpoints_soc", checkpoint_list(r.checkpoints_soc));
+  if (!r.selector.empty()) out.emplace_back("selector", r.selector);
   return out;
 }
 

@@ -3,6 +3,7 @@
 // registered once for every front end: expert and solve (--mode lagat and lacam-star)
 // take the same names. Header-only (CLI11); lagat_cli.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <initializer_list>
 #include <set>
 #include <string>
@@ -12,6 +13,8 @@
 #include "lagat/cli/validators.hpp"
 #include "lagat/cli/vocabulary.hpp"
 #include "lagat/search/search_flags.hpp"
+#include "lagat/selector/seed_prior_file.hpp"
+#include "lagat/util/error.hpp"
 
 namespace lagat {
 
@@ -84,12 +87,21 @@ class SearchOptionFlags {
                "LNS group size: uniform in 1..--refiner-group-size, or bandit (a power of two "
                "picked by Thompson sampling per heuristic, BALANCE)");
     add_choice(app, "--refiner-seed-rule", "refiner_seed_rule", c.refiner_seed_rule,
-               parse_seed_rule, {SeedRule::kTournament, SeedRule::kThompson},
-               "agent-walk's first agent: the most delayed of 8 sampled (tournament), or a "
-               "Thompson draw among the --refiner-seed-top-k most delayed (ADDRESS)");
+               parse_seed_rule, {SeedRule::kTournament, SeedRule::kThompson, SeedRule::kLearned},
+               "agent-walk's first agent: the most delayed of 8 sampled (tournament), a "
+               "Thompson draw among the --refiner-seed-top-k most delayed (ADDRESS), or that "
+               "draw with --seed-prior's learned prior (learned)");
     add_option(app, "--refiner-seed-top-k", c.refiner_seed_top_k, "refiner_seed_top_k",
-               "--refiner-seed-rule thompson: candidate seeds")
+               "--refiner-seed-rule thompson, learned: candidate seeds")
         ->check(positive());
+    seed_prior_option_ =
+        app.add_option("--seed-prior", seed_prior_path_,
+                       "the learned seed prior for agent-walk's seed: a selector.json of `train "
+                       "selector` (trained on the instances' map), or a folder whose "
+                       "*/selector.json are tried by map (e.g. models/; a map with none: the "
+                       "tournament rule); implies --refiner-seed-rule learned")
+            ->check(CLI::ExistingPath);
+    switches_.push_back(seed_prior_option_);  // grouped and listed as the switches are
     add_option(app, "--refiner-restart-ms", c.refiner_restart_ms, "refiner_restart_ms",
                "--anytime refine: a helper whose trajectory has not improved for this long "
                "starts again from a fresh LaCAM* plan (0: never)")
@@ -180,7 +192,15 @@ class SearchOptionFlags {
     for (const auto& [option, field] : options_)
       if (option->count() > 0) s.given.insert(field);
     s.given.insert(old_names_given_.begin(), old_names_given_.end());
-    return to_search_config(s);
+    SearchConfig c = to_search_config(s);
+    if (!seed_prior_path_.empty()) {
+      c.refiner_seed_priors = load_seed_priors(seed_prior_path_);
+      c.refiner_seed_prior_named = !std::filesystem::is_directory(seed_prior_path_);
+      if (s.given.count("refiner_seed_rule") == 0) c.refiner_seed_rule = SeedRule::kLearned;
+    }
+    if (c.refiner_seed_rule == SeedRule::kLearned && c.refiner_seed_priors.empty())
+      throw Error("--refiner-seed-rule learned needs --seed-prior FILE or a folder holding one");
+    return c;
   }
 
  private:
@@ -212,6 +232,8 @@ class SearchOptionFlags {
   std::vector<std::pair<CLI::Option*, std::string>> options_;  // option, SearchConfig field
   std::vector<CLI::Option*> switches_;
   std::set<std::string> old_names_given_;  // fields set through add_old_names()
+  std::string seed_prior_path_;
+  CLI::Option* seed_prior_option_ = nullptr;
 };
 
 }  // namespace lagat

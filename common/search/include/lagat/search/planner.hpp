@@ -93,6 +93,7 @@ class Planner {
   const HNode* goal_node() const { return goal_; }
 
  private:
+  void choose_seed_prior();  // cfg_.refiner_seed_prior: the one trained on this map
   void start_search(const Deadline& deadline);
   bool search_loop(const Deadline& deadline);
   void expand(HNode* h, bool front, LNode* constraint, Config* q);

@@ -1,6 +1,9 @@
 #pragma once
 // Switches of the LaCAM* search, one per lacam3 enhancement (defaults = lacam3's
 // defaults). Passed by value to every planner: no global flags.
+#include <memory>
+#include <vector>
+
 #include "lagat/mapf/solution.hpp"
 #include "lagat/refine/refiner.hpp"
 
@@ -57,6 +60,13 @@ struct SearchConfig {
   GroupSizeRule refiner_size_rule = RefinerConfig{}.group_size_rule;
   SeedRule refiner_seed_rule = RefinerConfig{}.seed_rule;
   int refiner_seed_top_k = RefinerConfig{}.seed_top_k;
+  // --refiner-seed-rule learned: the learned seed priors at hand (--seed-prior); the
+  // planner gives the refinement the one trained on the instance's map
+  // (refiner_seed_prior). None trained on it: an error when the prior was named
+  // (refiner_seed_prior_named), else the refinement uses the tournament rule.
+  std::vector<std::shared_ptr<const SeedPrior>> refiner_seed_priors;
+  bool refiner_seed_prior_named = false;
+  std::shared_ptr<const SeedPrior> refiner_seed_prior;
   // LNS on the SoC with simulated annealing: the starting temperature (in SoC units;
   // LnsSession::set_temperature), falling linearly to 0 at the deadline; 0: greedy.
   double refiner_temperature = 0;
