@@ -70,7 +70,7 @@ class BuildPyWithModels(build_py):
             if not os.path.isfile(os.path.join(src, model, "model.json")):
                 continue
             os.makedirs(os.path.join(dst, model), exist_ok=True)
-            for name in ("model.json", "model.h5", "README.md", "train.csv"):
+            for name in ("model.json", "model.h5", "README.md", "train.csv", "selector.json"):
                 path = os.path.join(src, model, name)
                 if os.path.isfile(path):
                     shutil.copyfile(path, os.path.join(dst, model, name))

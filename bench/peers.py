@@ -302,8 +302,8 @@ def paired_to_best_peer(records, ours, peers, rows, limit):
 
 
 def paired_to(records, ref, names, limit, seed=0):
-    """Each solver against `ref` per instance (SoC ratio on instances both solved): per-row
-    mean and, over all pairs, the geometric mean with a 95% bootstrap interval."""
+    """Each solver against `ref` per instance (SoC ratio on instances both solved): per row
+    and over all pairs, the geometric mean with a 95% bootstrap interval."""
     import math
     import random
     by = {}
@@ -313,21 +313,30 @@ def paired_to(records, ref, names, limit, seed=0):
     if ref not in by:
         return []
     lines = [f"Paired against {ref} at {limit} s (SoC ratio per instance; < 1: better than {ref}):",
-             "", "| solver | pairs | geo. mean | 95% interval | better / worse |", "|---|---|---|---|---|"]
+             "", "| solver | row | pairs | geo. mean | 95% interval | better / worse |",
+             "|---|---|---|---|---|---|"]
     rng = random.Random(seed)
+
+    def line(name, row, keys):
+        logs = [math.log(by[name][k] / by[ref][k]) for k in keys]
+        boots = sorted(statistics.mean(rng.choices(logs, k=len(logs))) for _ in range(2000))
+        lo, hi = math.exp(boots[50]), math.exp(boots[1949])
+        better = sum(1 for x in logs if x < 0)
+        worse = sum(1 for x in logs if x > 0)
+        return (f"| {name} | {row} | {len(keys)} | {math.exp(statistics.mean(logs)):.3f} | "
+                f"[{lo:.3f}, {hi:.3f}] | {better} / {worse} |")
+
     for name in names:
         if name == ref or name not in by:
             continue
         keys = sorted(set(by[name]) & set(by[ref]))
         if not keys:
             continue
-        logs = [math.log(by[name][k] / by[ref][k]) for k in keys]
-        boots = sorted(statistics.mean(rng.choices(logs, k=len(logs))) for _ in range(2000))
-        lo, hi = math.exp(boots[50]), math.exp(boots[1949])
-        better = sum(1 for x in logs if x < 0)
-        worse = sum(1 for x in logs if x > 0)
-        lines.append(f"| {name} | {len(keys)} | {math.exp(statistics.mean(logs)):.3f} | "
-                     f"[{lo:.3f}, {hi:.3f}] | {better} / {worse} |")
+        rows = sorted({k[0] for k in keys}, key=lambda row: [k[0] for k in keys].index(row))
+        if len(rows) > 1:
+            for row in rows:
+                lines.append(line(name, row, [k for k in keys if k[0] == row]))
+        lines.append(line(name, "all" if len(rows) > 1 else rows[0], keys))
     return lines
 
 

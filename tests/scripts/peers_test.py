@@ -59,8 +59,17 @@ class Tables(unittest.TestCase):
         records += [rec("x", "r", i, s) for i, s in zip("abcd", (90, 95, 90, 105))]
         lines = peers.paired_to(records, "ref", ["ref", "x"], 30)
         row = [l for l in lines if l.startswith("| x |")][0]
-        self.assertTrue(row.startswith("| x | 4 | 0.948 |"), row)
+        self.assertTrue(row.startswith("| x | r | 4 | 0.948 |"), row)
         self.assertTrue(row.endswith("| 3 / 1 |"), row)
+
+    def test_paired_per_row_and_over_all_rows(self):
+        records = [rec("ref", row, i, 100) for row in "rs" for i in "ab"]
+        records += [rec("x", "r", "a", 90), rec("x", "r", "b", 90),
+                    rec("x", "s", "a", 110), rec("x", "s", "b", 110)]
+        lines = [l for l in peers.paired_to(records, "ref", ["x"], 30) if l.startswith("| x |")]
+        self.assertEqual([l.split(" | ")[1] for l in lines], ["r", "s", "all"])
+        self.assertTrue(lines[0].startswith("| x | r | 2 | 0.900 | [0.900, 0.900] |"), lines[0])
+        self.assertTrue(lines[2].endswith("| 2 / 2 |"), lines[2])
 
 
 class Cli(unittest.TestCase):
