@@ -33,7 +33,7 @@ file(GLOB LAGAT_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/
 add_executable(unit_fuzz_inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/inputs_test.cpp ${LAGAT_FUZZ_SOURCES})
 target_compile_definitions(unit_fuzz_inputs PRIVATE LAGAT_FUZZ_NO_ENTRY
                            LAGAT_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")
-target_link_libraries(unit_fuzz_inputs PRIVATE lagat_gen lagat_dataset lagat_model_spec GTest::gtest
+target_link_libraries(unit_fuzz_inputs PRIVATE lagat_gen lagat_dataset lagat_model_spec lagat_selector GTest::gtest
                       GTest::gtest_main)
 gtest_discover_tests(unit_fuzz_inputs DISCOVERY_TIMEOUT 120 PROPERTIES LABELS unit)
 

@@ -5,7 +5,7 @@
 # ctest -L fuzz runs each on its seed corpus for LAGAT_FUZZ_SMOKE_SECONDS;
 # bench/fuzz.sh runs them for longer and prints a table.
 set(LAGAT_FUZZ_SMOKE_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest -L fuzz")
-set(LAGAT_FUZZ_TARGETS movingai_map pogema_map scen result tables model_json store)
+set(LAGAT_FUZZ_TARGETS movingai_map pogema_map scen result tables model_json store seed_prior)
 # (the ordinary builds run every committed input through the same checks:
 # unit_fuzz_inputs in tests/CMakeLists.txt)
 set(lib_movingai_map lagat_mapf)
@@ -15,6 +15,7 @@ set(lib_result lagat_gen)
 set(lib_tables lagat_mapf)
 set(lib_model_json lagat_model_spec)
 set(lib_store lagat_dataset)
+set(lib_seed_prior lagat_selector)
 
 add_custom_target(lagat_fuzzers)
 foreach(t ${LAGAT_FUZZ_TARGETS})

@@ -13,5 +13,6 @@ void check_result(const std::string& input);
 void check_tables(const std::string& input);
 void check_model_json(const std::string& input);
 void check_store(const std::string& input);
+void check_seed_prior(const std::string& input);
 
 }  // namespace lagat::fuzz

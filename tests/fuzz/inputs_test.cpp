@@ -22,7 +22,8 @@ const std::map<std::string, Check>& checks() {
                                                  {"result", lagat::fuzz::check_result},
                                                  {"tables", lagat::fuzz::check_tables},
                                                  {"model_json", lagat::fuzz::check_model_json},
-                                                 {"store", lagat::fuzz::check_store}};
+                                                 {"store", lagat::fuzz::check_store},
+                                                 {"seed_prior", lagat::fuzz::check_seed_prior}};
   return m;
 }
 

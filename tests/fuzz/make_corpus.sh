@@ -11,7 +11,7 @@ corpus=$here/corpus
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 rm -rf "$corpus"
-mkdir -p "$corpus"/{movingai_map,pogema_map,scen,result,tables,model_json,store}
+mkdir -p "$corpus"/{movingai_map,pogema_map,scen,result,tables,model_json,store,seed_prior}
 
 # Our instances on the scen/result fuzzers' fixed map (dense-maze), solved by the expert.
 cd "$work"
@@ -33,6 +33,9 @@ cp s/results.csv "$corpus/tables/results.csv"
 cp store.h5 "$corpus/store/dense-maze-4-episodes.h5"
 for m in "$here"/../../models/*/model.json; do
   cp "$m" "$corpus/model_json/$(basename "$(dirname "$m")").json"
+done
+for m in "$here"/../../models/*/selector.json; do
+  cp "$m" "$corpus/seed_prior/$(basename "$(dirname "$m")").json"
 done
 
 # The benchmark maps (the small ones) and lacam3's own result.txt.

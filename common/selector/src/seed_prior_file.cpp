@@ -27,7 +27,7 @@ nlohmann::json to_json(const SeedFeatures& f) {
 double finite_number(const nlohmann::json& j, const std::string& key, const std::string& path) {
   if (!j.contains(key) || !j[key].is_number()) refuse(path, "no number \"" + key + "\"");
   const double x = j[key].get<double>();
-  if (!std::isfinite(x)) refuse(path, "\"" + key + "\" is not finite");
+  if (!(std::abs(x) <= 1e30)) refuse(path, "\"" + key + "\" is not a finite number");
   return x;
 }
 
@@ -39,8 +39,8 @@ SeedFeatures features_of(const nlohmann::json& j, const std::string& key, const 
   SeedFeatures f{};
   for (int k = 0; k < kSeedFeatureCount; ++k) {
     const nlohmann::json& x = j[key][k];
-    // nlohmann writes NaN and infinities as null.
-    if (!x.is_number() || !std::isfinite(x.get<double>()))
+    // nlohmann writes NaN and infinities as null; beyond 1e30 a float overflows in use.
+    if (!x.is_number() || !(std::abs(x.get<double>()) <= 1e30))
       refuse(path, "\"" + key + "\"[" + std::to_string(k) + "] is not a finite number");
     f[k] = x.get<float>();
   }
@@ -49,8 +49,7 @@ SeedFeatures features_of(const nlohmann::json& j, const std::string& key, const 
 
 }  // namespace
 
-void save_seed_prior(const std::string& path, const SeedPrior& prior,
-                     const nlohmann::json& training) {
+std::string seed_prior_json(const SeedPrior& prior, const nlohmann::json& training) {
   nlohmann::json j;
   j["format"] = "lagat-seed-prior";
   j["version"] = kSeedPriorVersion;
@@ -64,35 +63,54 @@ void save_seed_prior(const std::string& path, const SeedPrior& prior,
   j["bias"] = prior.bias;
   j["strength"] = prior.strength;
   j["training"] = training;
-  write_file_atomically(path, j.dump(2) + "\n");
+  return j.dump(2) + "\n";
+}
+
+void save_seed_prior(const std::string& path, const SeedPrior& prior,
+                     const nlohmann::json& training) {
+  write_file_atomically(path, seed_prior_json(prior, training));
 }
 
 SeedPrior load_seed_prior(const std::string& path) {
+  return parse_seed_prior(read_file(path), path);
+}
+
+SeedPrior parse_seed_prior(const std::string& text, const std::string& path) {
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(read_file(path));
+    j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     refuse(path, "bad JSON at byte " + std::to_string(e.byte));
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number beyond a double
+    refuse(path, std::string("bad JSON: ") + e.what());
   }
-  if (!j.is_object() || j.value("format", "") != "lagat-seed-prior")
+  if (!j.is_object()) refuse(path, "not a JSON object");
+  auto string_at = [&](const nlohmann::json& o, const char* key) -> std::string {
+    const auto it = o.find(key);
+    return it != o.end() && it->is_string() ? it->get<std::string>() : "";
+  };
+  if (string_at(j, "format") != "lagat-seed-prior")
     refuse(path, "no \"format\": \"lagat-seed-prior\"");
-  if (!j.contains("version") || !j["version"].is_number_integer() ||
-      j["version"].get<int>() != kSeedPriorVersion)
-    refuse(path, "version " + (j.contains("version") ? j["version"].dump() : "missing") +
-                     ", this build reads version " + std::to_string(kSeedPriorVersion));
+  const std::string reads = "this build reads version " + std::to_string(kSeedPriorVersion);
+  const auto version = j.find("version");
+  if (version == j.end() || !version->is_number_integer())
+    refuse(path, "no integer \"version\" (" + reads + ")");
+  if (version->get<long long>() != kSeedPriorVersion)
+    refuse(path, "version " + std::to_string(version->get<long long>()) + ", " + reads);
   if (!j.contains("features") || !j["features"].is_array() ||
       static_cast<int>(j["features"].size()) != kSeedFeatureCount)
     refuse(path, "its features are not this build's " + std::to_string(kSeedFeatureCount));
   for (int k = 0; k < kSeedFeatureCount; ++k)
     if (!j["features"][k].is_string() ||
         j["features"][k].get<std::string>() != seed_feature_names()[k])
-      refuse(path, "feature " + std::to_string(k) + " is " + j["features"][k].dump() +
-                       ", this build's is \"" + std::string(seed_feature_names()[k]) + "\"");
+      refuse(path, "feature " + std::to_string(k) + " is not this build's \"" +
+                       std::string(seed_feature_names()[k]) + "\"");
   SeedPrior p;
   p.source = path;
-  const nlohmann::json& map = j.value("target_map", nlohmann::json::object());
-  p.map_fingerprint = map.value("fingerprint", "");
-  p.map_name = map.value("name", "");
+  if (j.contains("target_map") && j["target_map"].is_object()) {
+    p.map_fingerprint = string_at(j["target_map"], "fingerprint");
+    p.map_name = string_at(j["target_map"], "name");
+  }
   if (p.map_fingerprint.empty()) refuse(path, "no target_map.fingerprint");
   p.mean = features_of(j, "mean", path);
   p.scale = features_of(j, "scale", path);

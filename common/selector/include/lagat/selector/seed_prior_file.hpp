@@ -20,7 +20,11 @@ inline constexpr int kSeedPriorVersion = 1;
 // `training` (how it was trained, on what, its held-out metrics) is stored as given.
 void save_seed_prior(const std::string& path, const SeedPrior& prior,
                      const nlohmann::json& training);
+// The file's text (what save_seed_prior writes).
+std::string seed_prior_json(const SeedPrior& prior, const nlohmann::json& training);
 SeedPrior load_seed_prior(const std::string& path);
+// load_seed_prior on text already read; `origin` names it in errors and is its source.
+SeedPrior parse_seed_prior(const std::string& text, const std::string& origin);
 // As load_seed_prior, and refuses a prior trained on another map than `grid`.
 SeedPrior load_seed_prior_for(const std::string& path, const Grid& grid);
 
