@@ -338,22 +338,16 @@ void create_store_if_absent(const std::string& path) {
 
 void write_store(const std::string& path, const TrajectoryData& data) {
   const fs::path target(path);
-  if (target.has_parent_path()) fs::create_directories(target.parent_path());
+  if (target.has_parent_path()) ensure_directory(target.parent_path().string());
   remove_stale_temporaries(target.has_parent_path() ? target.parent_path().string() : ".");
-  const std::string tmp = temporary_path(path);
-  try {
+  write_through_temporary(path, [&](const std::string& tmp) {
     {
       h5::File f = h5::File::create(tmp);
       init_layout(f);
       f.close();
     }
     if (!data.episodes.empty() || !data.maps.empty()) append_store(tmp, data);
-    fs::rename(tmp, path);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  }
+  });
 }
 
 namespace {

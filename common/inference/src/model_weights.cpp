@@ -77,27 +77,18 @@ std::string weights_path_for(const std::string& model_path) {
 
 void write_model_weights(const std::string& path, const ModelMetadata& m, const ModelWeights& w) {
   const std::lock_guard<std::mutex> lock(hdf5_mutex());
-  const std::string tmp = temporary_path(path);
-  std::error_code ec;
-  if (fs::path(path).has_parent_path()) fs::create_directories(fs::path(path).parent_path(), ec);
-  try {
-    {
-      h5::File f = h5::File::create(tmp);
-      f.write_attr_string("format", kWeightsFormat);
-      f.write_attr_i64s("format_version", {kWeightsFormatVersion});
-      f.write_attr_string("model_json", to_json(m).dump());
-      for (const ParameterShape& p : m.parameters) {
-        const WeightTensor& t = w.get(p.name, p.shape);
-        const std::vector<hsize_t> dims(p.shape.begin(), p.shape.end());
-        f.write_array(p.name, h5::Type::kF32, dims, t.values.data());
-      }
-      f.close();
+  write_through_temporary(path, [&](const std::string& tmp) {
+    h5::File f = h5::File::create(tmp);
+    f.write_attr_string("format", kWeightsFormat);
+    f.write_attr_i64s("format_version", {kWeightsFormatVersion});
+    f.write_attr_string("model_json", to_json(m).dump());
+    for (const ParameterShape& p : m.parameters) {
+      const WeightTensor& t = w.get(p.name, p.shape);
+      const std::vector<hsize_t> dims(p.shape.begin(), p.shape.end());
+      f.write_array(p.name, h5::Type::kF32, dims, t.values.data());
     }
-    fs::rename(tmp, path);
-  } catch (...) {
-    fs::remove(tmp, ec);
-    throw;
-  }
+    f.close();
+  });
 }
 
 ModelWeights read_model_weights(const std::string& path, const ModelMetadata& m) {

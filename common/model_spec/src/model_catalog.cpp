@@ -2,10 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
-#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
+#include "lagat/util/atomic_file.hpp"
 #include "lagat/util/error.hpp"
 #include "lagat/util/strings.hpp"
 
@@ -80,16 +80,11 @@ std::string target_map_fingerprint(const ModelMetadata& m) {
 
 ModelChoice choose_model(const std::string& models_dir, const Grid& grid,
                          const std::string& pretrained) {
-  std::error_code ec;
-  std::vector<fs::path> dirs;
-  if (fs::is_directory(models_dir, ec))
-    for (const auto& e : fs::directory_iterator(models_dir, ec))
-      if (e.is_directory() && fs::exists(e.path() / "model.json")) dirs.push_back(e.path());
-  std::sort(dirs.begin(), dirs.end());
   const std::string want = map_fingerprint(grid);
-  for (const fs::path& d : dirs) {
+  for (const std::string& json : files_in_subfolders(models_dir, "model.json")) {
+    const fs::path d = fs::path(json).parent_path();
     try {
-      const ModelMetadata m = read_model_metadata((d / "model.json").string());
+      const ModelMetadata m = read_model_metadata(json);
       if (target_map_fingerprint(m) != want) continue;
       ModelChoice c;
       c.path = (d / "model.pt").string();
@@ -97,7 +92,7 @@ ModelChoice choose_model(const std::string& models_dir, const Grid& grid,
       c.target_map = m.target_map.value("name", std::string());
       return c;
     } catch (const std::exception& e) {
-      spdlog::warn("models: skipping {}: {}", (d / "model.json").string(), e.what());
+      spdlog::warn("models: skipping {}: {}", json, e.what());
     }
   }
   return ModelChoice{pretrained, false, ""};

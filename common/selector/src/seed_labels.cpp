@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <random>
 #include <sstream>
 
@@ -87,8 +86,7 @@ void log_seed_trials(const Instance& ins, const DistTable& dist, const Solution&
 void write_seed_labels(const std::string& path, const SeedLabels& labels) {
   const hsize_t n = static_cast<hsize_t>(labels.rows());
   if (n == 0) throw Error(path + ": no seed labels to write");
-  const std::string tmp = temporary_path(path);
-  {
+  write_through_temporary(path, [&](const std::string& tmp) {
     h5::File f = h5::File::create(tmp);
     std::vector<float> flat;
     flat.reserve(n * kSeedFeatureCount);
@@ -107,13 +105,7 @@ void write_seed_labels(const std::string& path, const SeedLabels& labels) {
     f.write_attr_string("map_fingerprint", labels.map_fingerprint);
     f.write_attr_string("map_name", labels.map_name);
     f.close();
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw Error(path + ": cannot write (" + ec.message() + ")");
-  }
+  });
 }
 
 SeedLabels read_seed_labels(const std::string& path) {
@@ -179,6 +171,8 @@ SeedLabels collect_seed_labels(const InstanceIndex& index, const SeedLogOptions&
   const size_t count = options.max_instances > 0
                            ? std::min(index.rows.size(), static_cast<size_t>(options.max_instances))
                            : index.rows.size();
+  spdlog::info("lns-log: {} instances, {} s of LNS each, a decision every {} steps, top {}", count,
+               options.seconds, options.sample_every, options.top_k);
   for (size_t k = 0; k < count; ++k) {
     const IndexRow& row = index.rows[k];
     const Instance ins = load_instance(grid, index.scen_path(row), row.agents);

@@ -1,6 +1,5 @@
 #include "lagat/selector/seed_prior_file.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -123,15 +122,6 @@ SeedPrior parse_seed_prior(const std::string& text, const std::string& path) {
   return p;
 }
 
-SeedPrior load_seed_prior_for(const std::string& path, const Grid& grid) {
-  SeedPrior p = load_seed_prior(path);
-  const std::string fp = map_fingerprint(grid);
-  if (p.map_fingerprint != fp)
-    throw Error(path + ": trained on map " + (p.map_name.empty() ? "?" : p.map_name) + " (" +
-                p.map_fingerprint + "), not on this map (" + fp + ")");
-  return p;
-}
-
 std::vector<std::shared_ptr<const SeedPrior>> load_seed_priors(const std::string& path) {
   std::vector<std::shared_ptr<const SeedPrior>> out;
   std::error_code ec;
@@ -139,13 +129,7 @@ std::vector<std::shared_ptr<const SeedPrior>> load_seed_priors(const std::string
     out.push_back(std::make_shared<const SeedPrior>(load_seed_prior(path)));
     return out;
   }
-  std::vector<std::string> files;
-  for (const auto& entry : fs::directory_iterator(path, ec)) {
-    const fs::path file = entry.path() / kSeedPriorFile;
-    if (fs::is_regular_file(file, ec)) files.push_back(file.string());
-  }
-  std::sort(files.begin(), files.end());
-  for (const std::string& f : files)
+  for (const std::string& f : files_in_subfolders(path, kSeedPriorFile))
     out.push_back(std::make_shared<const SeedPrior>(load_seed_prior(f)));
   return out;
 }

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -74,23 +75,13 @@ int remove_stale_temporaries(const std::string& dir, bool recursive) {
   return removed;
 }
 
-void write_file_atomically(const std::string& path,
-                           const std::function<void(std::ostream&)>& write) {
+void write_through_temporary(const std::string& path,
+                             const std::function<void(const std::string& tmp)>& write) {
   const fs::path target(path);
   if (target.has_parent_path()) ensure_directory(target.parent_path().string());
   const std::string tmp = temporary_path(path);
   try {
-    {
-      errno = 0;
-      std::ofstream out(tmp, std::ios::out | std::ios::trunc | std::ios::binary);
-      if (!out)
-        throw Error(path + ": cannot write (temporary " + tmp + ": " + std::strerror(errno) + ")");
-      write(out);
-      out.flush();
-      if (!out)
-        throw RunError(path + ": write failed (" + (errno ? std::strerror(errno) : "disk full?") +
-                       "); the previous file, if any, is untouched");
-    }
+    write(tmp);
     std::error_code ec;
     fs::rename(tmp, target, ec);
     if (ec) throw RunError(path + ": cannot rename temporary file into place: " + ec.message());
@@ -99,6 +90,21 @@ void write_file_atomically(const std::string& path,
     fs::remove(tmp, ignored);
     throw;
   }
+}
+
+void write_file_atomically(const std::string& path,
+                           const std::function<void(std::ostream&)>& write) {
+  write_through_temporary(path, [&](const std::string& tmp) {
+    errno = 0;
+    std::ofstream out(tmp, std::ios::out | std::ios::trunc | std::ios::binary);
+    if (!out)
+      throw Error(path + ": cannot write (temporary " + tmp + ": " + std::strerror(errno) + ")");
+    write(out);
+    out.flush();
+    if (!out)
+      throw RunError(path + ": write failed (" + (errno ? std::strerror(errno) : "disk full?") +
+                     "); the previous file, if any, is untouched");
+  });
 }
 
 void write_file_atomically(const std::string& path, const std::string& contents) {
@@ -113,6 +119,18 @@ std::string read_file(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+std::vector<std::string> files_in_subfolders(const std::string& dir, const std::string& name) {
+  std::error_code ec;
+  std::vector<fs::path> dirs;
+  if (fs::is_directory(dir, ec))
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.is_directory() && fs::exists(e.path() / name)) dirs.push_back(e.path());
+  std::sort(dirs.begin(), dirs.end());
+  std::vector<std::string> files;
+  for (const fs::path& d : dirs) files.push_back((d / name).string());
+  return files;
 }
 
 }  // namespace lagat

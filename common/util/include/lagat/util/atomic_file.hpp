@@ -5,6 +5,7 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace lagat {
 
@@ -14,6 +15,10 @@ namespace lagat {
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write);
 void write_file_atomically(const std::string& path, const std::string& contents);
+// The same for writers that open the file themselves (HDF5): `write(tmp)` writes the
+// whole file at the temporary path `tmp`, which is then renamed onto `path`.
+void write_through_temporary(const std::string& path,
+                             const std::function<void(const std::string& tmp)>& write);
 
 // "<path>.tmp.<host>-<pid>": this process's temporary for `path`.
 std::string temporary_path(const std::string& path);
@@ -30,5 +35,10 @@ void ensure_directory(const std::string& dir);
 
 // Whole file into a string; throws lagat::Error naming the file when unreadable.
 std::string read_file(const std::string& path);
+
+// DIR/<sub>/<name> for each sub-folder of `dir` that holds `name`, in the sub-folders'
+// order (e.g. the shipped models' model.json or selector.json); empty when `dir` is not
+// a folder.
+std::vector<std::string> files_in_subfolders(const std::string& dir, const std::string& name);
 
 }  // namespace lagat
