@@ -77,13 +77,8 @@ int run_lns_log(const LnsLogArgs& a) {
     spdlog::info("{} exists: nothing to do (--force rebuilds it)", a.out);
     return 0;
   }
-  const lagat::InstanceIndex index = lagat::read_index(a.index);
-  const size_t n = a.options.max_instances > 0
-                       ? std::min(index.rows.size(), static_cast<size_t>(a.options.max_instances))
-                       : index.rows.size();
-  spdlog::info("lns-log: {} instances, {} s of LNS each, a decision every {} steps, top {}", n,
-               a.options.seconds, a.options.sample_every, a.options.top_k);
-  const lagat::SeedLabels labels = lagat::collect_seed_labels(index, a.options, a.progress);
+  const lagat::SeedLabels labels =
+      lagat::collect_seed_labels(lagat::read_index(a.index), a.options, a.progress);
   if (labels.rows() == 0) {
     spdlog::error("no decisions logged (no instance had two delayed agents)");
     return lagat::kExitFailed;

@@ -167,7 +167,7 @@ double GroupSelector::prior_probability(int agent, int rank, const Paths& paths,
     prior_pick_[agent] = picks_;
   }
   SeedFeatures& f = prior_features_[agent];
-  f[7] = static_cast<float>(k > 1 ? static_cast<double>(rank) / k : 0.0);  // rank: this pick's
+  f[kDelayRankFeature] = delay_rank_feature(rank, k);  // the rank is this pick's
   return rules_.prior->probability(f);
 }
 

@@ -61,7 +61,7 @@ SeedFeatures seed_features(int agent, const Paths& paths, const std::vector<int>
   f[4] = static_cast<float>(std::log1p(std::max(0.0, heat / length)));
   f[5] = static_cast<float>(degree / length / 4.0);
   f[6] = static_cast<float>(static_cast<double>(corridor) / length);
-  f[7] = static_cast<float>(candidates > 1 ? static_cast<double>(rank) / candidates : 0.0);
+  f[kDelayRankFeature] = delay_rank_feature(rank, candidates);
   f[8] = static_cast<float>(std::log1p(std::max(0, ct.visits(goal) - own_at_goal)));
   return f;
 }

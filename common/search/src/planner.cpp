@@ -57,13 +57,9 @@ void Planner::choose_seed_prior() {
       result_.selector = prior->source;
       return;
     }
-  if (cfg_.refiner_seed_prior_named && !cfg_.refiner_seed_priors.empty()) {
-    const SeedPrior& p = *cfg_.refiner_seed_priors.front();
-    throw Error(p.source + ": a seed prior trained on map " + p.map_name + " (" +
-                p.map_fingerprint + "), not on this instance's map " + ins_.grid->name() + " (" +
-                fp + ")");
-  }
-  cfg_.refiner_seed_rule = SeedRule::kTournament;  // no prior for this map
+  if (cfg_.refiner_seed_prior_named && !cfg_.refiner_seed_priors.empty())
+    check_seed_prior_map(*cfg_.refiner_seed_priors.front(), *ins_.grid);  // throws
+  cfg_.refiner_seed_rule = SeedRule::kTournament;                         // no prior for this map
 }
 
 int Planner::edge_cost(const Config& a, const Config& b) const {

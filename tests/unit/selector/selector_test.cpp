@@ -60,7 +60,8 @@ TEST(SeedPriorFile, RoundTripsAndRefusesAnotherMap) {
   const SeedPrior p = some_prior(*grid);
   const std::string path = (d / "selector.json").string();
   save_seed_prior(path, p, {{"note", "test"}});
-  const SeedPrior q = load_seed_prior_for(path, *grid);
+  const SeedPrior q = load_seed_prior(path);
+  check_seed_prior_map(q, *grid);
   EXPECT_EQ(q.map_fingerprint, p.map_fingerprint);
   EXPECT_EQ(q.source, path);
   EXPECT_EQ(q.mean, p.mean);
@@ -72,7 +73,7 @@ TEST(SeedPriorFile, RoundTripsAndRefusesAnotherMap) {
   f[2] = 1.5f;
   EXPECT_DOUBLE_EQ(q.probability(f), p.probability(f));
   auto other = test::random_grid(8, 8, 0.3, rng);
-  EXPECT_THROW(load_seed_prior_for(path, *other), Error);
+  EXPECT_THROW(check_seed_prior_map(q, *other), Error);
   // A folder: its */selector.json, found by map.
   fs::create_directories(d / "a");
   fs::copy_file(path, d / "a" / "selector.json");
@@ -250,7 +251,8 @@ TEST(SeedPriorFile, ShippedPriorsLoadForTheirMaps) {
     if (!fs::exists(path)) GTEST_SKIP() << path << " absent";
     const std::optional<Grid> grid = gen::builtin_layout(map);
     ASSERT_TRUE(grid.has_value()) << map;
-    const SeedPrior p = load_seed_prior_for(path, *grid);
+    const SeedPrior p = load_seed_prior(path);
+    check_seed_prior_map(p, *grid);
     EXPECT_GT(p.strength, 0) << path;
   }
   const auto priors = load_seed_priors(dir);

@@ -94,14 +94,14 @@ class SearchOptionFlags {
     add_option(app, "--refiner-seed-top-k", c.refiner_seed_top_k, "refiner_seed_top_k",
                "--refiner-seed-rule thompson, learned: candidate seeds")
         ->check(positive());
-    seed_prior_option_ =
+    // Grouped and listed in given_names() as the switches are.
+    switches_.push_back(
         app.add_option("--seed-prior", seed_prior_path_,
                        "the learned seed prior for agent-walk's seed: a selector.json of `train "
                        "selector` (trained on the instances' map), or a folder whose "
                        "*/selector.json are tried by map (e.g. models/; a map with none: the "
                        "tournament rule); implies --refiner-seed-rule learned")
-            ->check(CLI::ExistingPath);
-    switches_.push_back(seed_prior_option_);  // grouped and listed as the switches are
+            ->check(CLI::ExistingPath));
     add_option(app, "--refiner-restart-ms", c.refiner_restart_ms, "refiner_restart_ms",
                "--anytime refine: a helper whose trajectory has not improved for this long "
                "starts again from a fresh LaCAM* plan (0: never)")
@@ -233,7 +233,6 @@ class SearchOptionFlags {
   std::vector<CLI::Option*> switches_;
   std::set<std::string> old_names_given_;  // fields set through add_old_names()
   std::string seed_prior_path_;
-  CLI::Option* seed_prior_option_ = nullptr;
 };
 
 }  // namespace lagat

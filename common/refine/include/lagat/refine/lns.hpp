@@ -26,7 +26,7 @@ struct LnsStepResult {
   Neighborhood neighborhood = Neighborhood::kRandom;
 };
 
-// What replanning the group seeded by one agent would have removed (seed_oracle).
+// What replanning the group seeded by one agent would have removed (try_seeds).
 struct SeedTrial {
   int seed = -1;
   int gain = 0;            // cost removed (0 when the replan failed or was not better)

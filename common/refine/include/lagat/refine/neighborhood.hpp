@@ -62,7 +62,7 @@ class GroupSelector {
   // `work` (the step's SIPP expansions: deterministic, unlike its time).
   void report(int improvement, double work);
   // The group an agent-walk from `seed` would pick (topped up with random agents to
-  // `size`), for counterfactual labels (seed_oracle.hpp): no bandit is consulted or fed.
+  // `size`), for counterfactual labels (LnsSession::try_seeds): no bandit is consulted or fed.
   void pick_agent_walk_from(int seed, int size, const Paths& paths, const CollisionTable& ct,
                             std::mt19937_64& rng, std::vector<int>* group);
   double weight(Neighborhood n) const { return weights_[index(n)]; }

@@ -21,6 +21,12 @@ const std::array<std::string_view, kSeedFeatureCount>& seed_feature_names();
 // Features of `agent` (path paths[agent], its delay = cost minus its lower bound) among
 // the candidates, `rank` its place in the candidates' delay order (0 = most delayed) of
 // `candidates`. `ct` must hold exactly `paths`. O(length of the agent's path).
+// delay_rank's value: `rank` (0 = most delayed) over the candidates' count.
+inline float delay_rank_feature(int rank, int candidates) {
+  return candidates > 1 ? static_cast<float>(static_cast<double>(rank) / candidates) : 0.0f;
+}
+inline constexpr int kDelayRankFeature = 7;  // its index in SeedFeatures
+
 SeedFeatures seed_features(int agent, const Paths& paths, const std::vector<int>& delay,
                            const DistTable& dist, const CollisionTable& ct, int rank,
                            int candidates);

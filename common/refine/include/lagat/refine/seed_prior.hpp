@@ -7,6 +7,7 @@
 #include <array>
 #include <string>
 
+#include "lagat/mapf/grid.hpp"
 #include "lagat/refine/seed_features.hpp"
 
 namespace lagat {
@@ -29,5 +30,9 @@ struct SeedPrior {
   }
   double probability(const SeedFeatures& f) const;
 };
+
+// Throws lagat::Error naming the prior's file when it was trained on another map than
+// `grid` (by map_fingerprint).
+void check_seed_prior_map(const SeedPrior& prior, const Grid& grid);
 
 }  // namespace lagat

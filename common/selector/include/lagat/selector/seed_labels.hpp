@@ -60,8 +60,8 @@ struct InstanceIndex;
 
 // log_seed_trials over every instance of `index` (all on one map: throws otherwise),
 // each refined from the expert's first solution (unguided LaCAM, one thread, no
-// anytime part; validated), instance k with seed options.seed + k. Logs progress per
-// instance when `progress`.
+// anytime part; validated), instance k with seed options.seed + k. Logs what it will do,
+// and its progress per instance when `progress`.
 SeedLabels collect_seed_labels(const InstanceIndex& index, const SeedLogOptions& options,
                                bool progress);
 

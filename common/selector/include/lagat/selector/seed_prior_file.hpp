@@ -25,11 +25,9 @@ std::string seed_prior_json(const SeedPrior& prior, const nlohmann::json& traini
 SeedPrior load_seed_prior(const std::string& path);
 // load_seed_prior on text already read; `origin` names it in errors and is its source.
 SeedPrior parse_seed_prior(const std::string& text, const std::string& origin);
-// As load_seed_prior, and refuses a prior trained on another map than `grid`.
-SeedPrior load_seed_prior_for(const std::string& path, const Grid& grid);
 
-// The prior `path` names, or every DIR/*/selector.json when it is a folder (sorted by
-// path; each read by load_seed_prior, so a damaged one is an error naming it).
+// The prior `path` names, or every DIR/*/selector.json when it is a folder (in the
+// sub-folders' order; each read by load_seed_prior, so a damaged one is an error naming it).
 std::vector<std::shared_ptr<const SeedPrior>> load_seed_priors(const std::string& path);
 
 }  // namespace lagat
