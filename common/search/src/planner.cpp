@@ -42,6 +42,7 @@ Planner::Planner(const Instance& ins, const DistTable& dist, const SearchConfig&
   if (cfg_.soc_polish_share < 0)
     cfg_.soc_polish_share = cfg_.anytime == AnytimeMode::kRefine ? 1 : 0.2;
   if (cfg_.depth == 0 && cfg_.refiner_seed_rule == SeedRule::kLearned) choose_seed_prior();
+  if (cfg_.graph_memory_mb > 0) graph_budget_bytes_ = cfg_.graph_memory_mb * 1e6;
   rows_.resize(ins.num_agents());
   for (int i = 0; i < ins.num_agents(); ++i) rows_[i] = dist.table(i).data();
 }
@@ -82,7 +83,7 @@ HNode* Planner::create_node(Config&& q, HNode* parent) {
   ExploredTable::Entry& entry = explored_.add(std::move(q));
   nodes_.push_back(std::make_unique<HNode>(entry.first, parent, g, h, dist_, rng_));
   HNode* node = nodes_.back().get();
-  node->id_ = static_cast<long long>(nodes_.size()) - 1;
+  node->id_ = nodes_dropped_ + static_cast<long long>(nodes_.size()) - 1;
   entry.second = node;
   return node;
 }
@@ -97,6 +98,8 @@ void Planner::ensure_guidance(HNode* h) {
   h->guidance_done = true;
   if (hooks_.preference == nullptr) return;
   h->guidance = hooks_.preference->guide(*h);
+  if (h->guidance != nullptr)
+    guidance_bytes_ += 4.0 * h->guidance->scores.size() + h->guidance->deferred.size() + 64;
   ++result_.guided_nodes;
 }
 
@@ -400,8 +403,42 @@ bool Planner::search_loop(const Deadline& deadline) {
       continue;
     }
     expand(h, front, &constraint, &q);
+    if (graph_bytes() >= graph_budget_bytes_ && !on_graph_full()) return true;
   }
   return false;
+}
+
+// The graph holds cfg.graph_memory_mb. Before the first solution it grows on (a plan
+// first); after it, the top search starts a fresh graph from its best plan, and a
+// recursive call stops (returning false) with the solution it has.
+bool Planner::on_graph_full() {
+  if (goal_ == nullptr) return cfg_.depth == 0;
+  if (cfg_.depth > 0) return false;
+  restart_graph();
+  return true;
+}
+
+// A fresh graph: the start, and the best plan's configurations (not on OPEN), so the
+// search goes on from the start as after a warm start. Rewiring has only the new graph
+// to work with; the helpers go on undisturbed.
+void Planner::restart_graph() {
+  const Solution best = backtrack(goal_);
+  open_.clear();
+  goal_ = root_ = nullptr;
+  nodes_dropped_ += static_cast<long long>(nodes_.size());
+  nodes_.clear();
+  guidance_bytes_ = 0;
+  explored_ = ExploredTable();
+  root_ = create_node(Config(ins_.starts), nullptr);
+  open_.push_front(root_);
+  goal_ = merge_path(best, false);
+  // A budget the best plan nearly fills would restart at every step: keep room for
+  // three plans' worth of search.
+  graph_budget_bytes_ = std::max(graph_budget_bytes_, 4 * graph_bytes());
+  ++result_.graph_restarts;
+  if (cfg_.depth == 0)
+    spdlog::debug("search: graph restarted ({} nodes dropped so far), cost {}", nodes_dropped_,
+                  goal_->g());
 }
 
 // h's next low-level constraint, its successor configuration, and the successor
@@ -423,6 +460,11 @@ void Planner::expand(HNode* h, bool front, LNode* constraint, Config* q) {
     open_.push_front(node);
     if (hooks_.node_hook != nullptr) hooks_.node_hook->on_new_node(*this, *node);
   }
+}
+
+// The graph's estimated size: its nodes, and the guidance kept with them.
+double Planner::graph_bytes() const {
+  return static_cast<double>(nodes_.size()) * graph_node_bytes(ins_.num_agents()) + guidance_bytes_;
 }
 
 bool Planner::refine_only() const { return cfg_.anytime == AnytimeMode::kRefine; }
@@ -484,7 +526,7 @@ Solution Planner::stop_helpers(const Deadline& deadline) {
 void Planner::finish_result(const Deadline& deadline, bool stopped_early, Solution helper_best) {
   result_.exhausted = !stopped_early && open_.empty();
   update_checkpoints(deadline.elapsed_ms());
-  result_.high_level_nodes = static_cast<long long>(nodes_.size());
+  result_.high_level_nodes = nodes_dropped_ + static_cast<long long>(nodes_.size());
   result_.low_level_nodes +=
       result_.high_level_nodes;  // every node starts with an empty constraint
   if (!helper_best.empty()) {
@@ -509,6 +551,8 @@ bool crowded(const SearchConfig& cfg, const Instance& ins) {
   return free_cells > 0 && ins.num_agents() >= cfg.crowded_density * free_cells;
 }
 }  // namespace
+
+double graph_node_bytes(int agents) { return 12.0 * agents + 640.0; }
 
 int resolved_pibt_num(const SearchConfig& cfg, const Instance& ins) {
   if (cfg.pibt_num > 0) return cfg.pibt_num;

@@ -37,6 +37,7 @@ namespace {
   X(recursive_time_share)             \
   X(recursive_pibt_num)               \
   X(recursive_rate_max)               \
+  X(graph_memory_mb)                  \
   X(random_insert_prob1)              \
   X(random_insert_prob2)              \
   X(objective)                        \

@@ -50,7 +50,8 @@ std::vector<std::pair<std::string, std::string>> result_extra_fields(const Searc
       {"num_high_level_node_initial", std::to_string(r.high_level_nodes_initial)},
       {"refine_steps", std::to_string(r.refine_steps)},
       {"recursive_calls", std::to_string(r.recursive_calls)},
-      {"refine_conflicts", std::to_string(r.refine_conflicts)}};
+      {"refine_conflicts", std::to_string(r.refine_conflicts)},
+      {"graph_restarts", std::to_string(r.graph_restarts)}};
   if (!r.checkpoints_soc.empty())  // after lacam3's fields and ours
     out.emplace_back("checkpoints_soc", checkpoint_list(r.checkpoints_soc));
   if (!r.selector.empty()) out.emplace_back("selector", r.selector);

@@ -254,5 +254,42 @@ TEST(Hooks, RecursiveCallsGetTheirOwnGuide) {
   EXPECT_EQ(guides.alive.load(), 0);  // each freed when its call ended
 }
 
+// Leaves every agent to the default ordering, but keeps scores with every node.
+class DeferAllProvider : public PreferenceProvider {
+ public:
+  std::shared_ptr<const Guidance> guide(const HNode& node) override {
+    auto g = std::make_shared<Guidance>();
+    const int n = static_cast<int>(node.config().size());
+    g->scores.assign(n * kNumActions, 0.0f);
+    g->deferred.assign(n, 1);
+    return g;
+  }
+};
+
+// The guidance kept with the graph counts toward its memory budget (graph_memory_mb):
+// a recursive call whose nodes carry scores stops at fewer nodes than one whose do not.
+TEST(Hooks, GuidanceCountsTowardTheGraphMemoryBudget) {
+  const Instance ins = test::random_instance(16, 16, 0.2, 40, 2);
+  SearchConfig cfg = single();
+  cfg.star = true;
+  cfg.objective = Objective::kLoss;
+  cfg.depth = 1;  // a recursive call: it stops at the budget
+  cfg.graph_memory_mb = 3000 * graph_node_bytes(ins.num_agents()) / 1e6;
+  const DistTable dist(ins);
+  Planner plain(ins, dist, cfg, 7);
+  const auto a = plain.solve(Deadline(20000));
+  DeferAllProvider provider;
+  PlannerHooks hooks;
+  hooks.preference = &provider;
+  Planner guided(ins, dist, cfg, 7, hooks);
+  const auto b = guided.solve(Deadline(20000));
+  ASSERT_TRUE(a.solved());
+  ASSERT_TRUE(b.solved());
+  EXPECT_FALSE(find_violation(ins, b.solution));
+  ASSERT_LT(a.high_level_nodes_initial, 1500);  // the budget binds after the first solution
+  EXPECT_GE(a.high_level_nodes, 3000);
+  EXPECT_LT(b.high_level_nodes, a.high_level_nodes - 100);
+}
+
 }  // namespace
 }  // namespace lagat

@@ -333,6 +333,41 @@ TEST(Planner, SameSeedSameSolutionWithoutMultithreading) {
   EXPECT_EQ(a.iterations, b.iterations);
 }
 
+// The graph's memory budget (graph_memory_mb): before the first solution the graph
+// grows as it must (the same first solution as without a budget); after it the top
+// search restarts from its best plan (never worse, valid), and a recursive call stops
+// at the budget with the solution it has.
+TEST(Planner, GraphMemoryBudgetRestartsTheTopGraphAndStopsRecursiveCalls) {
+  const Instance ins = test::random_instance(16, 16, 0.2, 40, 2);
+  SearchConfig unbounded = quick(true);
+  unbounded.objective = Objective::kLoss;
+  unbounded.graph_memory_mb = 0;
+  SearchConfig cfg = unbounded;
+  const int budget = 200;  // nodes
+  cfg.graph_memory_mb = budget * graph_node_bytes(ins.num_agents()) / 1e6;
+  const auto a = solve_lacam(ins, cfg, 7, Deadline(600));
+  const auto b = solve_lacam(ins, unbounded, 7, Deadline(600));
+  ASSERT_TRUE(a.solved());
+  EXPECT_FALSE(find_violation(ins, a.solution));
+  EXPECT_EQ(a.cost, sum_of_loss(a.solution));
+  EXPECT_LE(a.cost, a.cost_initial);
+  EXPECT_GT(a.graph_restarts, 0);
+  EXPECT_EQ(b.graph_restarts, 0);
+  EXPECT_EQ(a.cost_initial, b.cost_initial);
+  EXPECT_EQ(a.iterations_initial, b.iterations_initial);
+  EXPECT_EQ(a.high_level_nodes_initial, b.high_level_nodes_initial);
+
+  SearchConfig recursive = cfg;
+  recursive.depth = 1;
+  const auto c = solve_lacam(ins, recursive, 7, Deadline(20000));
+  ASSERT_TRUE(c.solved());
+  EXPECT_FALSE(find_violation(ins, c.solution));
+  EXPECT_EQ(c.graph_restarts, 0);
+  EXPECT_FALSE(c.exhausted);
+  EXPECT_LE(c.high_level_nodes, std::max<long long>(budget, c.high_level_nodes_initial) + 1);
+  EXPECT_LT(c.elapsed_ms, 20000);
+}
+
 TEST(Planner, StartsFromAnArbitraryConfiguration) {
   const Instance ins = test::random_instance(16, 16, 0.2, 30, 8);
   const auto first = solve_lacam(ins, quick(false), 1, Deadline(5000));
@@ -404,7 +439,7 @@ TEST(Planner, ResultFieldsFollowLacam3) {
                       "checkpoints", "comp_time_initial_solution", "cost_initial_solution",
                       "search_iteration", "num_high_level_node", "num_low_level_node",
                       "search_iteration_initial", "num_high_level_node_initial", "refine_steps",
-                      "recursive_calls", "refine_conflicts", "checkpoints_soc"}));
+                      "recursive_calls", "refine_conflicts", "graph_restarts", "checkpoints_soc"}));
   EXPECT_EQ(extra[2].second, std::to_string(r.cost_initial));
   // The SoC profile: one value per checkpoint, as lacam3's loss profile.
   const std::string& soc = extra.back().second;

@@ -121,6 +121,9 @@ class Planner {
   int edge_cost(const Config& a, const Config& b) const;
   int heuristic(const Config& q) const;
   HNode* pick_node();
+  bool on_graph_full();
+  void restart_graph();
+  double graph_bytes() const;
 
   const Instance& ins_;
   const DistTable& dist_;
@@ -137,6 +140,9 @@ class Planner {
   std::vector<std::unique_ptr<HNode>> nodes_;
   std::deque<HNode*> open_;
   HNode* root_ = nullptr;
+  double graph_budget_bytes_ = 1e300;  // cfg.graph_memory_mb (none: 1e300)
+  double guidance_bytes_ = 0;          // guidance kept with the graph's nodes
+  long long nodes_dropped_ = 0;        // nodes of the graphs restart_graph() dropped
   HNode* goal_ = nullptr;
   int published_cost_ = -1;  // sum_of_loss of the graph's best, as last told the helpers
   // With cfg.objective = kSoc: the complete solution of lowest SoC seen (graph or helpers).
@@ -150,6 +156,10 @@ class Planner {
   SearchResult result_;
   double checkpoint_next_ms_ = 0;
 };
+
+// Estimated bytes of one search-graph node with `agents` agents (configuration,
+// priorities, order, explored-table entry, constraints; measured 2.1 KB with 128).
+double graph_node_bytes(int agents);
 
 // PIBT samples per expansion that cfg.pibt_num means on `ins` (resolves 0 = auto).
 int resolved_pibt_num(const SearchConfig& cfg, const Instance& ins);
