@@ -42,7 +42,6 @@ Planner::Planner(const Instance& ins, const DistTable& dist, const SearchConfig&
   if (cfg_.soc_polish_share < 0)
     cfg_.soc_polish_share = cfg_.anytime == AnytimeMode::kRefine ? 1 : 0.2;
   if (cfg_.depth == 0 && cfg_.refiner_seed_rule == SeedRule::kLearned) choose_seed_prior();
-  if (cfg_.graph_memory_mb > 0) graph_budget_bytes_ = cfg_.graph_memory_mb * 1e6;
   rows_.resize(ins.num_agents());
   for (int i = 0; i < ins.num_agents(); ++i) rows_[i] = dist.table(i).data();
 }
@@ -328,6 +327,9 @@ HNode* Planner::pick_node() {
 }
 
 SearchResult Planner::solve(const Deadline& deadline) {
+  // Resolved here, so the helpers' recursive calls inherit the run's budget.
+  cfg_.graph_memory_mb = resolved_graph_memory_mb(cfg_, deadline.limit_ms());
+  if (cfg_.graph_memory_mb > 0) graph_budget_bytes_ = cfg_.graph_memory_mb * 1e6;
   start_search(deadline);
   const bool stopped_early = adopt_initial_solution(deadline) || search_loop(deadline);
   if (cfg_.depth == 0) spdlog::debug("search: loop ended at {:.0f} ms", deadline.elapsed_ms());
@@ -553,6 +555,11 @@ bool crowded(const SearchConfig& cfg, const Instance& ins) {
 }  // namespace
 
 double graph_node_bytes(int agents) { return 12.0 * agents + 640.0; }
+
+double resolved_graph_memory_mb(const SearchConfig& cfg, double limit_ms) {
+  if (cfg.graph_memory_mb >= 0) return cfg.graph_memory_mb;
+  return std::max(16.0, 2.0 * limit_ms / 1000.0);
+}
 
 int resolved_pibt_num(const SearchConfig& cfg, const Instance& ins) {
   if (cfg.pibt_num > 0) return cfg.pibt_num;

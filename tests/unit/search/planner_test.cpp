@@ -368,6 +368,18 @@ TEST(Planner, GraphMemoryBudgetRestartsTheTopGraphAndStopsRecursiveCalls) {
   EXPECT_LT(c.elapsed_ms, 20000);
 }
 
+TEST(Planner, AutoGraphMemoryBudgetFollowsTheTimeLimit) {
+  SearchConfig cfg;
+  EXPECT_EQ(cfg.graph_memory_mb, -1);  // auto by default
+  EXPECT_DOUBLE_EQ(resolved_graph_memory_mb(cfg, 1000), 16);
+  EXPECT_DOUBLE_EQ(resolved_graph_memory_mb(cfg, 10000), 20);
+  EXPECT_DOUBLE_EQ(resolved_graph_memory_mb(cfg, 60000), 120);
+  cfg.graph_memory_mb = 0;  // none
+  EXPECT_DOUBLE_EQ(resolved_graph_memory_mb(cfg, 60000), 0);
+  cfg.graph_memory_mb = 8;
+  EXPECT_DOUBLE_EQ(resolved_graph_memory_mb(cfg, 60000), 8);
+}
+
 TEST(Planner, StartsFromAnArbitraryConfiguration) {
   const Instance ins = test::random_instance(16, 16, 0.2, 30, 8);
   const auto first = solve_lacam(ins, quick(false), 1, Deadline(5000));

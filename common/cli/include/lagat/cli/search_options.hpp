@@ -148,10 +148,10 @@ class SearchOptionFlags {
                "a recursive call gets at most this share of the time limit")
         ->check(CLI::Range(0.0, 1.0));
     add_option(app, "--graph-memory-mb", c.graph_memory_mb, "graph_memory_mb",
-               "search graph's memory budget in MB (0: none); reached after the first "
-               "solution, the search starts a fresh graph from its best plan and a recursive "
-               "call stops with what it has")
-        ->check(CLI::Range(0.0, 1e9));
+               "search graph's memory budget in MB (0: none; -1: 2 per second of the time "
+               "limit, at least 16); reached after the first solution, the search starts a "
+               "fresh graph from its best plan and a recursive call stops with what it has")
+        ->check(CLI::Range(-1.0, 1e9));
     add_option(app, "--random-insert-prob1", c.random_insert_prob1, "random_insert_prob1",
                "push the start node on re-discovery")
         ->check(CLI::Range(0.0, 1.0));

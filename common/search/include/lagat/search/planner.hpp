@@ -161,6 +161,10 @@ class Planner {
 // priorities, order, explored-table entry, constraints; measured 2.1 KB with 128).
 double graph_node_bytes(int agents);
 
+// The graph's memory budget in MB that cfg.graph_memory_mb means at a time limit of
+// `limit_ms` (resolves -1 = auto: 2 MB per second of the limit, at least 16; 0: none).
+double resolved_graph_memory_mb(const SearchConfig& cfg, double limit_ms);
+
 // PIBT samples per expansion that cfg.pibt_num means on `ins` (resolves 0 = auto).
 int resolved_pibt_num(const SearchConfig& cfg, const Instance& ins);
 // cfg.anytime for `ins`: kRefine with one thread, kAuto as SearchConfig says, else as given.

@@ -91,13 +91,14 @@ struct SearchConfig {
   // [recursive_rate, recursive_rate_max].
   bool recursive_adaptive = true;
   double recursive_rate_max = 0.9;
-  // Memory budget of the search graph in MB (0: none), estimated at 12 bytes per agent
-  // and 640 of bookkeeping per node, plus the guidance kept with its nodes. Reached
-  // after the first solution, the top search starts a fresh graph holding only its best
-  // plan, and a recursive call stops with what it has; before it, the graph grows as it
+  // Memory budget of the search graph in MB (0: none; -1: 2 MB per second of the time
+  // limit, at least 16), estimated at 12 bytes per agent and 640 of bookkeeping per
+  // node, plus the guidance kept with its nodes. Reached after the first solution, the
+  // top search starts a fresh graph holding only its best plan, and a recursive call
+  // (with the run's budget) stops with what it has; before it, the graph grows as it
   // must (lagat's addition: on crowded instances the anytime graph grew by 2 KB per
   // node to 1.4 GB in 30 s).
-  double graph_memory_mb = 16;
+  double graph_memory_mb = -1;
   double random_insert_prob1 = 0.001;    // on re-discovery, push the start node instead
   double random_insert_prob2 = 0.01;     // after a solution, expand a random OPEN node
   bool random_insert_init_node = false;  // ... the start node instead of a random one
