@@ -426,7 +426,7 @@ bool Planner::on_graph_full() {
 void Planner::restart_graph() {
   const Solution best = backtrack(goal_);
   open_.clear();
-  goal_ = root_ = nullptr;
+  goal_ = root_ = nullptr;  // merge_path's rewiring below must not read the dropped goal
   nodes_dropped_ += static_cast<long long>(nodes_.size());
   nodes_.clear();
   guidance_bytes_ = 0;
