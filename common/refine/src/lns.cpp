@@ -16,7 +16,7 @@ LnsSession::LnsSession(const Instance& ins, const DistTable& dist, const Solutio
       sipp_(*ins.grid),
       selector_(dist, ins.num_agents(),
                 GroupRules{cfg.min_group_size, cfg.max_group_size, cfg.group_size_rule,
-                           cfg.seed_rule, cfg.seed_top_k, cfg.seed_prior}) {
+                           cfg.seed_rule, cfg.seed_top_k, cfg.seed_prior, cfg.walk_rule}) {
   reset(sol);
 }
 
@@ -120,6 +120,10 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
   auto work = [&] { return static_cast<double>(sipp_.expansions() - expansions_before + 1); };
   res.neighborhood = selector_.pick(cfg_.neighborhood, paths_, delay_, ct_, rng, &group_);
   std::shuffle(group_.begin(), group_.end(), rng);
+  if (cfg_.replan_order == ReplanOrder::kSeedFirst && selector_.last_seed() >= 0) {
+    auto seed = std::find(group_.begin(), group_.end(), selector_.last_seed());
+    if (seed != group_.end()) std::iter_swap(group_.begin(), seed);
+  }
   const int m = static_cast<int>(group_.size());
   res.group_size = m;
 

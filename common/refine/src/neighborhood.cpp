@@ -12,6 +12,7 @@ constexpr double kReaction = 0.1;    // adaptive weights: share of the newest ou
 constexpr double kMinWeight = 1e-3;  // no strategy is ever ruled out
 constexpr int kWalkTournament = 8;   // agents sampled to find a delayed one to start from
 constexpr int kWalkTriesPerMember = 4;
+constexpr int kSeedWalks = 10;  // WalkRule::kSeed: walks from random points after the first
 constexpr long long kPriorRefresh = 16;  // kLearned: picks a candidate's features stay valid
 
 int uniform(std::mt19937_64& rng, int lo, int hi) {  // inclusive
@@ -29,10 +30,17 @@ constexpr EnumName<GroupSizeRule> kGroupSizeRuleNames[] = {{GroupSizeRule::kUnif
                                                            {GroupSizeRule::kBandit, "bandit"}};
 constexpr EnumName<SeedRule> kSeedRuleNames[] = {{SeedRule::kTournament, "tournament"},
                                                  {SeedRule::kThompson, "thompson"},
-                                                 {SeedRule::kLearned, "learned"}};
+                                                 {SeedRule::kLearned, "learned"},
+                                                 {SeedRule::kTabu, "tabu"}};
+constexpr EnumName<WalkRule> kWalkRuleNames[] = {{WalkRule::kMembers, "members"},
+                                                 {WalkRule::kSeed, "seed"}};
+constexpr EnumName<ReplanOrder> kReplanOrderNames[] = {{ReplanOrder::kRandom, "random"},
+                                                       {ReplanOrder::kSeedFirst, "seed-first"}};
 }  // namespace
 
 const char* to_string(Neighborhood n) { return enum_name(n, kNeighborhoodNames); }
+const char* to_string(WalkRule r) { return enum_name(r, kWalkRuleNames); }
+const char* to_string(ReplanOrder r) { return enum_name(r, kReplanOrderNames); }
 const char* to_string(GroupSizeRule r) { return enum_name(r, kGroupSizeRuleNames); }
 const char* to_string(SeedRule r) { return enum_name(r, kSeedRuleNames); }
 
@@ -48,6 +56,14 @@ SeedRule parse_seed_rule(const std::string& name) {
   return parse_enum_name(name, kSeedRuleNames, "seed rule");
 }
 
+WalkRule parse_walk_rule(const std::string& name) {
+  return parse_enum_name(name, kWalkRuleNames, "walk rule");
+}
+
+ReplanOrder parse_replan_order(const std::string& name) {
+  return parse_enum_name(name, kReplanOrderNames, "replan order");
+}
+
 GroupSelector::GroupSelector(const DistTable& dist, int num_agents, const GroupRules& rules)
     : dist_(dist),
       grid_(dist.grid()),
@@ -56,6 +72,7 @@ GroupSelector::GroupSelector(const DistTable& dist, int num_agents, const GroupR
       seed_posterior_(num_agents),
       prior_features_(rules.seed_rule == SeedRule::kLearned && rules.prior ? num_agents : 0),
       prior_pick_(prior_features_.size(), -1),
+      tabu_(rules.seed_rule == SeedRule::kTabu ? num_agents : 0, 0),
       member_stamp_(num_agents, 0),
       vertex_stamp_(dist.grid().num_vertices(), 0),
       order_(num_agents) {
@@ -185,6 +202,7 @@ int GroupSelector::pick_seed(const Paths& paths, const std::vector<int>& delay,
     }
     return seed;
   }
+  if (rules_.seed_rule == SeedRule::kTabu) return pick_tabu_seed(delay);
   most_delayed(delay, std::max(rules_.seed_top_k, 1), &top_);
   const bool learned = rules_.seed_rule == SeedRule::kLearned && rules_.prior && !top_.empty();
   if (learned) last_seed_source_ = seed_source_bandit_.pick(rng);
@@ -203,6 +221,25 @@ int GroupSelector::pick_seed(const Paths& paths, const std::vector<int>& delay,
       best = d;
       seed = a;
     }
+  }
+  return seed;
+}
+
+// MAPF-LNS's seed: the most delayed agent not yet a seed in this sweep (ties: the lower
+// index); the sweep starts again when everybody was a seed or nobody left is delayed.
+int GroupSelector::pick_tabu_seed(const std::vector<int>& delay) {
+  int seed = -1;
+  for (int a = 0; a < num_agents_; ++a)
+    if (!tabu_[a] && delay[a] > 0 && (seed < 0 || delay[a] > delay[seed])) seed = a;
+  if (seed < 0) {
+    std::fill(tabu_.begin(), tabu_.end(), 0);
+    tabu_count_ = 0;
+    return -1;
+  }
+  tabu_[seed] = 1;
+  if (++tabu_count_ == num_agents_) {
+    std::fill(tabu_.begin(), tabu_.end(), 0);
+    tabu_count_ = 0;
   }
   return seed;
 }
@@ -242,6 +279,7 @@ void GroupSelector::pick_agent_walk_from(int seed, int size, const Paths& paths,
 
 void GroupSelector::walk_from(int seed, int size, const Paths& paths, const CollisionTable& ct,
                               std::mt19937_64& rng, std::vector<int>* group) {
+  if (rules_.walk_rule == WalkRule::kSeed) return walk_from_seed(seed, size, paths, ct, rng, group);
   add(seed, group);
   const int tries = kWalkTriesPerMember * size;
   for (int attempt = 0; attempt < tries && static_cast<int>(group->size()) < size; ++attempt) {
@@ -260,6 +298,41 @@ void GroupSelector::walk_from(int seed, int size, const Paths& paths, const Coll
       v = u;
       const int occupant = ct.agent_at(v, t);
       if (occupant >= 0) add(occupant, group);
+    }
+  }
+}
+
+// MAPF-LNS's walks: through space-time along moves after which the seed could still
+// arrive earlier than it does, adding whoever the move would meet (at the cell, or
+// coming the other way); first from the seed's start, then from random points of its path.
+void GroupSelector::walk_from_seed(int seed, int size, const Paths& paths, const CollisionTable& ct,
+                                   std::mt19937_64& rng, std::vector<int>* group) {
+  add(seed, group);
+  const Path& p = paths[seed];
+  const int loss = static_cast<int>(p.size()) - 1;
+  const std::vector<int>& h = dist_.table(seed);
+  for (int walk = 0; walk <= kSeedWalks && static_cast<int>(group->size()) < size; ++walk) {
+    int t = walk == 0 ? 0 : uniform(rng, 0, loss);
+    VertexId v = p[t];
+    for (; t < loss && static_cast<int>(group->size()) < size; ++t) {
+      moves_.assign(grid_.neighbors(v).begin(), grid_.neighbors(v).end());
+      moves_.push_back(v);
+      VertexId next = -1;
+      while (!moves_.empty()) {
+        const int k = uniform(rng, 0, static_cast<int>(moves_.size()) - 1);
+        if (t + 1 + h[moves_[k]] < loss) {
+          next = moves_[k];
+          break;
+        }
+        moves_[k] = moves_.back();
+        moves_.pop_back();
+      }
+      if (next < 0) break;
+      const int occupant = ct.agent_at(next, t + 1);
+      if (occupant >= 0) add(occupant, group);
+      if (next != v && static_cast<int>(group->size()) < size && ct.swap_conflict(v, next, t))
+        add(ct.agent_at(next, t), group);
+      v = next;
     }
   }
 }

@@ -117,11 +117,14 @@ class Improver::Helper {
                                      owner.cfg_.recursive_time_share * deadline.limit_ms())),
         stop_{&deadline, &owner.stop_} {
     rc_.max_group_size = owner.cfg_.refiner_group_size;
+    rc_.min_group_size = owner.cfg_.refiner_min_group_size;
     rc_.sipp_max_nodes = owner.cfg_.refiner_sipp_max_nodes;
     rc_.neighborhood = owner.cfg_.refiner_neighborhood;
     rc_.group_size_rule = owner.cfg_.refiner_size_rule;
     rc_.seed_rule = owner.cfg_.refiner_seed_rule;
     rc_.seed_top_k = owner.cfg_.refiner_seed_top_k;
+    rc_.walk_rule = owner.cfg_.refiner_walk;
+    rc_.replan_order = owner.cfg_.refiner_order;
     rc_.seed_prior = owner.cfg_.refiner_seed_prior;
     rc_.replan_orders = owner.cfg_.refiner_orders;
     last_post_ms_ = started_ms_ = deadline.elapsed_ms();

@@ -24,11 +24,14 @@ namespace {
   X(scatter_margin)                   \
   X(refiner_num)                      \
   X(refiner_group_size)               \
+  X(refiner_min_group_size)           \
   X(refiner_sipp_max_nodes)           \
   X(refiner_neighborhood)             \
   X(refiner_size_rule)                \
   X(refiner_seed_rule)                \
   X(refiner_seed_top_k)               \
+  X(refiner_walk)                     \
+  X(refiner_order)                    \
   X(refiner_temperature)              \
   X(refiner_orders)                   \
   X(refiner_restart_ms)               \

@@ -134,6 +134,90 @@ TEST(GroupSelector, ThompsonSeedIsOneOfTheTopKMostDelayed) {
   EXPECT_GT(sel.seed_success(27), sel.seed_success(25));
 }
 
+TEST(GroupSelector, TabuSeedSweepsTheDelayedAgentsMostDelayedFirst) {
+  Case c = make_case(8, 30);
+  const Paths paths = to_paths(c.plan);
+  CollisionTable ct(c.ins.grid->num_vertices());
+  for (int i = 0; i < c.ins.num_agents(); ++i) ct.enroll(i, paths[i]);
+  std::vector<int> d(c.ins.num_agents(), 0);
+  for (int i = 20; i < 30; ++i) d[i] = i % 7 + 1;  // ten delayed agents, ties among them
+  GroupRules rules;
+  rules.min_size = rules.max_size = 4;
+  rules.seed_rule = SeedRule::kTabu;
+  GroupSelector sel(*c.dist, c.ins.num_agents(), rules);
+  std::mt19937_64 rng(4);
+  std::vector<int> group;
+  // Most delayed first, ties by index: delays 7 (20, 27), 6 (26), 5 (25), 4 (24), 3 (23),
+  // 2 (22, 29), 1 (21, 28); then nobody delayed is left: no seed, and the sweep restarts.
+  const std::vector<int> sweep = {20, 27, 26, 25, 24, 23, 22, 29, 21, 28, -1, 20, 27};
+  for (int expected : sweep) {
+    sel.pick(Neighborhood::kAgentWalk, paths, d, ct, rng, &group);
+    ASSERT_EQ(sel.last_seed(), expected);
+    ASSERT_EQ(static_cast<int>(group.size()), 4);
+    if (expected >= 0) {
+      ASSERT_EQ(group.front(), expected);
+    }
+    sel.report(0, 10);
+  }
+}
+
+// MAPF-LNS's walks: the group starts at the seed, holds distinct agents, and the same
+// random state gives the same group.
+TEST(GroupSelector, SeedWalksStartAtTheSeedAndRepeatGivenTheSeed) {
+  Case c = make_case(6, 40);
+  const Paths paths = to_paths(c.plan);
+  CollisionTable ct(c.ins.grid->num_vertices());
+  for (int i = 0; i < c.ins.num_agents(); ++i) ct.enroll(i, paths[i]);
+  const std::vector<int> d = delays(c, paths);
+  GroupRules rules;
+  rules.min_size = rules.max_size = 6;
+  rules.walk_rule = WalkRule::kSeed;
+  int walked = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    std::vector<int> a, b;
+    for (std::vector<int>* g : {&a, &b}) {
+      GroupSelector sel(*c.dist, c.ins.num_agents(), rules);
+      std::mt19937_64 rng(seed);
+      sel.pick(Neighborhood::kAgentWalk, paths, d, ct, rng, g);
+      if (sel.last_seed() >= 0) {
+        ASSERT_EQ(g->front(), sel.last_seed());
+        ++walked;
+      }
+    }
+    ASSERT_EQ(a, b) << "seed " << seed;
+    ASSERT_EQ(static_cast<int>(a.size()), 6);
+    std::vector<int> sorted = a;
+    std::sort(sorted.begin(), sorted.end());
+    ASSERT_EQ(std::unique(sorted.begin(), sorted.end()), sorted.end());
+  }
+  EXPECT_GT(walked, 0);
+}
+
+TEST(GroupSelector, GroupSizesStayWithinTheRange) {
+  Case c = make_case(3, 20);
+  const Paths paths = to_paths(c.plan);
+  CollisionTable ct(c.ins.grid->num_vertices());
+  for (int i = 0; i < c.ins.num_agents(); ++i) ct.enroll(i, paths[i]);
+  const std::vector<int> d = delays(c, paths);
+  for (int lo : {1, 5, 8, 40}) {
+    GroupRules rules;
+    rules.min_size = lo;
+    rules.max_size = 8;
+    GroupSelector sel(*c.dist, c.ins.num_agents(), rules);
+    std::mt19937_64 rng(9);
+    std::vector<int> group;
+    std::vector<int> seen(9, 0);
+    for (int t = 0; t < 300; ++t) {
+      sel.pick(Neighborhood::kAdaptive, paths, d, ct, rng, &group);
+      ASSERT_EQ(static_cast<int>(group.size()), sel.last_size());
+      ++seen[sel.last_size()];
+    }
+    const int first = std::min(lo, 8);  // a minimum above the maximum is capped
+    for (int s = 1; s <= 8; ++s)
+      EXPECT_EQ(seen[s] > 0, s >= first) << "min " << lo << " size " << s;
+  }
+}
+
 TEST(GroupSelector, BanditHeuristicIsOneOfTheThreeAndIsReported) {
   Case c = make_case(5, 16);
   const Paths paths = to_paths(c.plan);
@@ -164,6 +248,9 @@ TEST(GroupSelector, NamesParseBack) {
   EXPECT_EQ(parse_group_size_rule("bandit"), GroupSizeRule::kBandit);
   EXPECT_EQ(parse_seed_rule("thompson"), SeedRule::kThompson);
   EXPECT_EQ(parse_seed_rule("learned"), SeedRule::kLearned);
+  EXPECT_EQ(parse_seed_rule(to_string(SeedRule::kTabu)), SeedRule::kTabu);
+  EXPECT_EQ(parse_walk_rule(to_string(WalkRule::kSeed)), WalkRule::kSeed);
+  EXPECT_THROW(parse_walk_rule("agents"), Error);
   EXPECT_THROW(parse_seed_rule("best"), Error);
 }
 

@@ -38,7 +38,9 @@ TEST(LnsSession, StepsAreNeverInvalidNorWorse) {
     cfg.max_group_size = 1 + round % 6;
     cfg.neighborhood = static_cast<Neighborhood>(round % 5);
     cfg.group_size_rule = round % 2 ? GroupSizeRule::kBandit : GroupSizeRule::kUniform;
-    cfg.seed_rule = round % 3 ? SeedRule::kThompson : SeedRule::kTournament;
+    cfg.seed_rule = static_cast<SeedRule>(round % 4 == 2 ? 3 : round % 3 ? 1 : 0);
+    cfg.min_group_size = round % 4 == 3 ? cfg.max_group_size : 1;
+    cfg.walk_rule = round % 5 == 4 ? WalkRule::kSeed : WalkRule::kMembers;
     LnsSession session(p.ins, *p.dist, p.initial, cfg);
     int loss = sum_of_loss(p.initial);
     for (int step = 0; step < 15; ++step) {

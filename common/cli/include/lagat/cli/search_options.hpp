@@ -76,6 +76,9 @@ class SearchOptionFlags {
     add_option(app, "--refiner-group-size", c.refiner_group_size, "refiner_group_size",
                "LNS: most agents replanned in one step")
         ->check(positive());
+    add_option(app, "--refiner-min-group-size", c.refiner_min_group_size, "refiner_min_group_size",
+               "LNS: fewest agents replanned in one step (capped at --refiner-group-size)")
+        ->check(positive());
     add_choice(app, "--refiner-neighborhood", "refiner_neighborhood", c.refiner_neighborhood,
                parse_neighborhood,
                {Neighborhood::kAdaptive, Neighborhood::kBandit, Neighborhood::kRandom,
@@ -87,10 +90,20 @@ class SearchOptionFlags {
                "LNS group size: uniform in 1..--refiner-group-size, or bandit (a power of two "
                "picked by Thompson sampling per heuristic, BALANCE)");
     add_choice(app, "--refiner-seed-rule", "refiner_seed_rule", c.refiner_seed_rule,
-               parse_seed_rule, {SeedRule::kTournament, SeedRule::kThompson, SeedRule::kLearned},
+               parse_seed_rule,
+               {SeedRule::kTournament, SeedRule::kThompson, SeedRule::kLearned, SeedRule::kTabu},
                "agent-walk's first agent: the most delayed of 8 sampled (tournament), a "
-               "Thompson draw among the --refiner-seed-top-k most delayed (ADDRESS), or that "
-               "draw with --seed-prior's learned prior (learned)");
+               "Thompson draw among the --refiner-seed-top-k most delayed (ADDRESS), that "
+               "draw with --seed-prior's learned prior (learned), or the most delayed not yet "
+               "a seed in this sweep (tabu, MAPF-LNS)");
+    add_choice(app, "--refiner-walk", "refiner_walk", c.refiner_walk, parse_walk_rule,
+               {WalkRule::kMembers, WalkRule::kSeed},
+               "agent-walk's random walks: from points of any member's path (members), or "
+               "from the seed's start and points of its path (seed, MAPF-LNS)");
+    add_choice(app, "--refiner-order", "refiner_order", c.refiner_order, parse_replan_order,
+               {ReplanOrder::kRandom, ReplanOrder::kSeedFirst},
+               "LNS: the order a group is replanned in: random (MAPF-LNS), or an agent-walk "
+               "group's seed first (seed-first)");
     add_option(app, "--refiner-seed-top-k", c.refiner_seed_top_k, "refiner_seed_top_k",
                "--refiner-seed-rule thompson, learned: candidate seeds")
         ->check(positive());

@@ -11,7 +11,9 @@
 // top-K most delayed agents, each with its own success posterior (ADDRESS), or
 // (SeedRule::kLearned) the same with a learned prior (seed_prior.hpp) lent to each
 // candidate's posterior, a two-armed bandit choosing per group between the prior and
-// none, so a useless prior costs little.
+// none, so a useless prior costs little. SeedRule::kTabu is MAPF-LNS's sweep: the most
+// delayed agent not yet a seed since the sweep began, so every delayed agent seeds a group
+// before any seeds a second.
 #include <array>
 #include <memory>
 #include <random>
@@ -29,14 +31,27 @@ namespace lagat {
 
 enum class Neighborhood { kAdaptive, kRandom, kAgentWalk, kMapArea, kBandit };
 enum class GroupSizeRule { kUniform, kBandit };
-enum class SeedRule { kTournament, kThompson, kLearned };
+enum class SeedRule { kTournament, kThompson, kLearned, kTabu };
+// agent-walk's walks: kMembers from points of any member's path, each walk ending at its
+// first move that could not shorten that member's path; kSeed (MAPF-LNS's) from the start
+// and then random points of the seed's path, each walk choosing among the moves that
+// could still shorten the seed's path until none is left.
+enum class WalkRule { kMembers, kSeed };
+// The order a group is replanned in: random (MAPF-LNS's), or an agent-walk group's seed
+// first and the others in random order, so the delayed agent the walk was for takes the
+// space its walk freed before the agents met there replan around it.
+enum class ReplanOrder { kRandom, kSeedFirst };
 const char* to_string(Neighborhood n);
 const char* to_string(GroupSizeRule r);
 const char* to_string(SeedRule r);
+const char* to_string(WalkRule r);
+const char* to_string(ReplanOrder r);
 // The inverses of to_string; throw lagat::Error naming the valid names on others.
 Neighborhood parse_neighborhood(const std::string& name);
 GroupSizeRule parse_group_size_rule(const std::string& name);
 SeedRule parse_seed_rule(const std::string& name);
+WalkRule parse_walk_rule(const std::string& name);
+ReplanOrder parse_replan_order(const std::string& name);
 
 struct GroupRules {
   int min_size = 1, max_size = 30;  // capped at the agent count
@@ -44,6 +59,7 @@ struct GroupRules {
   SeedRule seed_rule = SeedRule::kTournament;
   int seed_top_k = 32;  // kThompson, kLearned: the seed is one of this many most delayed agents
   std::shared_ptr<const SeedPrior> prior;  // kLearned's (without one: as kThompson)
+  WalkRule walk_rule = WalkRule::kMembers;
 };
 
 // The k most delayed agents with delay > 0, most delayed first (ties: lower index).
@@ -82,10 +98,13 @@ class GroupSelector {
   int draw_size(Neighborhood used, std::mt19937_64& rng);
   int pick_seed(const Paths& paths, const std::vector<int>& delay, const CollisionTable& ct,
                 std::mt19937_64& rng);
+  int pick_tabu_seed(const std::vector<int>& delay);
   double prior_probability(int agent, int rank, const Paths& paths, const std::vector<int>& delay,
                            const CollisionTable& ct);
   void walk_from(int seed, int size, const Paths& paths, const CollisionTable& ct,
                  std::mt19937_64& rng, std::vector<int>* group);
+  void walk_from_seed(int seed, int size, const Paths& paths, const CollisionTable& ct,
+                      std::mt19937_64& rng, std::vector<int>* group);
   bool add(int agent, std::vector<int>* group);
   void pick_random(int size, std::mt19937_64& rng, std::vector<int>* group);
   void pick_agent_walk(int size, const Paths& paths, const std::vector<int>& delay,
@@ -109,14 +128,17 @@ class GroupSelector {
   std::vector<long long> prior_pick_;  // the pick they were computed at (-1: never)
   long long picks_ = 0;
   RewardScale heuristic_scale_, size_scale_;
-  std::vector<int> top_;  // kThompson: candidate seeds
+  std::vector<int> top_;    // kThompson: candidate seeds
+  std::vector<char> tabu_;  // kTabu: already a seed in this sweep
+  int tabu_count_ = 0;
   // The last pick, for report().
   Neighborhood last_mode_ = Neighborhood::kRandom, last_used_ = Neighborhood::kRandom;
   int last_size_ = 0, last_size_arm_ = -1, last_seed_ = -1, last_seed_source_ = -1;
   std::vector<int> member_stamp_;  // per agent: stamp_ when in the group
   std::vector<int> vertex_stamp_;  // per vertex: stamp_ when seen by BFS
   std::vector<VertexId> queue_;
-  std::vector<int> order_;  // agent permutation for random picks
+  std::vector<int> order_;       // agent permutation for random picks
+  std::vector<VertexId> moves_;  // kSeed walks: the moves left to try
   int stamp_ = 0;
 };
 

@@ -30,6 +30,10 @@ struct RefinerConfig {
   int seed_top_k = 32;
   // SeedRule::kLearned's prior (seed_prior.hpp); without one kLearned acts as kThompson.
   std::shared_ptr<const SeedPrior> seed_prior;
+  // agent-walk's walks (neighborhood.hpp): from any member's path, or MAPF-LNS's from the seed's.
+  WalkRule walk_rule = WalkRule::kMembers;
+  // The order of the first replan of a group (neighborhood.hpp); further orders are random.
+  ReplanOrder replan_order = ReplanOrder::kRandom;
   // SIPP label budget per replanned agent (SippRequest::max_nodes); a replan
   // that runs out of it counts as failed.
   long long sipp_max_nodes = 1'000'000;

@@ -53,6 +53,7 @@ struct SearchConfig {
   // LNS: agents replanned together (at most), and SIPP's label budget per replanned
   // agent; the defaults are RefinerConfig's (8, MAPF-LNS's; 1e6).
   int refiner_group_size = RefinerConfig{}.max_group_size;
+  int refiner_min_group_size = RefinerConfig{}.min_group_size;  // capped at the largest
   long long refiner_sipp_max_nodes = RefinerConfig{}.sipp_max_nodes;
   // LNS group choice (RefinerConfig's: neighborhood.hpp): destroy heuristic, group size
   // rule, and agent-walk's seed rule with its top-K.
@@ -60,6 +61,8 @@ struct SearchConfig {
   GroupSizeRule refiner_size_rule = RefinerConfig{}.group_size_rule;
   SeedRule refiner_seed_rule = RefinerConfig{}.seed_rule;
   int refiner_seed_top_k = RefinerConfig{}.seed_top_k;
+  WalkRule refiner_walk = RefinerConfig{}.walk_rule;
+  ReplanOrder refiner_order = RefinerConfig{}.replan_order;
   // --refiner-seed-rule learned: the learned seed priors at hand (--seed-prior); the
   // planner gives the refinement the one trained on the instance's map
   // (refiner_seed_prior). None trained on it: an error when the prior was named
