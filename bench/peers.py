@@ -188,13 +188,16 @@ def lns_paths_to_result(paths_file, agents, out):
 def first_solution_ms(solver, run_dir):
     """What the solver says of its first solution's time, in ms (None when it does not say)."""
     if solver.kind in ("lns", "tackle"):
-        for csv in run_dir.glob("out-*.csv"):
-            rows = csv.read_text().splitlines()
-            if len(rows) >= 2:
-                f = dict(zip(rows[0].split(","), rows[-1].split(",")))
-                v = f.get("runtime of initial solution")
-                if v not in (None, ""):
-                    return 1000 * float(v)
+        # out-LNS.csv is the anytime LNS's: its "runtime of initial solution" is when the
+        # first collision-free plan came. out-initLNS.csv (LNS2's repair) has a field of the
+        # same name that is its first plan *with* collisions.
+        csv = run_dir / "out-LNS.csv"
+        rows = csv.read_text().splitlines() if csv.is_file() else []
+        if len(rows) >= 2:
+            f = dict(zip(rows[0].split(","), rows[-1].split(",")))
+            v = f.get("runtime of initial solution")
+            if v not in (None, ""):
+                return 1000 * float(v)
         return None
     res = run_dir / "result.txt"
     if not res.is_file():
@@ -455,7 +458,10 @@ def main():
     for s, ins, limit, d in jobs:
         f = d / "run.json"
         if f.is_file():
-            records.append(json.loads(f.read_text()))
+            rec = json.loads(f.read_text())
+            if rec.get("solved") and s.kind in ("lns", "tackle"):
+                rec["first_ms"] = first_solution_ms(s, d)  # from its CSV, as run_one does
+            records.append(rec)
     lines = ["Cells: solved/runs, **mean final SoC/LB** over the solved runs, median first-solution ms, "
              "peak RSS (max over runs).", ""]
     for limit in times:

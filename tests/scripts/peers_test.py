@@ -38,6 +38,19 @@ class PathsToResult(unittest.TestCase):
             self.convert("Agent 0:(0,0)->\n", 2)
 
 
+class FirstSolution(unittest.TestCase):
+    def test_the_lns_first_solution_is_the_anytime_csvs_not_the_repairs(self):
+        head = "runtime,solution cost,runtime of initial solution,solver name\n"
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "out-initLNS.csv"), "w") as f:
+                f.write(head + "8.8,5357,0.078,InitLNS(PP)\n")  # its first plan, with collisions
+            solver = peers.Solver("lns", "lns")
+            self.assertIsNone(peers.first_solution_ms(solver, peers.Path(d)))
+            with open(os.path.join(d, "out-LNS.csv"), "w") as f:
+                f.write(head + "30,4809,8.41887,LNS(PP;PP)\n")
+            self.assertAlmostEqual(peers.first_solution_ms(solver, peers.Path(d)), 8418.87)
+
+
 class Tables(unittest.TestCase):
     def test_cells_count_solved_runs_and_mean_only_those(self):
         solvers = [peers.Solver("lns", "lns"), peers.Solver("expert", "expert")]
