@@ -84,11 +84,22 @@ std::vector<int> delays(const Case& c, const Paths& paths) {
   return d;
 }
 
+// A case's plan as a session holds it: paths, their collision table and the delays.
+struct Planned {
+  Case c;
+  Paths paths;
+  CollisionTable ct;
+  std::vector<int> d;
+  Planned(uint64_t seed, int agents)
+      : c(make_case(seed, agents)), paths(to_paths(c.plan)), ct(c.ins.grid->num_vertices()) {
+    for (int i = 0; i < c.ins.num_agents(); ++i) ct.enroll(i, paths[i]);
+    d = delays(c, paths);
+  }
+};
+
 TEST(GroupSelector, SizeBanditDrawsPowersOfTwoUpToTheLargestGroup) {
-  Case c = make_case(3, 20);
-  const Paths paths = to_paths(c.plan);
-  CollisionTable ct(c.ins.grid->num_vertices());
-  for (int i = 0; i < c.ins.num_agents(); ++i) ct.enroll(i, paths[i]);
+  Planned p(3, 20);
+  auto& [c, paths, ct, d] = p;
   GroupRules rules;
   rules.min_size = 2;
   rules.max_size = 12;
@@ -97,7 +108,6 @@ TEST(GroupSelector, SizeBanditDrawsPowersOfTwoUpToTheLargestGroup) {
   EXPECT_EQ(sel.size_arms(), (std::vector<int>{2, 4, 8, 12}));
   std::mt19937_64 rng(1);
   std::vector<int> group;
-  const std::vector<int> d = delays(c, paths);
   for (int t = 0; t < 200; ++t) {
     sel.pick(Neighborhood::kRandom, paths, d, ct, rng, &group);
     const auto& arms = sel.size_arms();
@@ -111,11 +121,8 @@ TEST(GroupSelector, SizeBanditDrawsPowersOfTwoUpToTheLargestGroup) {
 }
 
 TEST(GroupSelector, ThompsonSeedIsOneOfTheTopKMostDelayed) {
-  Case c = make_case(8, 30);
-  const Paths paths = to_paths(c.plan);
-  CollisionTable ct(c.ins.grid->num_vertices());
-  for (int i = 0; i < c.ins.num_agents(); ++i) ct.enroll(i, paths[i]);
-  std::vector<int> d = delays(c, paths);
+  Planned p(8, 30);
+  auto& [c, paths, ct, d] = p;
   for (int i = 0; i < c.ins.num_agents(); ++i) d[i] = i;  // agent i delayed by i
   GroupRules rules;
   rules.max_size = 4;
@@ -135,11 +142,9 @@ TEST(GroupSelector, ThompsonSeedIsOneOfTheTopKMostDelayed) {
 }
 
 TEST(GroupSelector, TabuSeedSweepsTheDelayedAgentsMostDelayedFirst) {
-  Case c = make_case(8, 30);
-  const Paths paths = to_paths(c.plan);
-  CollisionTable ct(c.ins.grid->num_vertices());
-  for (int i = 0; i < c.ins.num_agents(); ++i) ct.enroll(i, paths[i]);
-  std::vector<int> d(c.ins.num_agents(), 0);
+  Planned p(8, 30);
+  auto& [c, paths, ct, d] = p;
+  std::fill(d.begin(), d.end(), 0);
   for (int i = 20; i < 30; ++i) d[i] = i % 7 + 1;  // ten delayed agents, ties among them
   GroupRules rules;
   rules.min_size = rules.max_size = 4;
@@ -164,11 +169,8 @@ TEST(GroupSelector, TabuSeedSweepsTheDelayedAgentsMostDelayedFirst) {
 // MAPF-LNS's walks: the group starts at the seed, holds distinct agents, and the same
 // random state gives the same group.
 TEST(GroupSelector, SeedWalksStartAtTheSeedAndRepeatGivenTheSeed) {
-  Case c = make_case(6, 40);
-  const Paths paths = to_paths(c.plan);
-  CollisionTable ct(c.ins.grid->num_vertices());
-  for (int i = 0; i < c.ins.num_agents(); ++i) ct.enroll(i, paths[i]);
-  const std::vector<int> d = delays(c, paths);
+  Planned p(6, 40);
+  auto& [c, paths, ct, d] = p;
   GroupRules rules;
   rules.min_size = rules.max_size = 6;
   rules.walk_rule = WalkRule::kSeed;
@@ -194,11 +196,8 @@ TEST(GroupSelector, SeedWalksStartAtTheSeedAndRepeatGivenTheSeed) {
 }
 
 TEST(GroupSelector, GroupSizesStayWithinTheRange) {
-  Case c = make_case(3, 20);
-  const Paths paths = to_paths(c.plan);
-  CollisionTable ct(c.ins.grid->num_vertices());
-  for (int i = 0; i < c.ins.num_agents(); ++i) ct.enroll(i, paths[i]);
-  const std::vector<int> d = delays(c, paths);
+  Planned p(3, 20);
+  auto& [c, paths, ct, d] = p;
   for (int lo : {1, 5, 8, 40}) {
     GroupRules rules;
     rules.min_size = lo;
@@ -219,11 +218,8 @@ TEST(GroupSelector, GroupSizesStayWithinTheRange) {
 }
 
 TEST(GroupSelector, BanditHeuristicIsOneOfTheThreeAndIsReported) {
-  Case c = make_case(5, 16);
-  const Paths paths = to_paths(c.plan);
-  CollisionTable ct(c.ins.grid->num_vertices());
-  for (int i = 0; i < c.ins.num_agents(); ++i) ct.enroll(i, paths[i]);
-  const std::vector<int> d = delays(c, paths);
+  Planned p(5, 16);
+  auto& [c, paths, ct, d] = p;
   GroupRules rules;
   rules.min_size = 1;
   rules.max_size = 6;
