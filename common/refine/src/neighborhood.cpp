@@ -231,13 +231,11 @@ int GroupSelector::pick_tabu_seed(const std::vector<int>& delay) {
   int seed = -1;
   for (int a = 0; a < num_agents_; ++a)
     if (!tabu_[a] && delay[a] > 0 && (seed < 0 || delay[a] > delay[seed])) seed = a;
-  if (seed < 0) {
-    std::fill(tabu_.begin(), tabu_.end(), 0);
-    tabu_count_ = 0;
-    return -1;
+  if (seed >= 0) {
+    tabu_[seed] = 1;
+    ++tabu_count_;
   }
-  tabu_[seed] = 1;
-  if (++tabu_count_ == num_agents_) {
+  if (seed < 0 || tabu_count_ == num_agents_) {
     std::fill(tabu_.begin(), tabu_.end(), 0);
     tabu_count_ = 0;
   }
