@@ -11,6 +11,7 @@
 #include "lagat/dataset/inspect.hpp"
 #include "lagat/dataset/pack.hpp"
 #include "lagat/dataset/store.hpp"
+#include "lagat/guidance/seed_signal_source.hpp"
 #include "lagat/mapf/instance_index.hpp"
 #include "lagat/selector/seed_labels.hpp"
 #include "lagat/util/atomic_file.hpp"
@@ -69,7 +70,7 @@ int run_pack(const PackArgs& a) {
 struct LnsLogArgs {
   std::string index, out;
   lagat::SeedLogOptions options;
-  bool force = false, progress = true;
+  bool force = false, progress = true, model_features = true;
 };
 
 int run_lns_log(const LnsLogArgs& a) {
@@ -77,8 +78,10 @@ int run_lns_log(const LnsLogArgs& a) {
     spdlog::info("{} exists: nothing to do (--force rebuilds it)", a.out);
     return 0;
   }
+  lagat::SeedLogOptions options = a.options;
+  if (a.model_features) options.signals = lagat::model_signal_source("lns-log");
   const lagat::SeedLabels labels =
-      lagat::collect_seed_labels(lagat::read_index(a.index), a.options, a.progress);
+      lagat::collect_seed_labels(lagat::read_index(a.index), options, a.progress);
   if (labels.rows() == 0) {
     spdlog::error("no decisions logged (no instance had two delayed agents)");
     return lagat::kExitFailed;
@@ -166,6 +169,9 @@ int main(int argc, char** argv) {
                 "only the index's first this many instances (0: all)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  l->add_flag("!--no-model-features", lns.model_features,
+              "leave the model features NaN: no MAGAT* beside the LNS (by default the "
+              "map's model, as solve --mode lagat picks it, runs on a second thread)");
   l->add_flag("--force", lns.force, "rebuild --out if it exists");
   l->add_flag("!--no-progress", lns.progress, "no per-instance progress");
 

@@ -76,11 +76,16 @@ int train_selector(int argc, char** argv) {
                  "pseudo-counts the prior lends each candidate's posterior")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_flag("!--no-model-features", o.model_features,
+               "fit on the plan's features alone, not MAGAT*'s (which labels made with "
+               "`dataset lns-log --no-model-features` lack anyway)");
   lagat::add_verbose_option(app, verbosity);
   return lagat::run_main(app, argc, argv, [&] {
     lagat::init_logging(verbosity);
     lagat::SeedLabels labels;
     for (const std::string& p : labels_paths) labels.append(lagat::read_seed_labels(p));
+    if (o.model_features && !lagat::labels_have_model_features(labels))
+      spdlog::info("the labels have no model features: fitting on the plan's alone");
     lagat::SeedFitReport report;
     const lagat::SeedPrior prior = lagat::fit_seed_prior(labels, o, &report);
     nlohmann::json training = {{"labels", labels_paths},
@@ -93,11 +98,12 @@ int train_selector(int argc, char** argv) {
                                {"metrics", report.to_json()}};
     lagat::save_seed_prior(out, prior, training);
     spdlog::info(
-        "wrote {}: {} training rows (improved {:.1f}%), held out {} rows: log loss {:.4f} (base "
+        "wrote {}: {} features, {} training rows (improved {:.1f}%), held out {} rows: log loss "
+        "{:.4f} (base "
         "rate {:.4f}), AUC {:.3f}; gain per held-out decision: prior's first {:.2f}, most "
         "delayed {:.2f}, random {:.2f}, best {:.2f}",
-        out, report.train_rows, 100 * report.base_rate, report.test_rows, report.test_log_loss,
-        report.test_log_loss_base, report.test_auc, report.gain_prior_first,
+        out, report.features, report.train_rows, 100 * report.base_rate, report.test_rows,
+        report.test_log_loss, report.test_log_loss_base, report.test_auc, report.gain_prior_first,
         report.gain_most_delayed, report.gain_random, report.gain_oracle);
     return 0;
   });

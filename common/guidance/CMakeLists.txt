@@ -5,6 +5,7 @@
 # model is reached through the ActionModel interface (solve adapts lagat::Policy).
 add_library(lagat_guidance
   src/guided_preference.cpp src/deadlock_detector.cpp src/cspibt.cpp
-  src/lagat_guide.cpp src/search_trace.cpp src/solve_mode.cpp src/solve_runner.cpp)
+  src/lagat_guide.cpp src/model_signals.cpp src/search_trace.cpp src/seed_signal_source.cpp src/solve_mode.cpp src/solve_runner.cpp)
 target_include_directories(lagat_guidance PUBLIC include)
-target_link_libraries(lagat_guidance PUBLIC lagat_search lagat_obs lagat_mapf lagat_util Threads::Threads)
+target_link_libraries(lagat_guidance PUBLIC lagat_search lagat_obs lagat_mapf lagat_util Threads::Threads
+                      PRIVATE lagat_inference)

@@ -1,6 +1,6 @@
 add_library(lagat_refine
   src/bandit.cpp src/collision_table.cpp src/lns.cpp src/neighborhood.cpp src/paths.cpp src/prioritized.cpp src/seed_features.cpp
-  src/seed_prior.cpp src/shared_incumbent.cpp src/sipp.cpp)
+  src/seed_prior.cpp src/seed_signals.cpp src/shared_incumbent.cpp src/sipp.cpp)
 target_include_directories(lagat_refine PUBLIC include)
 target_link_libraries(lagat_refine PUBLIC lagat_mapf lagat_util Threads::Threads)
 

@@ -14,9 +14,10 @@ LnsSession::LnsSession(const Instance& ins, const DistTable& dist, const Solutio
       cfg_(cfg),
       ct_(ins.grid->num_vertices()),
       sipp_(*ins.grid),
-      selector_(dist, ins.num_agents(),
-                GroupRules{cfg.min_group_size, cfg.max_group_size, cfg.group_size_rule,
-                           cfg.seed_rule, cfg.seed_top_k, cfg.seed_prior, cfg.walk_rule}) {
+      selector_(
+          dist, ins.num_agents(),
+          GroupRules{cfg.min_group_size, cfg.max_group_size, cfg.group_size_rule, cfg.seed_rule,
+                     cfg.seed_top_k, cfg.seed_prior, cfg.walk_rule, cfg.seed_signals}) {
   reset(sol);
 }
 

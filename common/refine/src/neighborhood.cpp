@@ -185,6 +185,7 @@ double GroupSelector::prior_probability(int agent, int rank, const Paths& paths,
   }
   SeedFeatures& f = prior_features_[agent];
   f[kDelayRankFeature] = delay_rank_feature(rank, k);  // the rank is this pick's
+  set_model_features(agent, signals_.get(), &f);
   return rules_.prior->probability(f);
 }
 
@@ -207,6 +208,10 @@ int GroupSelector::pick_seed(const Paths& paths, const std::vector<int>& delay,
   const bool learned = rules_.seed_rule == SeedRule::kLearned && rules_.prior && !top_.empty();
   if (learned) last_seed_source_ = seed_source_bandit_.pick(rng);
   const bool with_prior = learned && last_seed_source_ == 1;
+  if (with_prior && rules_.signals) {
+    rules_.signals->offer(paths);
+    signals_ = rules_.signals->latest();
+  }
   double best = -1;
   for (int i = 0; i < static_cast<int>(top_.size()); ++i) {
     const int a = top_[i];

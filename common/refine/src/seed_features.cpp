@@ -2,20 +2,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace lagat {
 
 const std::array<std::string_view, kSeedFeatureCount>& seed_feature_names() {
   static const std::array<std::string_view, kSeedFeatureCount> names = {
-      "log_delay",        // log(1 + delay)
-      "delay_ratio",      // delay / (1 + distance start-goal)
-      "log_distance",     // log(1 + distance start-goal)
-      "wait_share",       // share of the path's steps spent waiting off the goal
-      "log_path_heat",    // log(1 + mean visits by others of the path's cells)
-      "mean_degree",      // mean free-neighbour count of the path's cells / 4
-      "corridor_share",   // share of the path's cells with at most two free neighbours
-      "delay_rank",       // place in the candidates' delay order / candidates (0 = most)
-      "log_goal_traffic"  // log(1 + visits by others of the goal cell)
+      "log_delay",         // log(1 + delay)
+      "delay_ratio",       // delay / (1 + distance start-goal)
+      "log_distance",      // log(1 + distance start-goal)
+      "wait_share",        // share of the path's steps spent waiting off the goal
+      "log_path_heat",     // log(1 + mean visits by others of the path's cells)
+      "mean_degree",       // mean free-neighbour count of the path's cells / 4
+      "corridor_share",    // share of the path's cells with at most two free neighbours
+      "delay_rank",        // place in the candidates' delay order / candidates (0 = most)
+      "log_goal_traffic",  // log(1 + visits by others of the goal cell)
+      "model_nll",         // MAGAT*'s mean -log p of the agent's moves (ModelSignals)
+      "model_wants_move"   // share of its waits where MAGAT*'s likeliest action moves
   };
   return names;
 }
@@ -63,7 +66,15 @@ SeedFeatures seed_features(int agent, const Paths& paths, const std::vector<int>
   f[6] = static_cast<float>(static_cast<double>(corridor) / length);
   f[kDelayRankFeature] = delay_rank_feature(rank, candidates);
   f[8] = static_cast<float>(std::log1p(std::max(0, ct.visits(goal) - own_at_goal)));
+  set_model_features(agent, nullptr, &f);
   return f;
+}
+
+void set_model_features(int agent, const ModelSignals* signals, SeedFeatures* f) {
+  const bool known = signals && agent < static_cast<int>(signals->nll.size());
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  (*f)[kModelNllFeature] = known ? signals->nll[agent] : nan;
+  (*f)[kModelWantsMoveFeature] = known ? signals->wants_move[agent] : nan;
 }
 
 }  // namespace lagat

@@ -126,6 +126,7 @@ class Improver::Helper {
     rc_.walk_rule = owner.cfg_.refiner_walk;
     rc_.replan_order = owner.cfg_.refiner_order;
     rc_.seed_prior = owner.cfg_.refiner_seed_prior;
+    rc_.seed_signals = owner.cfg_.refiner_seed_signals;
     rc_.replan_orders = owner.cfg_.refiner_orders;
     last_post_ms_ = started_ms_ = deadline.elapsed_ms();
   }

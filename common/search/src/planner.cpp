@@ -55,6 +55,10 @@ void Planner::choose_seed_prior() {
     if (prior && prior->map_fingerprint == fp) {
       cfg_.refiner_seed_prior = prior;
       result_.selector = prior->source;
+      if (prior->uses_model() && cfg_.refiner_seed_signals_source) {
+        cfg_.refiner_seed_signals = cfg_.refiner_seed_signals_source(ins_);
+        if (cfg_.refiner_seed_signals) result_.selector_signals = "magat";
+      }
       return;
     }
   if (cfg_.refiner_seed_prior_named && !cfg_.refiner_seed_priors.empty())

@@ -55,6 +55,7 @@ std::vector<std::pair<std::string, std::string>> result_extra_fields(const Searc
   if (!r.checkpoints_soc.empty())  // after lacam3's fields and ours
     out.emplace_back("checkpoints_soc", checkpoint_list(r.checkpoints_soc));
   if (!r.selector.empty()) out.emplace_back("selector", r.selector);
+  if (!r.selector_signals.empty()) out.emplace_back("selector_signals", r.selector_signals);
   return out;
 }
 

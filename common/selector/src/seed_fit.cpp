@@ -12,8 +12,6 @@ namespace lagat {
 
 namespace {
 
-constexpr int kF = kSeedFeatureCount;
-
 bool improved(const SeedLabels& l, int64_t row) { return l.gain[row] > 0; }
 
 // Which rows are held out: whole instances when there are several, else whole decisions.
@@ -86,7 +84,8 @@ SeedFitTarget parse_seed_fit_target(const std::string& name) {
 }
 
 nlohmann::json SeedFitReport::to_json() const {
-  return {{"train_rows", train_rows},
+  return {{"features", features},
+          {"train_rows", train_rows},
           {"test_rows", test_rows},
           {"test_decisions", test_decisions},
           {"base_rate", base_rate},
@@ -100,8 +99,17 @@ nlohmann::json SeedFitReport::to_json() const {
             {"oracle", gain_oracle}}}};
 }
 
+bool labels_have_model_features(const SeedLabels& l) {
+  if (l.rows() == 0) return false;
+  for (const SeedFeatures& f : l.features)
+    if (std::isnan(f[kModelNllFeature]) || std::isnan(f[kModelWantsMoveFeature])) return false;
+  return true;
+}
+
 SeedPrior fit_seed_prior(const SeedLabels& l, const SeedFitOptions& o, SeedFitReport* report) {
   if (l.decisions() < 2) throw Error("seed prior: fewer than two decisions to learn from");
+  const int kF =
+      o.model_features && labels_have_model_features(l) ? kSeedFeatureCount : kSeedPlanFeatureCount;
   const std::vector<char> test = held_out(l, o.holdout);
   std::vector<int64_t> train_rows;
   for (int64_t r = 0; r < l.rows(); ++r)
@@ -117,6 +125,8 @@ SeedPrior fit_seed_prior(const SeedLabels& l, const SeedFitOptions& o, SeedFitRe
   prior.map_fingerprint = l.map_fingerprint;
   prior.map_name = l.map_name;
   prior.strength = o.strength;
+  prior.features = kF;
+  for (int k = kF; k < kSeedFeatureCount; ++k) prior.scale[k] = 1;
   for (int k = 0; k < kF; ++k) {
     double mean = 0, sq = 0;
     for (int64_t r : train_rows) mean += l.features[r][k];
@@ -164,6 +174,7 @@ SeedPrior fit_seed_prior(const SeedLabels& l, const SeedFitOptions& o, SeedFitRe
   if (report != nullptr) {
     SeedFitReport& rep = *report;
     rep = SeedFitReport{};
+    rep.features = kF;
     rep.train_rows = n;
     rep.base_rate = static_cast<double>(positives) / n;
     std::vector<std::pair<double, bool>> scored;

@@ -1,6 +1,7 @@
 #include "lagat/selector/seed_labels.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <sstream>
@@ -51,6 +52,11 @@ void log_seed_trials(const Instance& ins, const DistTable& dist, const Solution&
   cfg.max_group_size = options.max_group_size;
   LnsSession session(ins, dist, first, cfg);
   std::mt19937_64 rng(options.seed);
+  const std::shared_ptr<SeedSignalBoard> board = options.signals ? options.signals(ins) : nullptr;
+  if (board) {
+    board->offer(session.paths());
+    board->wait_for_signals();
+  }
   const Deadline deadline(options.seconds * 1000);
   const StopCondition stop{&deadline, nullptr};
   const int32_t instance = static_cast<int32_t>(out->instances.size());
@@ -63,10 +69,17 @@ void log_seed_trials(const Instance& ins, const DistTable& dist, const Solution&
       if (candidates.size() >= 2) {
         const int k = static_cast<int>(candidates.size());
         const int size = std::uniform_int_distribution<int>(1, cfg.max_group_size)(rng);
+        std::shared_ptr<const ModelSignals> signals;
+        if (board) {
+          board->offer(session.paths());
+          signals = board->latest();
+        }
         std::vector<SeedFeatures> f;
-        for (int r = 0; r < k; ++r)
+        for (int r = 0; r < k; ++r) {
           f.push_back(seed_features(candidates[r], session.paths(), session.delays(), dist,
                                     session.collision_table(), r, k));
+          set_model_features(candidates[r], signals.get(), &f.back());
+        }
         const std::vector<SeedTrial> trials = session.try_seeds(candidates, size, rng, stop);
         if (stop.reached()) break;  // the last trials may have been cut short
         const int64_t decision = out->decisions();
@@ -150,8 +163,9 @@ SeedLabels read_seed_labels(const std::string& path) {
              " of " + std::to_string(ids));
     if (l.decision[i] < 0 || (i > 0 && l.decision[i] < l.decision[i - 1]))
       refuse("decisions are not numbered in order at row " + std::to_string(i));
-    for (int k = 0; k < kSeedFeatureCount; ++k)
-      if (!std::isfinite(l.features[i][k]))
+    for (int k = 0; k < kSeedFeatureCount; ++k)  // the model's are NaN without a model
+      if (std::isinf(l.features[i][k]) ||
+          (std::isnan(l.features[i][k]) && k < kSeedPlanFeatureCount))
         refuse("row " + std::to_string(i) + " has a non-finite feature");
   }
   return l;
@@ -171,8 +185,9 @@ SeedLabels collect_seed_labels(const InstanceIndex& index, const SeedLogOptions&
   const size_t count = options.max_instances > 0
                            ? std::min(index.rows.size(), static_cast<size_t>(options.max_instances))
                            : index.rows.size();
-  spdlog::info("lns-log: {} instances, {} s of LNS each, a decision every {} steps, top {}", count,
-               options.seconds, options.sample_every, options.top_k);
+  spdlog::info("lns-log: {} instances, {} s of LNS each, a decision every {} steps, top {}{}",
+               count, options.seconds, options.sample_every, options.top_k,
+               options.signals ? ", MAGAT*'s signals beside it" : ", without model features");
   for (size_t k = 0; k < count; ++k) {
     const IndexRow& row = index.rows[k];
     const Instance ins = load_instance(grid, index.scen_path(row), row.agents);

@@ -13,9 +13,9 @@ namespace lagat {
 
 namespace {
 
-nlohmann::json to_json(const SeedFeatures& f) {
+nlohmann::json to_json(const SeedFeatures& f, int count) {
   nlohmann::json a = nlohmann::json::array();
-  for (float x : f) a.push_back(x);
+  for (int k = 0; k < count; ++k) a.push_back(f[k]);
   return a;
 }
 
@@ -30,13 +30,12 @@ double finite_number(const nlohmann::json& j, const std::string& key, const std:
   return x;
 }
 
-SeedFeatures features_of(const nlohmann::json& j, const std::string& key, const std::string& path) {
-  if (!j.contains(key) || !j[key].is_array() ||
-      static_cast<int>(j[key].size()) != kSeedFeatureCount)
-    refuse(path,
-           "\"" + key + "\" is not an array of " + std::to_string(kSeedFeatureCount) + " numbers");
+SeedFeatures features_of(const nlohmann::json& j, const std::string& key, int count,
+                         const std::string& path) {
+  if (!j.contains(key) || !j[key].is_array() || static_cast<int>(j[key].size()) != count)
+    refuse(path, "\"" + key + "\" is not an array of " + std::to_string(count) + " numbers");
   SeedFeatures f{};
-  for (int k = 0; k < kSeedFeatureCount; ++k) {
+  for (int k = 0; k < count; ++k) {
     const nlohmann::json& x = j[key][k];
     // nlohmann writes NaN and infinities as null; beyond 1e30 a float overflows in use.
     if (!x.is_number() || !(std::abs(x.get<double>()) <= 1e30))
@@ -54,11 +53,11 @@ std::string seed_prior_json(const SeedPrior& prior, const nlohmann::json& traini
   j["version"] = kSeedPriorVersion;
   j["target_map"] = {{"fingerprint", prior.map_fingerprint}, {"name", prior.map_name}};
   nlohmann::json names = nlohmann::json::array();
-  for (std::string_view n : seed_feature_names()) names.push_back(std::string(n));
+  for (int k = 0; k < prior.features; ++k) names.push_back(std::string(seed_feature_names()[k]));
   j["features"] = names;
-  j["mean"] = to_json(prior.mean);
-  j["scale"] = to_json(prior.scale);
-  j["weights"] = to_json(prior.weights);
+  j["mean"] = to_json(prior.mean, prior.features);
+  j["scale"] = to_json(prior.scale, prior.features);
+  j["weights"] = to_json(prior.weights, prior.features);
   j["bias"] = prior.bias;
   j["strength"] = prior.strength;
   j["training"] = training;
@@ -96,10 +95,15 @@ SeedPrior parse_seed_prior(const std::string& text, const std::string& path) {
     refuse(path, "no integer \"version\" (" + reads + ")");
   if (version->get<long long>() != kSeedPriorVersion)
     refuse(path, "version " + std::to_string(version->get<long long>()) + ", " + reads);
-  if (!j.contains("features") || !j["features"].is_array() ||
-      static_cast<int>(j["features"].size()) != kSeedFeatureCount)
-    refuse(path, "its features are not this build's " + std::to_string(kSeedFeatureCount));
-  for (int k = 0; k < kSeedFeatureCount; ++k)
+  // The plan's features alone, or those and MAGAT*'s.
+  const int count = j.contains("features") && j["features"].is_array()
+                        ? static_cast<int>(j["features"].size())
+                        : -1;
+  if (count != kSeedPlanFeatureCount && count != kSeedFeatureCount)
+    refuse(path, "its features are not this build's first " +
+                     std::to_string(kSeedPlanFeatureCount) + " or all " +
+                     std::to_string(kSeedFeatureCount));
+  for (int k = 0; k < count; ++k)
     if (!j["features"][k].is_string() ||
         j["features"][k].get<std::string>() != seed_feature_names()[k])
       refuse(path, "feature " + std::to_string(k) + " is not this build's \"" +
@@ -111,10 +115,12 @@ SeedPrior parse_seed_prior(const std::string& text, const std::string& path) {
     p.map_name = string_at(j["target_map"], "name");
   }
   if (p.map_fingerprint.empty()) refuse(path, "no target_map.fingerprint");
-  p.mean = features_of(j, "mean", path);
-  p.scale = features_of(j, "scale", path);
-  p.weights = features_of(j, "weights", path);
-  for (int k = 0; k < kSeedFeatureCount; ++k)
+  p.features = count;
+  p.mean = features_of(j, "mean", count, path);
+  p.scale = features_of(j, "scale", count, path);
+  p.weights = features_of(j, "weights", count, path);
+  for (int k = count; k < kSeedFeatureCount; ++k) p.scale[k] = 1;
+  for (int k = 0; k < count; ++k)
     if (!(p.scale[k] > 0)) refuse(path, "scale[" + std::to_string(k) + "] is not positive");
   p.bias = finite_number(j, "bias", path);
   p.strength = finite_number(j, "strength", path);

@@ -68,6 +68,18 @@ TEST(SeedFeatures, MatchAHandComputedCase) {
   const SeedFeatures g = seed_features(1, paths, delay, dist, ct, 0, 4);
   EXPECT_FLOAT_EQ(g[8], std::log1p(2.0f));  // agent 0 is at x1 twice
   EXPECT_EQ(seed_feature_names().size(), static_cast<size_t>(kSeedFeatureCount));
+  // The model's features: unknown without signals, else the agent's.
+  EXPECT_TRUE(std::isnan(f[kModelNllFeature]));
+  EXPECT_TRUE(std::isnan(f[kModelWantsMoveFeature]));
+  ModelSignals s;
+  s.nll = {0.5f, 1.5f};
+  s.wants_move = {0.25f, 0.75f};
+  SeedFeatures h = g;
+  set_model_features(1, &s, &h);
+  EXPECT_FLOAT_EQ(h[kModelNllFeature], 1.5f);
+  EXPECT_FLOAT_EQ(h[kModelWantsMoveFeature], 0.75f);
+  set_model_features(1, nullptr, &h);
+  EXPECT_TRUE(std::isnan(h[kModelNllFeature]));
 }
 
 TEST(SeedPrior, ProbabilityIsTheLogisticOfTheStandardisedDotProduct) {
@@ -83,6 +95,48 @@ TEST(SeedPrior, ProbabilityIsTheLogisticOfTheStandardisedDotProduct) {
   f[0] = -1e4;  // no overflow far out
   EXPECT_GE(p.probability(f), 0.0);
   EXPECT_LT(p.probability(f), 1e-100);
+  // An unknown (NaN) feature counts as its training mean; a prior fitted on the plan's
+  // features alone ignores the model's.
+  p.weights[kModelNllFeature] = 2;
+  f[0] = 3;
+  f[kModelNllFeature] = std::nanf("");
+  EXPECT_NEAR(p.logit(f), 2.0, 1e-12);
+  EXPECT_TRUE(p.uses_model());
+  f[kModelNllFeature] = 5;  // (5 - 1) / 2 = 2 -> z = 2 + 4
+  EXPECT_NEAR(p.logit(f), 6.0, 1e-12);
+  p.features = kSeedPlanFeatureCount;
+  EXPECT_NEAR(p.logit(f), 2.0, 1e-12);
+  EXPECT_FALSE(p.uses_model());
+}
+
+// The board hands the refinement's plan to a waiting worker only, and the refinement
+// reads the latest signals without waiting.
+TEST(SeedSignalBoard, OffersWhenWantedAndPublishes) {
+  SeedSignalBoard board;
+  EXPECT_EQ(board.latest(), nullptr);
+  const Paths a = {{1, 2}, {3}}, b = {{4}, {5}};
+  board.offer(a);
+  board.offer(b);  // the worker has not taken a yet: dropped
+  EXPECT_EQ(board.plans_offered(), 1);
+  Paths got;
+  ASSERT_TRUE(board.take_plan(&got));
+  EXPECT_EQ(got, a);
+  board.offer(b);  // busy (taken, not yet published): dropped
+  EXPECT_EQ(board.plans_offered(), 1);
+  ModelSignals s;
+  s.nll = {1, 2};
+  s.wants_move = {0, 1};
+  board.publish(s);
+  ASSERT_NE(board.latest(), nullptr);
+  EXPECT_EQ(board.latest()->nll, s.nll);
+  EXPECT_EQ(board.latest()->plan, 1);
+  EXPECT_TRUE(board.wait_for_signals());
+  board.offer(b);
+  EXPECT_EQ(board.plans_offered(), 2);
+  board.close();
+  EXPECT_FALSE(board.take_plan(&got));  // closed: the worker stops
+  board.offer(a);
+  EXPECT_EQ(board.plans_offered(), 2);
 }
 
 TEST(MostDelayed, TakesTheTopKByDelayThenIndex) {
@@ -132,6 +186,56 @@ TEST(GroupSelector, LearnedPriorSteersTheSeedAndIsDeterministic) {
   EXPECT_EQ(a, b);
   const int thompson_first = count_first(SeedRule::kThompson, 4, &plain);
   EXPECT_GT(learned_first, thompson_first + 50);
+}
+
+// With a prior on the model's features only, the learned rule follows the signals the
+// board holds (and offers it the plan), deterministically given the seed.
+TEST(GroupSelector, LearnedPriorReadsTheModelSignals) {
+  Case c = make_case(8, 30);
+  const int n = c.ins.num_agents();
+  const Paths paths = to_paths(c.plan);
+  CollisionTable ct = table_of(c, paths);
+  std::vector<int> d(n, 2);  // all tied: only the signals tell them apart
+  std::vector<int> top;
+  most_delayed(d, 8, &top);
+  auto prior = std::make_shared<SeedPrior>();
+  prior->scale.fill(1);
+  prior->weights[kModelNllFeature] = 40;  // strongly prefers a high model nll
+  prior->strength = 50;
+  // How often `agent` seeds 300 groups when the signals single out `favourite`.
+  auto seeds_from = [&](int favourite, int agent, std::vector<int>* seeds) {
+    auto board = std::make_shared<SeedSignalBoard>();
+    ModelSignals s;
+    s.nll.assign(n, 0.0f);
+    s.wants_move.assign(n, 0.0f);
+    s.nll[favourite] = 1;
+    board->publish(s);
+    GroupRules rules;
+    rules.max_size = 4;
+    rules.seed_rule = SeedRule::kLearned;
+    rules.seed_top_k = 8;
+    rules.prior = prior;
+    rules.signals = board;
+    GroupSelector sel(*c.dist, n, rules);
+    std::mt19937_64 rng(6);
+    std::vector<int> group;
+    int count = 0;
+    for (int t = 0; t < 300; ++t) {
+      sel.pick(Neighborhood::kAgentWalk, paths, d, ct, rng, &group);
+      seeds->push_back(sel.last_seed());
+      count += sel.last_seed() == agent;
+      sel.report(0, 10);
+    }
+    EXPECT_EQ(board->plans_offered(), 1);  // offered once; nobody took it
+    return count;
+  };
+  std::vector<int> a, b, other;
+  const int favoured = seeds_from(top[5], top[5], &a);
+  seeds_from(top[5], top[5], &b);
+  EXPECT_EQ(a, b);
+  const int not_favoured = seeds_from(top[2], top[5], &other);
+  EXPECT_GT(favoured, 70);  // the prior arm is drawn about half the time
+  EXPECT_GT(favoured, not_favoured + 50);
 }
 
 // try_seeds leaves the plan as it was, reports non-negative gains, and repeats given the

@@ -43,6 +43,15 @@ SeedPrior some_prior(const Grid& grid) {
   return p;
 }
 
+// Equal feature rows, NaN (the model's features without a model) equal to NaN.
+bool same_features(const std::vector<SeedFeatures>& a, const std::vector<SeedFeatures>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    for (int k = 0; k < kSeedFeatureCount; ++k)
+      if (!(a[i][k] == b[i][k] || (std::isnan(a[i][k]) && std::isnan(b[i][k])))) return false;
+  return true;
+}
+
 void expect_refused(const std::string& path, const std::string& why) {
   try {
     load_seed_prior(path);
@@ -80,6 +89,25 @@ TEST(SeedPriorFile, RoundTripsAndRefusesAnotherMap) {
   const auto priors = load_seed_priors(d.string());
   ASSERT_EQ(priors.size(), 1u);
   EXPECT_EQ(priors[0]->map_fingerprint, p.map_fingerprint);
+  // A prior fitted on the plan's features alone lists those and round-trips so.
+  SeedPrior plan_only = p;
+  plan_only.features = kSeedPlanFeatureCount;
+  for (int k = kSeedPlanFeatureCount; k < kSeedFeatureCount; ++k) {
+    plan_only.weights[k] = 0;
+    plan_only.mean[k] = 0;
+    plan_only.scale[k] = 1;
+  }
+  const std::string plan_path = (d / "plan.json").string();
+  save_seed_prior(plan_path, plan_only, {});
+  const nlohmann::json pj = nlohmann::json::parse(read_file(plan_path));
+  EXPECT_EQ(pj["features"].size(), static_cast<size_t>(kSeedPlanFeatureCount));
+  EXPECT_EQ(pj["weights"].size(), static_cast<size_t>(kSeedPlanFeatureCount));
+  const SeedPrior r = load_seed_prior(plan_path);
+  EXPECT_EQ(r.features, kSeedPlanFeatureCount);
+  EXPECT_EQ(r.weights, plan_only.weights);
+  EXPECT_EQ(r.scale, plan_only.scale);
+  EXPECT_FALSE(r.uses_model());
+  EXPECT_TRUE(q.uses_model());
 }
 
 TEST(SeedPriorFile, RefusesWrongVersionFeaturesNaNAndScale) {
@@ -98,6 +126,8 @@ TEST(SeedPriorFile, RefusesWrongVersionFeaturesNaNAndScale) {
   };
   expect_refused(variant("v2.json", [](nlohmann::json& k) { k["version"] = 2; }), "version 2");
   expect_refused(variant("fmt.json", [](nlohmann::json& k) { k["format"] = "other"; }), "format");
+  expect_refused(variant("ten.json", [](nlohmann::json& k) { k["features"].erase(10); }),
+                 "features are not");
   expect_refused(variant("feat.json", [](nlohmann::json& k) { k["features"][3] = "x"; }),
                  "feature 3");
   expect_refused(variant("nan.json", [](nlohmann::json& k) { k["weights"][1] = nullptr; }),
@@ -128,8 +158,9 @@ TEST(SeedLabels, LoggingIsDeterministicGivenTheSeedAndRoundTrips) {
   log_seed_trials(c.ins, *c.dist, c.plan, o, "i0", &b);
   ASSERT_GT(a.rows(), 0);
   EXPECT_EQ(a.gain, b.gain);
-  EXPECT_EQ(a.features, b.features);
-  EXPECT_EQ(a.decisions(), 12);  // every 10th of 120 steps
+  EXPECT_TRUE(same_features(a.features, b.features));
+  EXPECT_TRUE(std::isnan(a.features[0][kModelNllFeature]));  // no model beside it
+  EXPECT_EQ(a.decisions(), 12);                              // every 10th of 120 steps
   int improved = 0;
   for (int32_t g : a.gain) improved += g > 0;
   EXPECT_GT(improved, 0);
@@ -139,7 +170,7 @@ TEST(SeedLabels, LoggingIsDeterministicGivenTheSeedAndRoundTrips) {
   a.map_name = "m";
   write_seed_labels(path, a);
   const SeedLabels r = read_seed_labels(path);
-  EXPECT_EQ(r.features, a.features);
+  EXPECT_TRUE(same_features(r.features, a.features));
   EXPECT_EQ(r.gain, a.gain);
   EXPECT_EQ(r.replanned, a.replanned);
   EXPECT_EQ(r.decision, a.decision);
@@ -240,6 +271,50 @@ TEST(SeedFit, RecoversASyntheticSignal) {
   one.instance = {0};
   one.instances = {"x"};
   EXPECT_THROW(fit_seed_prior(one, SeedFitOptions{}, nullptr), Error);
+}
+
+// Labels whose success follows the model's nll: the fit with the model's features finds
+// it; without them (asked, or the labels lack them) it uses the plan's nine alone.
+TEST(SeedFit, UsesTheModelFeaturesWhenTheLabelsHaveThem) {
+  SeedLabels l;
+  l.map_fingerprint = "f";
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise;
+  std::uniform_real_distribution<double> u;
+  for (int inst = 0; inst < 8; ++inst) {
+    l.instances.push_back("i" + std::to_string(inst));
+    for (int dec = 0; dec < 40; ++dec) {
+      const int64_t decision = l.decisions();
+      for (int r = 0; r < 16; ++r) {
+        SeedFeatures f{};
+        for (int k = 0; k < kSeedFeatureCount; ++k) f[k] = static_cast<float>(noise(rng));
+        const double p = 1 / (1 + std::exp(-(2.0 * f[kModelNllFeature] - 2.0)));
+        l.features.push_back(f);
+        l.gain.push_back(u(rng) < p ? 2 : 0);
+        l.replanned.push_back(1);
+        l.decision.push_back(decision);
+        l.instance.push_back(inst);
+      }
+    }
+  }
+  ASSERT_TRUE(labels_have_model_features(l));
+  SeedFitReport rep;
+  const SeedPrior with = fit_seed_prior(l, SeedFitOptions{}, &rep);
+  EXPECT_EQ(with.features, kSeedFeatureCount);
+  EXPECT_EQ(rep.features, kSeedFeatureCount);
+  EXPECT_GT(with.weights[kModelNllFeature], 1.0);
+  EXPECT_TRUE(with.uses_model());
+  EXPECT_GT(rep.test_auc, 0.75);
+  SeedFitOptions plan_only;
+  plan_only.model_features = false;
+  const SeedPrior without = fit_seed_prior(l, plan_only, &rep);
+  EXPECT_EQ(without.features, kSeedPlanFeatureCount);
+  EXPECT_EQ(without.weights[kModelNllFeature], 0.0f);
+  EXPECT_FALSE(without.uses_model());
+  EXPECT_LT(rep.test_auc, 0.6);  // the plan's features carry no signal here
+  l.features[3][kModelWantsMoveFeature] = std::nanf("");  // one row without: none are used
+  EXPECT_FALSE(labels_have_model_features(l));
+  EXPECT_EQ(fit_seed_prior(l, SeedFitOptions{}, nullptr).features, kSeedPlanFeatureCount);
 }
 
 // The shipped priors (models/<map>/selector.json) load and match their built-in map.

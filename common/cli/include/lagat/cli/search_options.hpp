@@ -12,6 +12,7 @@
 
 #include "lagat/cli/validators.hpp"
 #include "lagat/cli/vocabulary.hpp"
+#include "lagat/guidance/seed_signal_source.hpp"
 #include "lagat/search/search_flags.hpp"
 #include "lagat/selector/seed_prior_file.hpp"
 #include "lagat/util/error.hpp"
@@ -215,6 +216,8 @@ class SearchOptionFlags {
       c.refiner_seed_priors = load_seed_priors(seed_prior_path_);
       c.refiner_seed_prior_named = !std::filesystem::is_directory(seed_prior_path_);
       if (s.given.count("refiner_seed_rule") == 0) c.refiner_seed_rule = SeedRule::kLearned;
+      for (const auto& prior : c.refiner_seed_priors)
+        if (prior->uses_model()) c.refiner_seed_signals_source = model_signal_source("refinement");
     }
     if (c.refiner_seed_rule == SeedRule::kLearned && c.refiner_seed_priors.empty())
       throw Error("--refiner-seed-rule learned needs --seed-prior FILE or a folder holding one");

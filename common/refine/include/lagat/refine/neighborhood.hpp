@@ -26,6 +26,7 @@
 #include "lagat/refine/paths.hpp"
 #include "lagat/refine/seed_features.hpp"
 #include "lagat/refine/seed_prior.hpp"
+#include "lagat/refine/seed_signals.hpp"
 
 namespace lagat {
 
@@ -60,6 +61,9 @@ struct GroupRules {
   int seed_top_k = 32;  // kThompson, kLearned: the seed is one of this many most delayed agents
   std::shared_ptr<const SeedPrior> prior;  // kLearned's (without one: as kThompson)
   WalkRule walk_rule = WalkRule::kMembers;
+  // kLearned with a prior that uses the model's features: where the plan is offered to
+  // MAGAT* and its signals are read (seed_signals.hpp); nullptr: those features unknown.
+  std::shared_ptr<SeedSignalBoard> signals;
 };
 
 // The k most delayed agents with delay > 0, most delayed first (ties: lower index).
@@ -125,7 +129,8 @@ class GroupSelector {
   // kLearned's per-agent features, recomputed when the agent was in a group since or
   // they are kPriorRefresh picks old (others' paths change the path's heat slowly).
   std::vector<SeedFeatures> prior_features_;
-  std::vector<long long> prior_pick_;  // the pick they were computed at (-1: never)
+  std::vector<long long> prior_pick_;            // the pick they were computed at (-1: never)
+  std::shared_ptr<const ModelSignals> signals_;  // rules_.signals' latest, read per pick
   long long picks_ = 0;
   RewardScale heuristic_scale_, size_scale_;
   std::vector<int> top_;    // kThompson: candidate seeds

@@ -30,6 +30,8 @@ struct RefinerConfig {
   int seed_top_k = 32;
   // SeedRule::kLearned's prior (seed_prior.hpp); without one kLearned acts as kThompson.
   std::shared_ptr<const SeedPrior> seed_prior;
+  // Where a prior with model features gets MAGAT*'s signals (GroupRules::signals).
+  std::shared_ptr<SeedSignalBoard> seed_signals;
   // agent-walk's walks (neighborhood.hpp): from any member's path, or MAPF-LNS's from the seed's.
   WalkRule walk_rule = WalkRule::kMembers;
   // The order of the first replan of a group (neighborhood.hpp); further orders are random.

@@ -5,6 +5,7 @@
 // selector`); read and written by lagat/selector/seed_prior_file.hpp. Microseconds per
 // decision: one dot product per candidate.
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "lagat/mapf/grid.hpp"
@@ -18,15 +19,25 @@ struct SeedPrior {
   std::string source;            // the file it was read from (result.txt's selector=)
   SeedFeatures mean{}, scale{};  // standardisation: (x - mean) / scale, scale > 0
   SeedFeatures weights{};
+  // The features it was fitted on: the first kSeedPlanFeatureCount (the plan's alone) or
+  // all kSeedFeatureCount (with MAGAT*'s); the weights of the others are 0.
+  int features = kSeedFeatureCount;
   double bias = 0;
   // Pseudo-counts the prior lends each candidate's Beta posterior (ADDRESS's success
   // counts): a candidate's own outcomes outweigh it after a few groups.
   double strength = 4;
 
+  // A NaN feature (model signals not yet at hand) counts as its training mean.
   double logit(const SeedFeatures& f) const {
     double z = bias;
-    for (int k = 0; k < kSeedFeatureCount; ++k) z += weights[k] * (f[k] - mean[k]) / scale[k];
+    for (int k = 0; k < features; ++k)
+      if (!std::isnan(f[k])) z += weights[k] * (f[k] - mean[k]) / scale[k];
     return z;
+  }
+  // Whether it needs ModelSignals (the refinement then runs MAGAT* beside it).
+  bool uses_model() const {
+    return features > kModelNllFeature &&
+           (weights[kModelNllFeature] != 0 || weights[kModelWantsMoveFeature] != 0);
   }
   double probability(const SeedFeatures& f) const;
 };

@@ -1,6 +1,7 @@
 #pragma once
 // Switches of the LaCAM* search, one per lacam3 enhancement (defaults = lacam3's
 // defaults). Passed by value to every planner: no global flags.
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -70,6 +71,13 @@ struct SearchConfig {
   std::vector<std::shared_ptr<const SeedPrior>> refiner_seed_priors;
   bool refiner_seed_prior_named = false;
   std::shared_ptr<const SeedPrior> refiner_seed_prior;
+  // For a prior that uses MAGAT*'s features (SeedPrior::uses_model): starts the model
+  // beside the refinement on an instance (ModelSignalWorker, lagat/guidance) and returns
+  // the board its signals are read from; unset: those features stay unknown (the
+  // prior's training means). The planner puts the instance's board in
+  // refiner_seed_signals.
+  std::function<std::shared_ptr<SeedSignalBoard>(const Instance&)> refiner_seed_signals_source;
+  std::shared_ptr<SeedSignalBoard> refiner_seed_signals;
   // LNS on the SoC with simulated annealing: the starting temperature (in SoC units;
   // LnsSession::set_temperature), falling linearly to 0 at the deadline; 0: greedy.
   double refiner_temperature = 0;

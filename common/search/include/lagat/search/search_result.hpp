@@ -32,6 +32,7 @@ struct SearchResult {
   long long iterations_initial = -1;        // iterations up to the first solution
   long long high_level_nodes_initial = -1;  // nodes in the search graph at the first solution
   std::string selector;                // the learned seed prior's file when the refinement used one
+  std::string selector_signals;        // "magat" when MAGAT* ran beside it for the prior's features
   long long refine_steps = 0;          // LNS steps run by the helpers
   long long recursive_calls = 0;       // recursive LaCAM* calls run by the helpers
   long long refine_conflicts = 0;      // helpers' LNS steps refused by the shared incumbent

@@ -29,9 +29,12 @@ struct SeedFitOptions {
   int iterations = 30;    // Newton steps at most
   double holdout = 0.25;  // share of the instances (of the decisions when one instance)
   double strength = 4;    // SeedPrior::strength of the result
+  // Fit on MAGAT*'s features too (when every row has them), else on the plan's alone.
+  bool model_features = true;
 };
 
 struct SeedFitReport {
+  int features = 0;  // how many of SeedFeatures the fit used (SeedPrior::features)
   int64_t train_rows = 0, test_rows = 0, test_decisions = 0;
   double base_rate = 0;  // training rows that improved
   double test_log_loss = 0, test_log_loss_base = 0, test_auc = 0;
@@ -39,6 +42,9 @@ struct SeedFitReport {
   double gain_prior_first = 0, gain_most_delayed = 0, gain_random = 0, gain_oracle = 0;
   nlohmann::json to_json() const;
 };
+
+// Whether every row has the model features (labels made with a model beside the LNS).
+bool labels_have_model_features(const SeedLabels& labels);
 
 // Throws when there are fewer than two decisions or no row of either outcome.
 SeedPrior fit_seed_prior(const SeedLabels& labels, const SeedFitOptions& options,

@@ -5,6 +5,8 @@
 // removed is recorded beside the agent's SeedFeatures. Stored in HDF5 (h5py reads it),
 // written to a temporary file and renamed, as the trajectory store.
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/solution.hpp"
 #include "lagat/refine/seed_features.hpp"
+#include "lagat/refine/seed_signals.hpp"
 
 namespace lagat {
 
@@ -38,11 +41,17 @@ struct SeedLogOptions {
   int max_group_size = 8;   // groups 1..this (the search's)
   uint64_t seed = 0;
   int max_instances = 0;  // collect_seed_labels: the index's first this many (0: all)
+  // MAGAT* beside the LNS for the model features (SearchConfig::refiner_seed_signals_source;
+  // the dataset stage's model_signal_source): the first decision waits for the signals of
+  // the first plan, later ones read the latest, as in the refinement. Unset: the model
+  // features are NaN.
+  std::function<std::shared_ptr<SeedSignalBoard>(const Instance&)> signals;
 };
 
 // Refines `first` (a valid solution of `ins`) and appends its decisions to `out` as
 // instance `instance_id` (out->map_* must be set by the caller). Deterministic given
-// options.seed when max_steps bounds the run before the clock does.
+// options.seed when max_steps bounds the run before the clock does (the model features
+// then too when the signals are the first plan's only).
 void log_seed_trials(const Instance& ins, const DistTable& dist, const Solution& first,
                      const SeedLogOptions& options, const std::string& instance_id,
                      SeedLabels* out);
