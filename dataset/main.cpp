@@ -70,6 +70,7 @@ int run_pack(const PackArgs& a) {
 struct LnsLogArgs {
   std::string index, out;
   lagat::SeedLogOptions options;
+  std::string model;  // MAGAT* for the model features ("": the catalog's choice for the map)
   bool force = false, progress = true, model_features = true;
 };
 
@@ -79,7 +80,7 @@ int run_lns_log(const LnsLogArgs& a) {
     return 0;
   }
   lagat::SeedLogOptions options = a.options;
-  if (a.model_features) options.signals = lagat::model_signal_source("lns-log");
+  if (a.model_features) options.signals = lagat::model_signal_source("lns-log", a.model);
   const lagat::SeedLabels labels =
       lagat::collect_seed_labels(lagat::read_index(a.index), options, a.progress);
   if (labels.rows() == 0) {
@@ -169,6 +170,10 @@ int main(int argc, char** argv) {
                 "only the index's first this many instances (0: all)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  l->add_option("--model", lns.model,
+                "MAGAT* (DIR or DIR/model.pt) for the model features (default: the map's "
+                "fine-tuned model if shipped, else the pre-trained default)")
+      ->check(CLI::ExistingPath);
   l->add_flag("!--no-model-features", lns.model_features,
               "leave the model features NaN: no MAGAT* beside the LNS (by default the "
               "map's model, as solve --mode lagat picks it, runs on a second thread)");

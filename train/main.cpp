@@ -92,6 +92,7 @@ int train_selector(int argc, char** argv) {
                                {"map", labels.map_name},
                                {"instances", labels.instances.size()},
                                {"decisions", labels.decisions()},
+                               {"signal_model", labels.signal_model},
                                {"target", lagat::to_string(o.target)},
                                {"l2", o.l2},
                                {"holdout", o.holdout},

@@ -66,8 +66,9 @@ ModelSignals model_signals(const Instance& ins, const DistTable& dist, const Pat
   return s;
 }
 
-ModelSignalWorker::ModelSignalWorker(const Instance& ins, std::shared_ptr<const ActionModel> model)
-    : ins_(ins), dist_(ins_), model_(std::move(model)) {
+ModelSignalWorker::ModelSignalWorker(const Instance& ins, std::shared_ptr<const ActionModel> model,
+                                     std::string name)
+    : ins_(ins), dist_(ins_), model_(std::move(model)), name_(std::move(name)) {
   thread_ = std::thread([this] { run(); });
 }
 

@@ -56,8 +56,9 @@ void Planner::choose_seed_prior() {
       cfg_.refiner_seed_prior = prior;
       result_.selector = prior->source;
       if (prior->uses_model() && cfg_.refiner_seed_signals_source) {
-        cfg_.refiner_seed_signals = cfg_.refiner_seed_signals_source(ins_);
-        if (cfg_.refiner_seed_signals) result_.selector_signals = "magat";
+        cfg_.refiner_seed_signals = cfg_.refiner_seed_signals_source(ins_, prior.get());
+        if (cfg_.refiner_seed_signals)
+          result_.selector_signals = "magat:" + cfg_.refiner_seed_signals->source();
       }
       return;
     }

@@ -32,8 +32,14 @@ void SeedLabels::append(const SeedLabels& other) {
   if (other.rows() == 0) return;
   if (!map_fingerprint.empty() && map_fingerprint != other.map_fingerprint)
     throw Error("seed labels of map " + other.map_name + " cannot join those of map " + map_name);
+  if (rows() > 0 && signal_model != other.signal_model)
+    throw Error("seed labels with the model features of " +
+                (other.signal_model.empty() ? std::string("no model") : other.signal_model) +
+                " cannot join those of " +
+                (signal_model.empty() ? std::string("no model") : signal_model));
   map_fingerprint = other.map_fingerprint;
   map_name = other.map_name;
+  signal_model = other.signal_model;
   const int64_t base = decisions();
   const int32_t first = static_cast<int32_t>(instances.size());
   features.insert(features.end(), other.features.begin(), other.features.end());
@@ -52,8 +58,10 @@ void log_seed_trials(const Instance& ins, const DistTable& dist, const Solution&
   cfg.max_group_size = options.max_group_size;
   LnsSession session(ins, dist, first, cfg);
   std::mt19937_64 rng(options.seed);
-  const std::shared_ptr<SeedSignalBoard> board = options.signals ? options.signals(ins) : nullptr;
+  const std::shared_ptr<SeedSignalBoard> board =
+      options.signals ? options.signals(ins, nullptr) : nullptr;
   if (board) {
+    if (out->signal_model.empty()) out->signal_model = board->source();
     board->offer(session.paths());
     board->wait_for_signals();
   }
@@ -117,6 +125,7 @@ void write_seed_labels(const std::string& path, const SeedLabels& labels) {
     f.write_attr_string("features", feature_list());
     f.write_attr_string("map_fingerprint", labels.map_fingerprint);
     f.write_attr_string("map_name", labels.map_name);
+    if (!labels.signal_model.empty()) f.write_attr_string("signal_model", labels.signal_model);
     f.close();
   });
 }
@@ -142,6 +151,7 @@ SeedLabels read_seed_labels(const std::string& path) {
   SeedLabels l;
   l.map_fingerprint = f.read_attr_string("map_fingerprint");
   l.map_name = f.read_attr_string("map_name");
+  if (f.has_attr("signal_model")) l.signal_model = f.read_attr_string("signal_model");
   std::vector<float> flat(n * kSeedFeatureCount);
   f.read_array("features", h5::Type::kF32, flat.data());
   l.features.resize(n);

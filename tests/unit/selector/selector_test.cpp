@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <thread>
 
 #include "lagat/gen/layouts.hpp"
 #include "lagat/h5/h5_file.hpp"
@@ -184,6 +185,70 @@ TEST(SeedLabels, LoggingIsDeterministicGivenTheSeedAndRoundTrips) {
   joined.append(a);
   EXPECT_EQ(joined.decisions(), 2 * a.decisions());
   EXPECT_EQ(joined.instances.size(), 2u);
+}
+
+// A board whose worker publishes, for each plan offered, nll = the agent's path length and
+// wants_move = 1 / (1 + its index).
+class PathLengthBoard : public SeedSignalBoard {
+ public:
+  PathLengthBoard()
+      : thread_([this] {
+          Paths plan;
+          while (take_plan(&plan)) {
+            ModelSignals s;
+            for (size_t i = 0; i < plan.size(); ++i) {
+              s.nll.push_back(static_cast<float>(plan[i].size()));
+              s.wants_move.push_back(1.0f / (1 + i));
+            }
+            publish(std::move(s));
+          }
+        }) {}
+  ~PathLengthBoard() override {
+    close();
+    thread_.join();
+  }
+  std::string source() const override { return "path-length"; }
+
+ private:
+  std::thread thread_;
+};
+
+// With signals beside it, every row has the model's features (the first decision waits
+// for the first plan's), the labels name their source, and labels of another source (or
+// none) do not join them.
+TEST(SeedLabels, RecordTheModelFeaturesFromTheBoard) {
+  test::RefineCase c = labels_case();
+  SeedLogOptions o;
+  o.seconds = 60;
+  o.max_steps = 60;
+  o.top_k = 6;
+  o.max_group_size = 4;
+  o.seed = 9;
+  o.signals = [](const Instance&, const SeedPrior*) { return std::make_shared<PathLengthBoard>(); };
+  SeedLabels a;
+  a.map_fingerprint = map_fingerprint(*c.ins.grid);
+  log_seed_trials(c.ins, *c.dist, c.plan, o, "i0", &a);
+  ASSERT_GT(a.rows(), 0);
+  EXPECT_TRUE(labels_have_model_features(a));
+  EXPECT_EQ(a.signal_model, "path-length");
+  for (const SeedFeatures& f : a.features) {
+    EXPECT_GE(f[kModelNllFeature], 1.0f);  // a path's length
+    EXPECT_GT(f[kModelWantsMoveFeature], 0.0f);
+  }
+  const fs::path d = temp_dir("labels_model");
+  const std::string path = (d / "labels.h5").string();
+  a.map_name = "m";
+  write_seed_labels(path, a);
+  const SeedLabels r = read_seed_labels(path);
+  EXPECT_EQ(r.signal_model, "path-length");
+  EXPECT_TRUE(same_features(r.features, a.features));
+  SeedLabels plain;
+  o.signals = nullptr;
+  plain.map_fingerprint = a.map_fingerprint;
+  log_seed_trials(c.ins, *c.dist, c.plan, o, "i1", &plain);
+  EXPECT_TRUE(plain.signal_model.empty());
+  SeedLabels joined = a;
+  EXPECT_THROW(joined.append(plain), Error);
 }
 
 TEST(SeedLabels, RefusesAnotherFileAndNonFiniteFeatures) {

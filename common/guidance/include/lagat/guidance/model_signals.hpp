@@ -26,18 +26,22 @@ ModelSignals model_signals(const Instance& ins, const DistTable& dist, const Pat
 
 class ModelSignalWorker : public SeedSignalBoard {
  public:
-  // Starts the thread. `ins` is copied; the worker keeps its own DistTable.
-  ModelSignalWorker(const Instance& ins, std::shared_ptr<const ActionModel> model);
+  // Starts the thread. `ins` is copied; the worker keeps its own DistTable. `name`:
+  // source()'s answer (the model's file).
+  ModelSignalWorker(const Instance& ins, std::shared_ptr<const ActionModel> model,
+                    std::string name = "");
   ~ModelSignalWorker() override;  // closes the board and joins the thread
   ModelSignalWorker(const ModelSignalWorker&) = delete;
   ModelSignalWorker& operator=(const ModelSignalWorker&) = delete;
   long long passes() const { return passes_.load(); }  // plans the model went over
+  std::string source() const override { return name_; }
 
  private:
   void run();
   Instance ins_;
   DistTable dist_;
   std::shared_ptr<const ActionModel> model_;
+  std::string name_;
   std::atomic<bool> stop_{false};
   std::atomic<long long> passes_{0};
   std::thread thread_;

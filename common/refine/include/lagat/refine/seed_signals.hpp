@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
 
 #include "lagat/refine/paths.hpp"
@@ -26,6 +27,8 @@ struct ModelSignals {
 class SeedSignalBoard {
  public:
   virtual ~SeedSignalBoard() = default;
+  // What computes the signals (e.g. the model's file), for result.txt and the labels.
+  virtual std::string source() const { return ""; }
 
   // Refinement side. Copies `paths` when the worker waits for a plan, else returns at
   // once (one atomic load).

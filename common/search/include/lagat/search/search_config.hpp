@@ -76,7 +76,8 @@ struct SearchConfig {
   // the board its signals are read from; unset: those features stay unknown (the
   // prior's training means). The planner puts the instance's board in
   // refiner_seed_signals.
-  std::function<std::shared_ptr<SeedSignalBoard>(const Instance&)> refiner_seed_signals_source;
+  std::function<std::shared_ptr<SeedSignalBoard>(const Instance&, const SeedPrior*)>
+      refiner_seed_signals_source;
   std::shared_ptr<SeedSignalBoard> refiner_seed_signals;
   // LNS on the SoC with simulated annealing: the starting temperature (in SoC units;
   // LnsSession::set_temperature), falling linearly to 0 at the deadline; 0: greedy.

@@ -31,14 +31,14 @@ struct SearchResult {
   long long low_level_nodes = 0;
   long long iterations_initial = -1;        // iterations up to the first solution
   long long high_level_nodes_initial = -1;  // nodes in the search graph at the first solution
-  std::string selector;                // the learned seed prior's file when the refinement used one
-  std::string selector_signals;        // "magat" when MAGAT* ran beside it for the prior's features
-  long long refine_steps = 0;          // LNS steps run by the helpers
-  long long recursive_calls = 0;       // recursive LaCAM* calls run by the helpers
-  long long refine_conflicts = 0;      // helpers' LNS steps refused by the shared incumbent
-  long long graph_restarts = 0;        // fresh graphs after the memory budget (graph_memory_mb)
-  long long improvements_applied = 0;  // helper solutions merged into the search graph
-  long long guided_nodes = 0;          // nodes the PreferenceProvider guided (model calls)
+  std::string selector;          // the learned seed prior's file when the refinement used one
+  std::string selector_signals;  // "magat:MODEL" when MAGAT* ran beside it for the prior's features
+  long long refine_steps = 0;    // LNS steps run by the helpers
+  long long recursive_calls = 0;        // recursive LaCAM* calls run by the helpers
+  long long refine_conflicts = 0;       // helpers' LNS steps refused by the shared incumbent
+  long long graph_restarts = 0;         // fresh graphs after the memory budget (graph_memory_mb)
+  long long improvements_applied = 0;   // helper solutions merged into the search graph
+  long long guided_nodes = 0;           // nodes the PreferenceProvider guided (model calls)
   long long guided_nodes_initial = -1;  // ... up to the first solution
   FirstSolutionFrom first_from = FirstSolutionFrom::kNone;
   // With cfg.unguided_rival: the rival's own iterations and nodes (it stops at the

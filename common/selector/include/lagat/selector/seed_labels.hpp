@@ -14,6 +14,7 @@
 #include "lagat/mapf/instance.hpp"
 #include "lagat/mapf/solution.hpp"
 #include "lagat/refine/seed_features.hpp"
+#include "lagat/refine/seed_prior.hpp"
 #include "lagat/refine/seed_signals.hpp"
 
 namespace lagat {
@@ -27,6 +28,7 @@ struct SeedLabels {
   std::vector<int64_t> decision;   // which decision (sampled step) the row belongs to
   std::vector<int32_t> instance;   // index into `instances`
   std::vector<std::string> instances;
+  std::string signal_model;  // the model behind the model features ("": none, NaN)
   int64_t rows() const { return static_cast<int64_t>(gain.size()); }
   int64_t decisions() const { return decision.empty() ? 0 : decision.back() + 1; }
   // Adds `other`'s rows (same map: throws otherwise), renumbering its decisions.
@@ -45,7 +47,7 @@ struct SeedLogOptions {
   // the dataset stage's model_signal_source): the first decision waits for the signals of
   // the first plan, later ones read the latest, as in the refinement. Unset: the model
   // features are NaN.
-  std::function<std::shared_ptr<SeedSignalBoard>(const Instance&)> signals;
+  std::function<std::shared_ptr<SeedSignalBoard>(const Instance&, const SeedPrior*)> signals;
 };
 
 // Refines `first` (a valid solution of `ins`) and appends its decisions to `out` as
