@@ -55,15 +55,19 @@ step "eval instances + solve, every mode"
 "$B/gen_instances" eval --map dense-warehouse -N 24 --per 2 --out "$W/eval" --seed 5 --no-progress
 
 step "learned seed prior: dataset lns-log, train selector, expert --seed-prior"
-"$B/dataset" lns-log --index "$W/tgt/index.csv" -o "$W/tgt-seed.h5" --seconds 1 --no-progress -v 0
-mkdir -p "$W/selectors/dense-warehouse"
+"$B/dataset" lns-log --index "$W/tgt/index.csv" -o "$W/tgt-seed.h5" --seconds 1 --model "$W/ft/model.pt" \
+  --no-progress -v 0
+mkdir -p "$W/selectors/dense-warehouse/model"
 "$B/train" selector --labels "$W/tgt-seed.h5" -o "$W/selectors/dense-warehouse/selector.json" -v 0
+cp "$W"/ft/model.json "$W"/ft/model.h5 "$W"/ft/model.pt "$W/selectors/dense-warehouse/model/"
 first=$(awk -F, 'NR == 2 { print $2 "," $3 "," $4 }' "$W/eval/index.csv")
 IFS=, read -r emap escen eagents <<< "$first"
 "$B/expert" -m "$W/eval/$emap" -i "$W/eval/$escen" -N "$eagents" -t 1 -o "$W/seed-prior.txt" \
   --seed-prior "$W/selectors" -v 0
 grep -q "^selector=$W/selectors/dense-warehouse/selector.json$" "$W/seed-prior.txt" ||
   fail "result.txt does not name the seed prior used"
+grep -q "^selector_signals=magat:$W/selectors/dense-warehouse/model" "$W/seed-prior.txt" ||
+  fail "result.txt does not name the model beside the seed prior"
 "$B/solve" check -m "$W/eval/$emap" -i "$W/eval/$escen" -N "$eagents" "$W/seed-prior.txt" > /dev/null ||
   fail "invalid solution with the seed prior"
 for mode in lagat lacam lacam-star cspibt; do

@@ -55,16 +55,22 @@ void Planner::choose_seed_prior() {
     if (prior && prior->map_fingerprint == fp) {
       cfg_.refiner_seed_prior = prior;
       result_.selector = prior->source;
-      if (prior->uses_model() && cfg_.refiner_seed_signals_source) {
-        cfg_.refiner_seed_signals = cfg_.refiner_seed_signals_source(ins_, prior.get());
-        if (cfg_.refiner_seed_signals)
-          result_.selector_signals = "magat:" + cfg_.refiner_seed_signals->source();
-      }
       return;
     }
   if (cfg_.refiner_seed_prior_named && !cfg_.refiner_seed_priors.empty())
     check_seed_prior_map(*cfg_.refiner_seed_priors.front(), *ins_.grid);  // throws
   cfg_.refiner_seed_rule = SeedRule::kTournament;                         // no prior for this map
+}
+
+// After the first solution, so that opening the model does not delay it.
+void Planner::start_seed_signals() {
+  const std::shared_ptr<const SeedPrior>& prior = cfg_.refiner_seed_prior;
+  if (!prior || !prior->uses_model() || !cfg_.refiner_seed_signals_source ||
+      cfg_.refiner_seed_signals)
+    return;
+  cfg_.refiner_seed_signals = cfg_.refiner_seed_signals_source(ins_, prior.get());
+  if (cfg_.refiner_seed_signals)
+    result_.selector_signals = "magat:" + cfg_.refiner_seed_signals->source();
 }
 
 int Planner::edge_cost(const Config& a, const Config& b) const {
@@ -237,6 +243,7 @@ void Planner::start_improver(const Deadline& deadline) {
     Planner p(sub, dist_, c, seed, hk);
     return p.solve(d).solution;
   };
+  start_seed_signals();
   improver_ =
       std::make_unique<Improver>(ins_, dist_, cfg_, mix_seed(seed_, 77), recursive, refine_only());
   published_cost_ = goal_->g();

@@ -73,6 +73,23 @@ class StayModel : public ActionModel {
   ObsSpec spec_;
 };
 
+// A model that gives every agent the same probabilities; counts its calls.
+class FixedModel : public ActionModel {
+ public:
+  explicit FixedModel(ActionScores p) : p_(p) {}
+  const ObsSpec& observation_spec() const override { return spec_; }
+  std::vector<ActionScores> action_probabilities(int n, const float*,
+                                                 const CommGraph&) const override {
+    ++calls;
+    return std::vector<ActionScores>(n, p_);
+  }
+  mutable long long calls = 0;
+
+ private:
+  ActionScores p_;
+  ObsSpec spec_;
+};
+
 // A model that reads each agent's cost-to-go channel: it prefers the move to the
 // neighbouring FOV cell with the lowest value (a perfect single-agent policy).
 class CostToGoModel : public ActionModel {

@@ -11,22 +11,7 @@
 namespace lagat {
 namespace {
 
-// The same scores for every agent at every call.
-class FixedModel : public ActionModel {
- public:
-  explicit FixedModel(ActionScores p) : p_(p) {}
-  const ObsSpec& observation_spec() const override { return spec_; }
-  std::vector<ActionScores> action_probabilities(int n, const float*,
-                                                 const CommGraph&) const override {
-    ++calls;
-    return std::vector<ActionScores>(n, p_);
-  }
-  mutable int calls = 0;
-
- private:
-  ActionScores p_;
-  ObsSpec spec_;
-};
+using test::FixedModel;
 
 struct Corridor {
   Instance ins;

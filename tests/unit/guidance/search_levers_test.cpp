@@ -14,22 +14,7 @@
 namespace lagat {
 namespace {
 
-// A model that gives every agent the same probabilities.
-class FixedModel : public ActionModel {
- public:
-  explicit FixedModel(ActionScores p) : p_(p) {}
-  const ObsSpec& observation_spec() const override { return spec_; }
-  std::vector<ActionScores> action_probabilities(int n, const float*,
-                                                 const CommGraph&) const override {
-    ++calls;
-    return std::vector<ActionScores>(n, p_);
-  }
-  mutable long long calls = 0;
-
- private:
-  ActionScores p_;
-  ObsSpec spec_;
-};
+using test::FixedModel;
 
 // How often one agent in the middle of an open 5x5 map stays, over `draws` PIBT
 // steps with guidance "stay 0.6, up 0.4" and the given sampling temperature.

@@ -282,12 +282,13 @@ TEST(SeedLabels, RefusesAnotherFileAndNonFiniteFeatures) {
   EXPECT_FALSE(fs::exists(d / "empty.h5"));
 }
 
-// Synthetic labels where success follows feature 0: the fit finds a positive weight on it,
-// ranks held-out rows well (AUC), and its first pick beats a random candidate's gain.
-TEST(SeedFit, RecoversASyntheticSignal) {
+// Synthetic labels, 8 instances x 40 decisions x 16 candidates of standard normal
+// features (delay_rank: the candidate's place), where a group succeeds with probability
+// logistic(2 x[signal] - 2) and then removes 1..3.
+SeedLabels synthetic_labels(uint64_t seed, int signal) {
   SeedLabels l;
   l.map_fingerprint = "f";
-  std::mt19937_64 rng(4);
+  std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise;
   std::uniform_real_distribution<double> u;
   for (int inst = 0; inst < 8; ++inst) {
@@ -297,8 +298,8 @@ TEST(SeedFit, RecoversASyntheticSignal) {
       for (int r = 0; r < 16; ++r) {
         SeedFeatures f{};
         for (int k = 0; k < kSeedFeatureCount; ++k) f[k] = static_cast<float>(noise(rng));
-        f[7] = r / 16.0f;
-        const double p = 1 / (1 + std::exp(-(2.0 * f[0] - 2.0)));
+        f[kDelayRankFeature] = r / 16.0f;
+        const double p = 1 / (1 + std::exp(-(2.0 * f[signal] - 2.0)));
         const bool y = u(rng) < p;
         l.features.push_back(f);
         l.gain.push_back(y ? 1 + static_cast<int>(3 * u(rng)) : 0);
@@ -308,6 +309,13 @@ TEST(SeedFit, RecoversASyntheticSignal) {
       }
     }
   }
+  return l;
+}
+
+// Success follows feature 0: the fit finds a positive weight on it, ranks held-out rows
+// well (AUC), and its first pick beats a random candidate's gain.
+TEST(SeedFit, RecoversASyntheticSignal) {
+  const SeedLabels l = synthetic_labels(4, 0);
   SeedFitReport rep;
   const SeedPrior p = fit_seed_prior(l, SeedFitOptions{}, &rep);
   EXPECT_GT(p.weights[0], 1.0);
@@ -341,27 +349,7 @@ TEST(SeedFit, RecoversASyntheticSignal) {
 // Labels whose success follows the model's nll: the fit with the model's features finds
 // it; without them (asked, or the labels lack them) it uses the plan's nine alone.
 TEST(SeedFit, UsesTheModelFeaturesWhenTheLabelsHaveThem) {
-  SeedLabels l;
-  l.map_fingerprint = "f";
-  std::mt19937_64 rng(5);
-  std::normal_distribution<double> noise;
-  std::uniform_real_distribution<double> u;
-  for (int inst = 0; inst < 8; ++inst) {
-    l.instances.push_back("i" + std::to_string(inst));
-    for (int dec = 0; dec < 40; ++dec) {
-      const int64_t decision = l.decisions();
-      for (int r = 0; r < 16; ++r) {
-        SeedFeatures f{};
-        for (int k = 0; k < kSeedFeatureCount; ++k) f[k] = static_cast<float>(noise(rng));
-        const double p = 1 / (1 + std::exp(-(2.0 * f[kModelNllFeature] - 2.0)));
-        l.features.push_back(f);
-        l.gain.push_back(u(rng) < p ? 2 : 0);
-        l.replanned.push_back(1);
-        l.decision.push_back(decision);
-        l.instance.push_back(inst);
-      }
-    }
-  }
+  SeedLabels l = synthetic_labels(5, kModelNllFeature);
   ASSERT_TRUE(labels_have_model_features(l));
   SeedFitReport rep;
   const SeedPrior with = fit_seed_prior(l, SeedFitOptions{}, &rep);

@@ -217,7 +217,10 @@ class SearchOptionFlags {
       c.refiner_seed_prior_named = !std::filesystem::is_directory(seed_prior_path_);
       if (s.given.count("refiner_seed_rule") == 0) c.refiner_seed_rule = SeedRule::kLearned;
       for (const auto& prior : c.refiner_seed_priors)
-        if (prior->uses_model()) c.refiner_seed_signals_source = model_signal_source("refinement");
+        if (prior->uses_model()) {
+          c.refiner_seed_signals_source = model_signal_source("refinement");
+          break;
+        }
     }
     if (c.refiner_seed_rule == SeedRule::kLearned && c.refiner_seed_priors.empty())
       throw Error("--refiner-seed-rule learned needs --seed-prior FILE or a folder holding one");

@@ -93,7 +93,8 @@ class Planner {
   const HNode* goal_node() const { return goal_; }
 
  private:
-  void choose_seed_prior();  // cfg_.refiner_seed_prior: the one trained on this map
+  void choose_seed_prior();   // cfg_.refiner_seed_prior: the one trained on this map
+  void start_seed_signals();  // cfg_.refiner_seed_signals: MAGAT* for the prior's model features
   void start_search(const Deadline& deadline);
   bool search_loop(const Deadline& deadline);
   void expand(HNode* h, bool front, LNode* constraint, Config* q);
