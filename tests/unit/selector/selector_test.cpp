@@ -144,15 +144,21 @@ TEST(SeedPriorFile, RefusesWrongVersionFeaturesNaNAndScale) {
 
 test::RefineCase labels_case() { return test::refine_case(11, 12, 0.15, 24, 3); }
 
-TEST(SeedLabels, LoggingIsDeterministicGivenTheSeedAndRoundTrips) {
-  test::RefineCase c = labels_case();
+// A short labelling run bounded by its step count (deterministic given the seed).
+SeedLogOptions short_log(long long steps) {
   SeedLogOptions o;
   o.seconds = 60;
-  o.max_steps = 120;
+  o.max_steps = steps;
   o.sample_every = 10;
   o.top_k = 6;
   o.max_group_size = 4;
   o.seed = 9;
+  return o;
+}
+
+TEST(SeedLabels, LoggingIsDeterministicGivenTheSeedAndRoundTrips) {
+  test::RefineCase c = labels_case();
+  const SeedLogOptions o = short_log(120);
   SeedLabels a, b;
   a.map_fingerprint = b.map_fingerprint = map_fingerprint(*c.ins.grid);
   log_seed_trials(c.ins, *c.dist, c.plan, o, "i0", &a);
@@ -218,12 +224,7 @@ class PathLengthBoard : public SeedSignalBoard {
 // none) do not join them.
 TEST(SeedLabels, RecordTheModelFeaturesFromTheBoard) {
   test::RefineCase c = labels_case();
-  SeedLogOptions o;
-  o.seconds = 60;
-  o.max_steps = 60;
-  o.top_k = 6;
-  o.max_group_size = 4;
-  o.seed = 9;
+  SeedLogOptions o = short_log(60);
   o.signals = [](const Instance&, const SeedPrior*) { return std::make_shared<PathLengthBoard>(); };
   SeedLabels a;
   a.map_fingerprint = map_fingerprint(*c.ins.grid);
