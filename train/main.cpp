@@ -84,10 +84,10 @@ int train_selector(int argc, char** argv) {
     lagat::init_logging(verbosity);
     lagat::SeedLabels labels;
     for (const std::string& p : labels_paths) labels.append(lagat::read_seed_labels(p));
-    if (o.model_features && !lagat::labels_have_model_features(labels))
-      spdlog::info("the labels have no model features: fitting on the plan's alone");
     lagat::SeedFitReport report;
     const lagat::SeedPrior prior = lagat::fit_seed_prior(labels, o, &report);
+    if (o.model_features && report.features < lagat::kSeedFeatureCount)
+      spdlog::info("the labels have no model features: fitted on the plan's alone");
     nlohmann::json training = {{"labels", labels_paths},
                                {"map", labels.map_name},
                                {"instances", labels.instances.size()},
@@ -100,9 +100,8 @@ int train_selector(int argc, char** argv) {
     lagat::save_seed_prior(out, prior, training);
     spdlog::info(
         "wrote {}: {} features, {} training rows (improved {:.1f}%), held out {} rows: log loss "
-        "{:.4f} (base "
-        "rate {:.4f}), AUC {:.3f}; gain per held-out decision: prior's first {:.2f}, most "
-        "delayed {:.2f}, random {:.2f}, best {:.2f}",
+        "{:.4f} (base rate {:.4f}), AUC {:.3f}; gain per held-out decision: prior's first "
+        "{:.2f}, most delayed {:.2f}, random {:.2f}, best {:.2f}",
         out, report.features, report.train_rows, 100 * report.base_rate, report.test_rows,
         report.test_log_loss, report.test_log_loss_base, report.test_auc, report.gain_prior_first,
         report.gain_most_delayed, report.gain_random, report.gain_oracle);

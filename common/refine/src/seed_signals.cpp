@@ -6,11 +6,10 @@ void SeedSignalBoard::offer(const Paths& paths) {
   if (!wants_plan_.load(std::memory_order_relaxed)) return;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!wanted_ || closed_) return;
+    if (!wants_plan_.load(std::memory_order_relaxed) || closed_) return;
     plan_ = paths;
     pending_ = true;
     ++offered_;
-    wanted_ = false;
     wants_plan_.store(false, std::memory_order_relaxed);
   }
   changed_.notify_all();
@@ -41,8 +40,7 @@ void SeedSignalBoard::publish(ModelSignals signals) {
     std::lock_guard<std::mutex> lock(mutex_);
     signals.plan = taken_;
     latest_ = std::make_shared<const ModelSignals>(std::move(signals));
-    wanted_ = true;
-    wants_plan_.store(true, std::memory_order_relaxed);
+    wants_plan_.store(!closed_, std::memory_order_relaxed);
   }
   changed_.notify_all();
 }

@@ -126,7 +126,6 @@ SeedPrior fit_seed_prior(const SeedLabels& l, const SeedFitOptions& o, SeedFitRe
   prior.map_name = l.map_name;
   prior.strength = o.strength;
   prior.features = kF;
-  for (int k = kF; k < kSeedFeatureCount; ++k) prior.scale[k] = 1;
   for (int k = 0; k < kF; ++k) {
     double mean = 0, sq = 0;
     for (int64_t r : train_rows) mean += l.features[r][k];

@@ -30,19 +30,18 @@ double finite_number(const nlohmann::json& j, const std::string& key, const std:
   return x;
 }
 
-SeedFeatures features_of(const nlohmann::json& j, const std::string& key, int count,
-                         const std::string& path) {
+// The first `count` entries of *out from the array `key`; the others are left as they are.
+void read_features(const nlohmann::json& j, const std::string& key, int count,
+                   const std::string& path, SeedFeatures* out) {
   if (!j.contains(key) || !j[key].is_array() || static_cast<int>(j[key].size()) != count)
     refuse(path, "\"" + key + "\" is not an array of " + std::to_string(count) + " numbers");
-  SeedFeatures f{};
   for (int k = 0; k < count; ++k) {
     const nlohmann::json& x = j[key][k];
     // nlohmann writes NaN and infinities as null; beyond 1e30 a float overflows in use.
     if (!x.is_number() || !(std::abs(x.get<double>()) <= 1e30))
       refuse(path, "\"" + key + "\"[" + std::to_string(k) + "] is not a finite number");
-    f[k] = x.get<float>();
+    (*out)[k] = x.get<float>();
   }
-  return f;
 }
 
 }  // namespace
@@ -116,10 +115,9 @@ SeedPrior parse_seed_prior(const std::string& text, const std::string& path) {
   }
   if (p.map_fingerprint.empty()) refuse(path, "no target_map.fingerprint");
   p.features = count;
-  p.mean = features_of(j, "mean", count, path);
-  p.scale = features_of(j, "scale", count, path);
-  p.weights = features_of(j, "weights", count, path);
-  for (int k = count; k < kSeedFeatureCount; ++k) p.scale[k] = 1;
+  read_features(j, "mean", count, path, &p.mean);
+  read_features(j, "scale", count, path, &p.scale);
+  read_features(j, "weights", count, path, &p.weights);
   for (int k = 0; k < count; ++k)
     if (!(p.scale[k] > 0)) refuse(path, "scale[" + std::to_string(k) + "] is not positive");
   p.bias = finite_number(j, "bias", path);

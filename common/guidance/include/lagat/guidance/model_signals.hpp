@@ -33,7 +33,6 @@ class ModelSignalWorker : public SeedSignalBoard {
   ~ModelSignalWorker() override;  // closes the board and joins the thread
   ModelSignalWorker(const ModelSignalWorker&) = delete;
   ModelSignalWorker& operator=(const ModelSignalWorker&) = delete;
-  long long passes() const { return passes_.load(); }  // plans the model went over
   std::string source() const override { return name_; }
 
  private:
@@ -43,7 +42,7 @@ class ModelSignalWorker : public SeedSignalBoard {
   std::shared_ptr<const ActionModel> model_;
   std::string name_;
   std::atomic<bool> stop_{false};
-  std::atomic<long long> passes_{0};
+  std::atomic<long long> passes_{0};  // plans the model went over (logged at the end)
   std::thread thread_;
 };
 

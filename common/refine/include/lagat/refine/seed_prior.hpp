@@ -13,11 +13,18 @@
 
 namespace lagat {
 
+inline SeedFeatures unit_scale() {
+  SeedFeatures s;
+  s.fill(1.0f);
+  return s;
+}
+
 struct SeedPrior {
   std::string map_fingerprint;  // the map it was trained on (map_fingerprint)
   std::string map_name;
-  std::string source;            // the file it was read from (result.txt's selector=)
-  SeedFeatures mean{}, scale{};  // standardisation: (x - mean) / scale, scale > 0
+  std::string source;  // the file it was read from (result.txt's selector=)
+  // Standardisation: (x - mean) / scale, scale > 0 (1 for the features it was not fitted on).
+  SeedFeatures mean{}, scale = unit_scale();
   SeedFeatures weights{};
   // The features it was fitted on: the first kSeedPlanFeatureCount (the plan's alone) or
   // all kSeedFeatureCount (with MAGAT*'s); the weights of the others are 0.

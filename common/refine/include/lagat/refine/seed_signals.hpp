@@ -51,10 +51,12 @@ class SeedSignalBoard {
  private:
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
-  bool wanted_ = true, closed_ = false, pending_ = false;
+  bool closed_ = false, pending_ = false;
   long long offered_ = 0, taken_ = 0;
   Paths plan_;
   std::shared_ptr<const ModelSignals> latest_;
+  // The worker waits for a plan (set by publish, cleared by offer and close); read
+  // without the lock by offer's fast path.
   std::atomic<bool> wants_plan_{true};
 };
 
