@@ -7,7 +7,8 @@ Builds lacam3 (Kei18/lacam3), MAPF-LNS2's `lns` (Jiaoyang-Li/MAPF-LNS2) and TACK
 lacam3 result.txt files, checks every plan with `solve check` and prints one table per time
 limit: success, mean final SoC/LB, median first-solution ms, peak RSS (MB).
 
-Every run is one folder under OUT/runs/<solver>/<limit>s/<row>/ (result.txt + run.json); a run
+Every run is one folder under OUT/runs/<solver>/<limit>s/<row>/<instance>[-seedS]/ (result.txt +
+run.json); `--seeds K` runs every solver K times per instance (seeds 0..K-1); a run
 whose run.json exists is not run again, so a second call resumes, and `--fresh expert` re-measures
 our runs only while the peers' rows are kept (their binaries do not change).
 See docs/peers.md for how to get the sources and what each column means.
@@ -134,16 +135,16 @@ class Solver:
         self.name, self.kind, self.binary = name, kind, binary
         self.flags, self.single_thread = list(flags), single_thread
 
-    def command(self, ins, limit, run_dir):
+    def command(self, ins, limit, run_dir, seed=0):
         res = run_dir / "result.txt"
         if self.kind == "lacam3":
             return [str(self.binary), "-m", str(ins.map), "-i", str(ins.scen), "-N", str(ins.agents),
-                    "-t", str(limit), "-o", str(res), "-v", "0", *self.flags]
+                    "-t", str(limit), "-o", str(res), "-v", "0", "-s", str(seed), *self.flags]
         if self.kind in ("lns", "tackle"):
             cmd = [str(self.binary), "-m", str(ins.map), "-a", str(ins.scen),
                    "--agentNum" if self.kind == "tackle" else "-k", str(ins.agents),
                    "-t", str(limit), "-o", str(run_dir / "out"),
-                   "--outputPaths", str(run_dir / "paths.txt"), "--seed", "0"]
+                   "--outputPaths", str(run_dir / "paths.txt"), "--seed", str(seed)]
             # anytime: without --maxIterations both stop at their first solution
             cmd += ["--maxIterations", "100000000"]
             if self.kind == "tackle":  # the configuration its README runs
@@ -152,11 +153,12 @@ class Solver:
             return cmd + self.flags
         if self.kind == "expert":
             return [str(self.binary / "expert"), "-m", str(ins.map), "-i", str(ins.scen),
-                    "-N", str(ins.agents), "-t", str(limit), "-o", str(res), "-v", "0", *self.flags]
+                    "-N", str(ins.agents), "-t", str(limit), "-o", str(res), "-v", "0", "-s", str(seed),
+                    *self.flags]
         if self.kind == "lagat":
             return [str(self.binary / "solve"), "-m", str(ins.map), "-i", str(ins.scen),
                     "-N", str(ins.agents), "-t", str(limit), "-o", str(res), "-v", "0",
-                    "--mode", "lagat", *self.flags]
+                    "-s", str(seed), "--mode", "lagat", *self.flags]
         raise ValueError(self.kind)
 
 
@@ -208,12 +210,12 @@ def first_solution_ms(solver, run_dir):
     return None
 
 
-def run_one(solver, ins, limit, run_dir, bin_dir, wall_limit):
+def run_one(solver, ins, limit, seed, run_dir, bin_dir, wall_limit):
     run_dir.mkdir(parents=True, exist_ok=True)
     for f in run_dir.iterdir():
         if f.is_file():
             f.unlink()
-    cmd = solver.command(ins, limit, run_dir)
+    cmd = solver.command(ins, limit, run_dir, seed)
     t0 = time.monotonic()
     with open(run_dir / "stdout.log", "w") as out, open(run_dir / "stderr.log", "w") as err:
         # ours run from the repository (solve finds its shipped models there)
@@ -224,7 +226,7 @@ def run_one(solver, ins, limit, run_dir, bin_dir, wall_limit):
         _, status, usage = os.wait4(p.pid, 0)
         timer.cancel()
     wall = time.monotonic() - t0
-    rec = {"solver": solver.name, "row": ins.row, "instance": ins.id, "limit_s": limit,
+    rec = {"solver": solver.name, "row": ins.row, "instance": ins.id, "seed": seed, "limit_s": limit,
            "agents": ins.agents, "wall_s": round(wall, 2), "peak_rss_mb": round(usage.ru_maxrss / 1024, 1),
            "exit": os.waitstatus_to_exitcode(status), "command": cmd, "solved": False}
     res = run_dir / "result.txt"
@@ -273,15 +275,17 @@ def summarise(records, solvers, rows, limit):
 
 
 def paired_to_best_peer(records, ours, peers, rows, limit):
-    """Per row: mean SoC/LB of `ours` over the instances every solver solved, against the best peer's."""
-    lines = [f"{ours} against the best peer at {limit} s (rows where a peer solves; instances all solved):",
+    """Per row: mean SoC/LB of `ours` over the instances both solved, against the best peer's (an
+    instance's SoC/LB: the mean over the seeds the solver solved it with)."""
+    lines = [f"{ours} against the best peer at {limit} s (rows where a peer solves; instances both solved, each the mean over its solved seeds):",
              "", "| row | ours | best peer | ratio |", "|---|---|---|---|"]
     ratios = []
     for row in rows:
         by = {}
         for r in records:
             if r["row"] == row and r["limit_s"] == limit and r["solved"]:
-                by.setdefault(r["solver"], {})[r["instance"]] = r["soc"] / r["soc_lb"]
+                by.setdefault(r["solver"], {}).setdefault(r["instance"], []).append(r["soc"] / r["soc_lb"])
+        by = {s: {i: statistics.mean(v) for i, v in per.items()} for s, per in by.items()}
         if ours not in by:
             continue
         best = None
@@ -305,14 +309,14 @@ def paired_to_best_peer(records, ours, peers, rows, limit):
 
 
 def paired_to(records, ref, names, limit, seed=0):
-    """Each solver against `ref` per instance (SoC ratio on instances both solved): per row
-    and over all pairs, the geometric mean with a 95% bootstrap interval."""
+    """Each solver against `ref` per instance and seed (SoC ratio on the runs both solved): per
+    row and over all pairs, the geometric mean with a 95% bootstrap interval."""
     import math
     import random
     by = {}
     for r in records:
         if r["limit_s"] == limit and r["solved"]:
-            by.setdefault(r["solver"], {})[(r["row"], r["instance"])] = r["soc"]
+            by.setdefault(r["solver"], {})[(r["row"], r["instance"], r.get("seed", 0))] = r["soc"]
     if ref not in by:
         return []
     lines = [f"Paired against {ref} at {limit} s (SoC ratio per instance; < 1: better than {ref}):",
@@ -368,6 +372,9 @@ def main():
     ap.add_argument("--rows", default="", help="only these rows (e.g. dense-room-128,den520d-800)")
     ap.add_argument("--per", type=int, default=3, help="instances per paper-map row [%(default)s]")
     ap.add_argument("--seed", type=int, default=15, help="gen_instances eval seed (not training's) [%(default)s]")
+    ap.add_argument("--seeds", type=int, default=1,
+                    help="runs per instance and solver, with solver seeds 0..K-1 (one 30 s run of a "
+                         "dense instance varies by several percent) [%(default)s]")
     ap.add_argument("--jobs", type=int, default=1,
                     help="single-threaded runs at once (lns, tackle, NAME with `--search-threads 1`); "
                          "multi-threaded runs always run alone [%(default)s]")
@@ -376,6 +383,8 @@ def main():
     ap.add_argument("--paired", default="", metavar="REF",
                     help="also pair every solver with REF per instance (ablations)")
     a = ap.parse_args()
+    if a.seeds < 1:
+        fail(f"--seeds wants at least 1, got {a.seeds}")
 
     out = Path(a.out).resolve()
     bin_dir = Path(a.bin).resolve()
@@ -424,27 +433,29 @@ def main():
             log(f"--fresh {name}: dropping a peer's runs (they are kept by default)")
         shutil.rmtree(out / "runs" / name, ignore_errors=True)
 
-    jobs = []  # (solver, instance, limit, dir)
+    jobs = []  # (solver, instance, limit, seed, dir)
     for limit in times:
         for ins in instances:
             if limit != 30 and ins.row not in SHORT_LONG_ROWS:
                 continue
-            for s in solvers:
-                d = out / "runs" / s.name / f"{limit}s" / ins.row / ins.id
-                jobs.append((s, ins, limit, d))
-    todo = [j for j in jobs if not (j[3] / "run.json").is_file()]
+            for seed in range(a.seeds):
+                for s in solvers:
+                    name = ins.id if seed == 0 else f"{ins.id}-seed{seed}"
+                    d = out / "runs" / s.name / f"{limit}s" / ins.row / name
+                    jobs.append((s, ins, limit, seed, d))
+    todo = [j for j in jobs if not (j[4] / "run.json").is_file()]
     if not a.table_only and todo:
         secs = sum(j[2] for j in todo)
         log(f"{len(todo)} runs to do ({len(jobs) - len(todo)} kept), about {secs / 60:.0f} min of limits")
         done = [0]
 
         def go(j):
-            s, ins, limit, d = j
-            rec = run_one(s, ins, limit, d, bin_dir, wall_limit=1.5 * limit + 60)
+            s, ins, limit, seed, d = j
+            rec = run_one(s, ins, limit, seed, d, bin_dir, wall_limit=1.5 * limit + 60)
             done[0] += 1
             what = (f"SoC/LB {rec['soc'] / rec['soc_lb']:.3f}" if rec["solved"]
                     else f"unsolved ({rec.get('problem') or rec.get('check') or 'exit ' + str(rec['exit'])})")
-            log(f"[{done[0]}/{len(todo)}] {s.name} {limit}s {ins.id}: {what}, {rec['peak_rss_mb']:.0f} MB")
+            log(f"[{done[0]}/{len(todo)}] {s.name} {limit}s {d.name}: {what}, {rec['peak_rss_mb']:.0f} MB")
 
         single = [j for j in todo if j[0].single_thread]
         # solver by solver, in table order (an interrupted call leaves whole columns)
@@ -455,7 +466,7 @@ def main():
             list(pool.map(go, single))
 
     records = []
-    for s, ins, limit, d in jobs:
+    for s, ins, limit, _, d in jobs:
         f = d / "run.json"
         if f.is_file():
             rec = json.loads(f.read_text())

@@ -9,9 +9,9 @@ from results_csv import load, run_script
 peers = load("peers", "bench/peers.py")
 
 
-def rec(solver, row, iid, soc, lb=100, solved=True, first=5.0, rss=10.0):
-    return {"solver": solver, "row": row, "instance": iid, "limit_s": 30, "solved": solved,
-            "soc": soc, "soc_lb": lb, "first_ms": first, "peak_rss_mb": rss}
+def rec(solver, row, iid, soc, lb=100, solved=True, first=5.0, rss=10.0, seed=0):
+    return {"solver": solver, "row": row, "instance": iid, "seed": seed, "limit_s": 30,
+            "solved": solved, "soc": soc, "soc_lb": lb, "first_ms": first, "peak_rss_mb": rss}
 
 
 class PathsToResult(unittest.TestCase):
@@ -67,6 +67,19 @@ class Tables(unittest.TestCase):
         self.assertIn("| r | 1.080 | 1.200 (lns) | 0.900 |", lines)
         self.assertIn("| mean | | | 0.900 |", lines)
 
+    def test_against_the_best_peer_an_instance_is_the_mean_over_its_solved_seeds(self):
+        records = [rec("lns", "r", "a", 120, seed=0), rec("lns", "r", "a", 0, solved=False, seed=1),
+                   rec("lns", "r", "a", 100, seed=2), rec("expert", "r", "a", 110, seed=0),
+                   rec("expert", "r", "a", 100, seed=1), rec("expert", "r", "a", 120, seed=2)]
+        lines = peers.paired_to_best_peer(records, "expert", ["lns"], ["r"], 30)
+        self.assertIn("| r | 1.100 | 1.100 (lns) | 1.000 |", lines)
+
+    def test_paired_runs_are_matched_by_seed(self):
+        records = [rec("ref", "r", "a", 100, seed=0), rec("ref", "r", "a", 200, seed=1),
+                   rec("x", "r", "a", 90, seed=0), rec("x", "r", "a", 180, seed=1)]
+        row = [l for l in peers.paired_to(records, "ref", ["x"], 30) if l.startswith("| x |")][0]
+        self.assertTrue(row.startswith("| x | r | 2 | 0.900 | [0.900, 0.900] |"), row)
+
     def test_paired_ratios_and_counts(self):
         records = [rec("ref", "r", i, 100) for i in "abcd"]
         records += [rec("x", "r", i, s) for i, s in zip("abcd", (90, 95, 90, 105))]
@@ -85,6 +98,16 @@ class Tables(unittest.TestCase):
         self.assertTrue(lines[2].endswith("| 2 / 2 |"), lines[2])
 
 
+class Commands(unittest.TestCase):
+    def test_every_solver_gets_the_runs_seed(self):
+        ins = peers.Instance("r", "a", peers.Path("m.map"), peers.Path("s.scen"), 4)
+        d = peers.Path("/tmp/run")
+        for kind, flag in (("lacam3", "-s"), ("lns", "--seed"), ("tackle", "--seed"),
+                           ("expert", "-s"), ("lagat", "-s")):
+            cmd = peers.Solver(kind, kind, peers.Path("/bin")).command(ins, 30, d, seed=3)
+            self.assertEqual(cmd[cmd.index(flag) + 1], "3", (kind, cmd))
+
+
 class Cli(unittest.TestCase):
     def test_missing_binaries_are_a_clear_error(self):
         with tempfile.TemporaryDirectory() as d:
@@ -100,6 +123,15 @@ class Cli(unittest.TestCase):
                                               "--variant", "x=lacam3 -t 1"])
         self.assertEqual(r.returncode, 2)
         self.assertIn("--variant wants NAME=expert FLAGS", r.stderr)
+
+    def test_seeds_below_one_are_rejected(self):
+        with tempfile.TemporaryDirectory() as d:
+            for b in ("expert", "solve", "gen_instances"):
+                open(os.path.join(d, b), "w").close()
+            r = run_script("bench/peers.py", ["--bin", d, "--out", d, "--solvers", "",
+                                              "--seeds", "0"])
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--seeds wants at least 1", r.stderr)
 
 
 if __name__ == "__main__":
