@@ -319,7 +319,7 @@ def paired_to(records, ref, names, limit, seed=0):
             by.setdefault(r["solver"], {})[(r["row"], r["instance"], r.get("seed", 0))] = r["soc"]
     if ref not in by:
         return []
-    lines = [f"Paired against {ref} at {limit} s (SoC ratio per instance; < 1: better than {ref}):",
+    lines = [f"Paired against {ref} at {limit} s (SoC ratio per instance and seed; < 1: better than {ref}):",
              "", "| solver | row | pairs | geo. mean | 95% interval | better / worse |",
              "|---|---|---|---|---|---|"]
     rng = random.Random(seed)

@@ -174,6 +174,7 @@ class Improver::Helper {
   void adopt_search_best() {
     if (shared_ != nullptr) return;  // the shared incumbent is the best there is
     if (o_.cfg_.refiner_independent && have_local_ && objective_ == Objective::kSoc) return;
+    if (keeps_own_trajectory()) return;
     std::lock_guard<std::mutex> lock(o_.mu_);
     if (objective_ == Objective::kSoc) {
       if (o_.soc_best_version_ == seen_version_) return;
@@ -188,6 +189,14 @@ class Improver::Helper {
         objective_ == Objective::kLoss ? o_.best_loss_ : solution_cost(o_.best_, objective_);
     if (have_local_ && c >= local_cost_) return;
     adopt(o_.best_, c);
+  }
+
+  // refiner_adopt_after_ms (SoC phase, own copy): a helper whose trajectory improved
+  // less than that long ago goes on with it rather than adopt another's better plan.
+  bool keeps_own_trajectory() const {
+    const double ms = o_.cfg_.refiner_adopt_after_ms;
+    return ms > 0 && have_local_ && objective_ == Objective::kSoc &&
+           deadline_.elapsed_ms() - trajectory_improved_ms_ < ms;
   }
 
   void adopt(const Solution& plan, int cost) {

@@ -118,11 +118,11 @@ TEST(Planner, SocObjectiveLowersTheSumOfCosts) {
 }
 
 // The refinement's other rules (annealing, several orders, independent helpers,
-// restarts from fresh plans): valid answers, LNS steps made, the SoC profile kept,
-// and the restart rule restarts.
+// restarts from fresh plans, adopting others' plans only after a stall): valid answers,
+// LNS steps made, the SoC profile kept, and the restart rule restarts.
 TEST(Planner, RefinementRulesGiveValidAnswers) {
   const Instance ins = test::random_instance(16, 16, 0.15, 60, 9);
-  for (int rule = 0; rule < 4; ++rule) {
+  for (int rule = 0; rule < 5; ++rule) {
     SearchConfig cfg;
     cfg.threads = 2;
     cfg.anytime = AnytimeMode::kRefine;
@@ -130,6 +130,7 @@ TEST(Planner, RefinementRulesGiveValidAnswers) {
     cfg.refiner_orders = rule == 1 ? 3 : 1;
     cfg.refiner_independent = rule == 2;
     cfg.refiner_restart_ms = rule == 3 ? 50 : 0;
+    cfg.refiner_adopt_after_ms = rule == 4 ? 100 : 0;
     const auto r = solve_lacam(ins, cfg, 4, Deadline(600));
     ASSERT_TRUE(r.solved()) << rule;
     EXPECT_FALSE(find_violation(ins, r.solution)) << rule;

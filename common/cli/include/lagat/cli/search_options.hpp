@@ -120,6 +120,10 @@ class SearchOptionFlags {
                "--anytime refine: a helper whose trajectory has not improved for this long "
                "starts again from a fresh LaCAM* plan (0: never)")
         ->check(nonnegative());
+    add_option(app, "--refiner-adopt-after-ms", c.refiner_adopt_after_ms, "refiner_adopt_after_ms",
+               "several helpers, each its own copy: a helper adopts another's better plan only "
+               "once its own has not improved for this long (0: at once)")
+        ->check(nonnegative());
     add_option(app, "--refiner-orders", c.refiner_orders, "refiner_orders",
                "LNS: replans of each group, each in a new random order, the best kept")
         ->check(positive());

@@ -88,6 +88,9 @@ struct SearchConfig {
   // long (ms; 0: never) starts again from a fresh LaCAM* plan of the instance (a
   // recursive call from the starts), keeping the best plan it has seen.
   double refiner_restart_ms = 0;
+  // Several helpers, each its own copy (SoC phase): a helper adopts a better plan another
+  // posted only once its own trajectory has not improved for this long (ms); 0: at once.
+  double refiner_adopt_after_ms = 0;
   double recursive_rate = 0.2;            // share of helper time spent in recursive LaCAM* calls
   double recursive_time_limit_ms = 1000;  // budget of one recursive call, at most ...
   // ... this share of the whole time limit (lagat's addition: a recursive call runs
