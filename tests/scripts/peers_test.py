@@ -115,24 +115,22 @@ class Cli(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertIn("build lagat first", r.stderr)
 
-    def test_a_bad_variant_is_rejected(self):
+    def run_with_fake_binaries(self, *args):
+        """bench/peers.py with empty stand-ins for lagat's binaries and no solvers."""
         with tempfile.TemporaryDirectory() as d:
             for b in ("expert", "solve", "gen_instances"):
                 open(os.path.join(d, b), "w").close()
-            r = run_script("bench/peers.py", ["--bin", d, "--out", d, "--solvers", "",
-                                              "--variant", "x=lacam3 -t 1"])
+            return run_script("bench/peers.py", ["--bin", d, "--out", d, "--solvers", "", *args])
+
+    def test_a_bad_variant_is_rejected(self):
+        r = self.run_with_fake_binaries("--variant", "x=lacam3 -t 1")
         self.assertEqual(r.returncode, 2)
         self.assertIn("--variant wants NAME=expert FLAGS", r.stderr)
 
     def test_seeds_below_one_are_rejected(self):
-        with tempfile.TemporaryDirectory() as d:
-            for b in ("expert", "solve", "gen_instances"):
-                open(os.path.join(d, b), "w").close()
-            r = run_script("bench/peers.py", ["--bin", d, "--out", d, "--solvers", "",
-                                              "--seeds", "0"])
+        r = self.run_with_fake_binaries("--seeds", "0")
         self.assertEqual(r.returncode, 2)
         self.assertIn("--seeds wants at least 1", r.stderr)
-
 
 if __name__ == "__main__":
     unittest.main()
