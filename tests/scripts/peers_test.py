@@ -132,5 +132,6 @@ class Cli(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertIn("--seeds wants at least 1", r.stderr)
 
+
 if __name__ == "__main__":
     unittest.main()

@@ -173,7 +173,6 @@ class Improver::Helper {
   // SoC phase the best any helper has posted (helpers refine one shared incumbent).
   void adopt_search_best() {
     if (shared_ != nullptr) return;  // the shared incumbent is the best there is
-    if (o_.cfg_.refiner_independent && have_local_ && objective_ == Objective::kSoc) return;
     if (keeps_own_trajectory()) return;
     std::lock_guard<std::mutex> lock(o_.mu_);
     if (objective_ == Objective::kSoc) {
@@ -191,12 +190,14 @@ class Improver::Helper {
     adopt(o_.best_, c);
   }
 
-  // refiner_adopt_after_ms (SoC phase, own copy): a helper whose trajectory improved
-  // less than that long ago goes on with it rather than adopt another's better plan.
+  // In the SoC phase a helper goes on with its own plan rather than adopt another's
+  // better one: always with refiner_independent, and with refiner_adopt_after_ms while
+  // its trajectory improved less than that long ago.
   bool keeps_own_trajectory() const {
+    if (!have_local_ || objective_ != Objective::kSoc) return false;
+    if (o_.cfg_.refiner_independent) return true;
     const double ms = o_.cfg_.refiner_adopt_after_ms;
-    return ms > 0 && have_local_ && objective_ == Objective::kSoc &&
-           deadline_.elapsed_ms() - trajectory_improved_ms_ < ms;
+    return ms > 0 && deadline_.elapsed_ms() - trajectory_improved_ms_ < ms;
   }
 
   void adopt(const Solution& plan, int cost) {
