@@ -54,6 +54,22 @@ void CollisionTable::enroll(int agent, const Path& path) {
   horizon_ = std::max(horizon_, length);
 }
 
+bool CollisionTable::block(VertexId v, int t) {
+  if (t < 0 || t >= horizon_ || t >= rest_from_[v]) return false;
+  int32_t& cell = cells_[static_cast<size_t>(v) * capacity_ + t];
+  if (cell != -1) return false;
+  cell = kBlocked;
+  ++version_[v];
+  return true;
+}
+
+void CollisionTable::unblock(VertexId v, int t) {
+  int32_t& cell = cells_[static_cast<size_t>(v) * capacity_ + t];
+  assert(cell == kBlocked);
+  cell = -1;
+  ++version_[v];
+}
+
 void CollisionTable::clear(int agent, const Path& path) {
   assert(!path.empty());
   const int length = static_cast<int>(path.size());

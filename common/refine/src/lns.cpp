@@ -110,6 +110,30 @@ int LnsSession::replan_group(int budget, int lower_bound, const StopCondition& s
   return -1;
 }
 
+// With cfg_.perturb_share, in that share of steps: takes one point of a random member's
+// old path out of reach (blocked_), one of its waits off the start where it has any,
+// else any point before its arrival, so that the group cannot come back unchanged.
+// No point is blocked when the member arrives within one step or the point is past
+// the others' horizon.
+void LnsSession::block_a_point(std::mt19937_64& rng) {
+  blocked_ = Blocked{};
+  if (cfg_.perturb_share <= 0 ||
+      std::uniform_real_distribution<double>(0.0, 1.0)(rng) >= cfg_.perturb_share)
+    return;
+  const int member = group_[std::uniform_int_distribution<size_t>(0, group_.size() - 1)(rng)];
+  const Path& p = paths_[member];
+  const int arrival = static_cast<int>(p.size()) - 1;
+  if (arrival < 2) return;
+  std::vector<int>& waits = scratch_times_;
+  waits.clear();
+  for (int t = 1; t < arrival; ++t)
+    if (p[t] == p[t - 1] && p[t] != ins_.starts[member]) waits.push_back(t);
+  const int t = waits.empty()
+                    ? std::uniform_int_distribution<int>(1, arrival - 1)(rng)
+                    : waits[std::uniform_int_distribution<size_t>(0, waits.size() - 1)(rng)];
+  if (ct_.block(p[t], t)) blocked_ = {p[t], t};
+}
+
 LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) {
   ++steps_;
   last_accepted_ = false;
@@ -138,6 +162,7 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
   // The group's budget: its old cost plus the step's slack. With replan_orders > 1,
   // each further order must beat the best so far.
   const int budget = old_cost + slack;
+  block_a_point(rng);
   const int orders = std::max(1, cfg_.replan_orders);
   int new_cost = -1;
   bool enrolled = false;  // the best replan's paths are in the table
@@ -154,6 +179,7 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
     saved_paths_.assign(new_paths_.begin(), new_paths_.begin() + m);
     for (int k = 0; k < m; ++k) ct_.clear(group_[k], new_paths_[k]);
   }
+  if (blocked_.v != kNoVertex) ct_.unblock(blocked_.v, blocked_.t);
   if (new_cost < 0) {
     for (int agent : group_) ct_.enroll(agent, paths_[agent]);
     selector_.report(0, work());
@@ -175,6 +201,7 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
   total_cost_ += new_cost - old_cost;
   selector_.report(std::max(0, old_cost - new_cost), work());
   res.accepted = true;
+  res.perturbed = blocked_.v != kNoVertex;
   last_accepted_ = true;
   res.cost_after = total_cost_;
   return res;

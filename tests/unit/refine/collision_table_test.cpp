@@ -52,5 +52,23 @@ TEST(CollisionTable, GrowsForLongPaths) {
   EXPECT_FALSE(ct.occupied(1, 498));
 }
 
+TEST(CollisionTable, BlocksAFreePointUntilUnblocked) {
+  CollisionTable ct(10);
+  ct.enroll(0, Path{0, 1, 2, 3});  // rests at 3 from t = 3
+  const uint32_t version = ct.version(5);
+  EXPECT_TRUE(ct.block(5, 2));
+  EXPECT_EQ(ct.agent_at(5, 2), CollisionTable::kBlocked);
+  EXPECT_TRUE(ct.occupied(5, 2));
+  EXPECT_FALSE(ct.occupied(5, 1));
+  EXPECT_NE(ct.version(5), version);  // SIPP's cached intervals of 5 are stale
+  EXPECT_FALSE(ct.block(1, 1));       // agent 0 is there
+  EXPECT_FALSE(ct.block(3, 3));       // agent 0 rests there
+  EXPECT_FALSE(ct.block(6, 4));       // at the horizon: SIPP would not see it
+  EXPECT_FALSE(ct.block(6, -1));
+  ct.unblock(5, 2);
+  EXPECT_FALSE(ct.occupied(5, 2));
+  EXPECT_EQ(ct.agent_at(1, 1), 0);
+}
+
 }  // namespace
 }  // namespace lagat

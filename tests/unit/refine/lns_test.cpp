@@ -130,6 +130,52 @@ TEST(LnsSession, SeveralOrdersPerStepAreValidNeverWorseAndDeterministic) {
   EXPECT_GT(not_worse, instances / 2);
 }
 
+// Steps that first block a point of a member's old path: plans stay valid and never
+// worse, nothing stays blocked, the same seed gives the same sequence, and every
+// accepted step with a blocked point changes the plan (an unchanged replan cannot
+// come back).
+TEST(LnsSession, PerturbedStepsAreValidNeverWorseAndDeterministic) {
+  std::mt19937_64 gen(41);
+  int instances = 0, perturbed = 0, lowered = 0;
+  for (int round = 0; round < 30; ++round) {
+    Problem p = random_problem(gen, 9, 0.15, 8 + round % 8, 2);
+    if (p.initial.empty()) continue;
+    ++instances;
+    RefinerConfig cfg;
+    cfg.objective = Objective::kSoc;
+    cfg.perturb_share = 1;
+    std::vector<int> costs[2];
+    for (int run = 0; run < 2; ++run) {
+      LnsSession session(p.ins, *p.dist, p.initial, cfg);
+      std::mt19937_64 rng(300 + round);
+      for (int step = 0; step < 30; ++step) {
+        const int before = session.cost();
+        const Solution old_plan = session.solution();
+        const LnsStepResult r = session.step(rng, {});
+        const Solution next = session.solution();
+        const auto v = find_violation(p.ins, next);
+        ASSERT_FALSE(v) << "round " << round << " step " << step << ": " << v->describe();
+        ASSERT_LE(session.cost(), before);
+        ASSERT_EQ(session.cost(), sum_of_costs(next));
+        if (run == 0 && r.accepted && r.perturbed) {
+          ++perturbed;
+          EXPECT_NE(next, old_plan) << "round " << round << " step " << step;
+        }
+        if (run == 0 && session.cost() < before) ++lowered;
+        costs[run].push_back(session.cost());
+      }
+      const CollisionTable& ct = session.collision_table();
+      for (int vtx = 0; vtx < ct.num_vertices(); ++vtx)
+        for (int t = 0; t < ct.horizon(); ++t)
+          ASSERT_NE(ct.agent_at(vtx, t), CollisionTable::kBlocked);
+    }
+    EXPECT_EQ(costs[0], costs[1]) << "round " << round;
+  }
+  EXPECT_GT(instances, 15);
+  EXPECT_GT(perturbed, 0);
+  EXPECT_GT(lowered, 0);
+}
+
 TEST(LnsSession, AStepAfterTheDeadlineChangesNothing) {
   std::mt19937_64 rng(3);
   Problem p = random_problem(rng, 8, 0.1, 8, 2);

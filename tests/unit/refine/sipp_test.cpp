@@ -69,6 +69,24 @@ TEST(Sipp, WaitsForAGapInMovingTraffic) {
   EXPECT_EQ(p, expected);
 }
 
+// A blocked point is avoided like an agent: agent 0 crosses the centre of the plus at
+// t = 1 unless (centre, 1) is blocked; then it waits a step (agent 1 sets the horizon).
+TEST(Sipp, AvoidsABlockedPoint) {
+  auto grid = grid_of({"@.@", "...", "@.@"});
+  const Instance ins = test::instance_of(grid, {{1, 0}, {0, 1}}, {{1, 2}, {0, 1}});
+  const DistTable dist(ins);
+  CollisionTable ct(grid->num_vertices());
+  ct.enroll(1, Path{grid->vertex(0, 1), grid->vertex(0, 1), grid->vertex(0, 1)});
+  const VertexId centre = grid->vertex(1, 1);
+  EXPECT_EQ(plan(*grid, dist, 0, ins.starts[0], ct).size(), 3u);
+  ASSERT_TRUE(ct.block(centre, 1));
+  const Path p = plan(*grid, dist, 0, ins.starts[0], ct);
+  const Path expected{grid->vertex(1, 0), grid->vertex(1, 0), centre, grid->vertex(1, 2)};
+  EXPECT_EQ(p, expected);
+  ct.unblock(centre, 1);
+  EXPECT_EQ(plan(*grid, dist, 0, ins.starts[0], ct).size(), 3u);
+}
+
 // 3x2 open map: agent 1 steps from (1,0) to (2,0) and stays; agent 0 goes
 // (2,0) -> (1,0). The direct step would swap with agent 1, staying would
 // collide, so agent 0 detours through the bottom row (loss 3 instead of 1).

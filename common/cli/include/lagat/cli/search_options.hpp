@@ -124,6 +124,10 @@ class SearchOptionFlags {
                "several helpers, each its own copy: a helper adopts another's better plan only "
                "once its own has not improved for this long (0: at once)")
         ->check(nonnegative());
+    add_option(app, "--refiner-perturb", c.refiner_perturb, "refiner_perturb",
+               "LNS: share of steps that first block one point (a wait) of a member's old path, "
+               "so the group cannot come back unchanged")
+        ->check(CLI::Range(0.0, 1.0));
     add_option(app, "--refiner-orders", c.refiner_orders, "refiner_orders",
                "LNS: replans of each group, each in a new random order, the best kept")
         ->check(positive());

@@ -25,6 +25,14 @@ class CollisionTable {
   // Removes a path enrolled before with enroll(agent, path).
   void clear(int agent, const Path& path);
 
+  // Marks (v, t) taken by nobody in particular (agent_at() == kBlocked), so that a replan
+  // must avoid it; false (nothing marked) when (v, t) is taken or t is not below
+  // horizon() (SIPP reads no moving agents from there on).
+  // Undo with unblock() before the paths that held (v, t) are enrolled again.
+  static constexpr int32_t kBlocked = INT32_MAX;
+  bool block(VertexId v, int t);
+  void unblock(VertexId v, int t);
+
   // Agent at v at time t (resting ones included), -1 when free.
   int agent_at(VertexId v, int t) const {
     if (t >= rest_from_[v]) return rest_agent_[v];

@@ -24,6 +24,9 @@ struct LnsStepResult {
   int cost_after = 0;
   int group_size = 0;
   Neighborhood neighborhood = Neighborhood::kRandom;
+  // A point of a member's old path was blocked (RefinerConfig::perturb_share): an
+  // accepted step then changed the plan.
+  bool perturbed = false;
 };
 
 // What replanning the group seeded by one agent would have removed (try_seeds).
@@ -75,6 +78,11 @@ class LnsSession {
   const CollisionTable& collision_table() const { return ct_; }
 
  private:
+  struct Blocked {
+    VertexId v = kNoVertex;
+    int t = 0;
+  };
+  void block_a_point(std::mt19937_64& rng);
   int take_out_group(int* lower_bound);
   int replan_group(int budget, int lower_bound, const StopCondition& stop);
 
@@ -92,8 +100,10 @@ class LnsSession {
   GroupSelector selector_;
   std::vector<int> group_;
   Paths new_paths_;
-  std::vector<int> saved_group_;  // replan_orders > 1: the best order so far ...
-  Paths saved_paths_;             // ... and its paths
+  std::vector<int> scratch_times_;  // block_a_point's candidate times
+  Blocked blocked_;                 // this step's blocked point (kNoVertex: none)
+  std::vector<int> saved_group_;    // replan_orders > 1: the best order so far ...
+  Paths saved_paths_;               // ... and its paths
   long long steps_ = 0;
   bool last_accepted_ = false;  // new_paths_ then holds the group's old paths
 };

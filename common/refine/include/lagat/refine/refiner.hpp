@@ -46,6 +46,10 @@ struct RefinerConfig {
   // the best before it; the best is kept (1: prioritized planning in one order, as
   // MAPF-LNS).
   int replan_orders = 1;
+  // Share of steps that first take one (vertex, time) of a member's old path out of
+  // reach (a wait of a member that waits, else any point before its arrival), so that
+  // the group cannot come back unchanged; the step is kept, as any, when not worse.
+  double perturb_share = 0;
 };
 
 }  // namespace lagat

@@ -84,6 +84,8 @@ struct SearchConfig {
   double refiner_temperature = 0;
   // LNS: replans of each group in new random orders, the best kept (RefinerConfig's).
   int refiner_orders = RefinerConfig{}.replan_orders;
+  // LNS: share of steps forced off a point of a member's old path (RefinerConfig's).
+  double refiner_perturb = RefinerConfig{}.perturb_share;
   // With --anytime refine: a helper whose own trajectory has not improved for this
   // long (ms; 0: never) starts again from a fresh LaCAM* plan of the instance (a
   // recursive call from the starts), keeping the best plan it has seen.
