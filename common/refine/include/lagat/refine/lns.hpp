@@ -24,8 +24,8 @@ struct LnsStepResult {
   int cost_after = 0;
   int group_size = 0;
   Neighborhood neighborhood = Neighborhood::kRandom;
-  // A point of a member's old path was blocked (RefinerConfig::perturb_share): an
-  // accepted step then changed the plan.
+  // Set on accepted steps whose replan avoided a blocked point of a member's old path
+  // (RefinerConfig::perturb_share), so the plan changed.
   bool perturbed = false;
 };
 
