@@ -33,7 +33,8 @@ class CollisionTable {
   bool block(VertexId v, int t);
   void unblock(VertexId v, int t);
 
-  // Agent at v at time t (resting ones included), -1 when free.
+  // Agent at v at time t (resting ones included), -1 when free, kBlocked at a point
+  // block() marked (no agent index: nothing blocked while groups are picked).
   int agent_at(VertexId v, int t) const {
     if (t >= rest_from_[v]) return rest_agent_[v];
     return t < capacity_ ? cells_[static_cast<size_t>(v) * capacity_ + t] : -1;
