@@ -110,14 +110,15 @@ int LnsSession::replan_group(int budget, int lower_bound, const StopCondition& s
   return -1;
 }
 
-// With cfg_.perturb_share, in that share of steps: takes one point of a random member's
+// With cfg_.perturb_share, in that share of steps (once cfg_.perturb_after steps of this
+// session in a row lowered nothing): takes one point of a random member's
 // old path out of reach (blocked_), one of its waits off the start where it has any,
 // else any point before its arrival, so that the group cannot come back unchanged.
 // No point is blocked when the member arrives within one step or the point is past
 // the others' horizon.
 void LnsSession::block_a_point(std::mt19937_64& rng) {
   blocked_ = Blocked{};
-  if (cfg_.perturb_share <= 0 ||
+  if (cfg_.perturb_share <= 0 || steps_since_gain_ < cfg_.perturb_after ||
       std::uniform_real_distribution<double>(0.0, 1.0)(rng) >= cfg_.perturb_share)
     return;
   const int member = group_[std::uniform_int_distribution<size_t>(0, group_.size() - 1)(rng)];
@@ -163,6 +164,7 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
   // each further order must beat the best so far.
   const int budget = old_cost + slack;
   block_a_point(rng);
+  ++steps_since_gain_;  // set back below when the step lowers the cost
   const int orders = std::max(1, cfg_.replan_orders);
   int new_cost = -1;
   bool enrolled = false;  // the best replan's paths are in the table
@@ -204,6 +206,7 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
   res.perturbed = blocked_.v != kNoVertex;
   last_accepted_ = true;
   res.cost_after = total_cost_;
+  if (new_cost < old_cost) steps_since_gain_ = 0;
   return res;
 }
 

@@ -129,6 +129,7 @@ class Improver::Helper {
     rc_.seed_signals = owner.cfg_.refiner_seed_signals;
     rc_.replan_orders = owner.cfg_.refiner_orders;
     rc_.perturb_share = owner.cfg_.refiner_perturb;
+    rc_.perturb_after = owner.cfg_.refiner_perturb_after;
     last_post_ms_ = started_ms_ = deadline.elapsed_ms();
   }
 

@@ -35,6 +35,7 @@ namespace {
   X(refiner_temperature)              \
   X(refiner_orders)                   \
   X(refiner_perturb)                  \
+  X(refiner_perturb_after)            \
   X(refiner_restart_ms)               \
   X(refiner_adopt_after_ms)           \
   X(recursive_rate)                   \

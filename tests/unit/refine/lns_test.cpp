@@ -176,6 +176,49 @@ TEST(LnsSession, PerturbedStepsAreValidNeverWorseAndDeterministic) {
   EXPECT_GT(lowered, 0);
 }
 
+// Perturbation after a stall: a session perturbs only once perturb_after of its steps
+// in a row lowered nothing, and until then it takes exactly the steps of a session that
+// never perturbs (no random draw is spent on the rule).
+TEST(LnsSession, PerturbsOnlyAfterAStall) {
+  std::mt19937_64 gen(43);
+  const int after = 4;
+  int instances = 0, perturbed = 0, stalls = 0;
+  for (int round = 0; round < 30; ++round) {
+    Problem p = random_problem(gen, 9, 0.15, 8 + round % 8, 2);
+    if (p.initial.empty()) continue;
+    ++instances;
+    RefinerConfig plain;
+    plain.objective = Objective::kSoc;
+    RefinerConfig gated = plain;
+    gated.perturb_share = 1;
+    gated.perturb_after = after;
+    LnsSession a(p.ins, *p.dist, p.initial, plain), b(p.ins, *p.dist, p.initial, gated);
+    std::mt19937_64 rng_a(500 + round), rng_b(500 + round);
+    int since_gain = 0;
+    bool diverged = false;
+    for (int step = 0; step < 40; ++step) {
+      const bool stalled = since_gain >= after;
+      const int before = b.cost();
+      const LnsStepResult rb = b.step(rng_b, {});
+      if (!stalled) {
+        EXPECT_FALSE(rb.perturbed) << "round " << round << " step " << step;
+      }
+      if (rb.perturbed) ++perturbed;
+      if (stalled && !diverged) ++stalls;
+      diverged = diverged || stalled;
+      if (!diverged) {
+        a.step(rng_a, {});
+        ASSERT_EQ(a.solution(), b.solution()) << "round " << round << " step " << step;
+      }
+      ASSERT_FALSE(find_violation(p.ins, b.solution()));
+      since_gain = b.cost() < before ? 0 : since_gain + 1;
+    }
+  }
+  EXPECT_GT(instances, 15);
+  EXPECT_GT(stalls, 0);
+  EXPECT_GT(perturbed, 0);
+}
+
 TEST(LnsSession, AStepAfterTheDeadlineChangesNothing) {
   std::mt19937_64 rng(3);
   Problem p = random_problem(rng, 8, 0.1, 8, 2);

@@ -128,6 +128,10 @@ class SearchOptionFlags {
                "LNS: share of steps that first block one point (a wait) of a member's old path, "
                "so the group cannot come back unchanged")
         ->check(CLI::Range(0.0, 1.0));
+    add_option(app, "--refiner-perturb-after", c.refiner_perturb_after, "refiner_perturb_after",
+               "LNS: perturb only once this many of a helper's steps in a row lowered "
+               "nothing (0: from the first step)")
+        ->check(nonnegative());
     add_option(app, "--refiner-orders", c.refiner_orders, "refiner_orders",
                "LNS: replans of each group, each in a new random order, the best kept")
         ->check(positive());

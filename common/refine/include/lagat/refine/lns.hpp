@@ -105,6 +105,9 @@ class LnsSession {
   std::vector<int> saved_group_;    // replan_orders > 1: the best order so far ...
   Paths saved_paths_;               // ... and its paths
   long long steps_ = 0;
+  // Steps since one of this session's steps lowered the cost (not reset() nor
+  // assign(): a helper that adopts others' plans still counts its own stall).
+  long long steps_since_gain_ = 0;
   bool last_accepted_ = false;  // new_paths_ then holds the group's old paths
 };
 

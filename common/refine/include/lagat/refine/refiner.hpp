@@ -50,6 +50,10 @@ struct RefinerConfig {
   // reach (a wait of a member that waits, else any point before its arrival), so that
   // the group cannot come back unchanged; the step is kept, as any, when not worse.
   double perturb_share = 0;
+  // Perturb only once this many of the session's steps in a row lowered nothing (0: from
+  // the first step). On a plan far from any local optimum the unperturbed steps descend
+  // faster.
+  int perturb_after = 0;
 };
 
 }  // namespace lagat

@@ -86,6 +86,8 @@ struct SearchConfig {
   int refiner_orders = RefinerConfig{}.replan_orders;
   // LNS: share of steps forced off a point of a member's old path (RefinerConfig's).
   double refiner_perturb = RefinerConfig{}.perturb_share;
+  // ... only after this many steps in a row that lowered nothing (RefinerConfig's).
+  int refiner_perturb_after = RefinerConfig{}.perturb_after;
   // With --anytime refine: a helper whose own trajectory has not improved for this
   // long (ms; 0: never) starts again from a fresh LaCAM* plan of the instance (a
   // recursive call from the starts), keeping the best plan it has seen.
