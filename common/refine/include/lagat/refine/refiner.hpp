@@ -51,8 +51,7 @@ struct RefinerConfig {
   // the group cannot come back unchanged; the step is kept, as any, when not worse.
   double perturb_share = 0;
   // Perturb only once this many of the session's steps in a row lowered nothing (0: from
-  // the first step). On a plan far from any local optimum the unperturbed steps descend
-  // faster.
+  // the first step; docs/refine.md, "Perturbing after a stall").
   int perturb_after = 0;
 };
 
