@@ -41,6 +41,7 @@ Planner::Planner(const Instance& ins, const DistTable& dist, const SearchConfig&
   cfg_.anytime = resolved_anytime(cfg_, ins);
   if (cfg_.soc_polish_share < 0)
     cfg_.soc_polish_share = cfg_.anytime == AnytimeMode::kRefine ? 1 : 0.2;
+  if (cfg_.refiner_perturb < 0) cfg_.refiner_perturb = cfg_.anytime == AnytimeMode::kRefine ? 1 : 0;
   if (cfg_.depth == 0 && cfg_.refiner_seed_rule == SeedRule::kLearned) choose_seed_prior();
   rows_.resize(ins.num_agents());
   for (int i = 0; i < ins.num_agents(); ++i) rows_[i] = dist.table(i).data();

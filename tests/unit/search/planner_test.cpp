@@ -190,6 +190,21 @@ TEST(Planner, AutoAnytimeSearchesOnCrowdedInstancesAndRefinesElsewhere) {
   EXPECT_THROW(parse_anytime_mode("lns"), Error);
 }
 
+// --refiner-perturb -1 (the default): every LNS step perturbed when the helpers refine
+// alone, none when the graph search runs beside; a value given stays.
+TEST(Planner, AutoPerturbFollowsTheAnytimeMode) {
+  const Instance sparse = test::random_instance(16, 16, 0.1, 20, 1);
+  const Instance crowded = test::random_instance(12, 12, 0.1, 100, 1);
+  const DistTable sparse_dist(sparse), crowded_dist(crowded);
+  SearchConfig cfg;
+  cfg.threads = 2;
+  ASSERT_LT(cfg.refiner_perturb, 0);
+  EXPECT_EQ(Planner(sparse, sparse_dist, cfg, 0).config().refiner_perturb, 1);
+  EXPECT_EQ(Planner(crowded, crowded_dist, cfg, 0).config().refiner_perturb, 0);
+  cfg.refiner_perturb = 0.5;
+  EXPECT_EQ(Planner(crowded, crowded_dist, cfg, 0).config().refiner_perturb, 0.5);
+}
+
 TEST(Planner, RecursiveHelpersWithEitherGenerationGiveValidSolutions) {
   const Instance ins = test::random_instance(12, 12, 0.1, 70, 4);  // crowded
   for (int recursive_pibt_num : {1, 0}) {

@@ -126,8 +126,9 @@ class SearchOptionFlags {
         ->check(nonnegative());
     add_option(app, "--refiner-perturb", c.refiner_perturb, "refiner_perturb",
                "LNS: share of steps that first block one point (a wait) of a member's old path, "
-               "so the group cannot come back unchanged")
-        ->check(CLI::Range(0.0, 1.0));
+               "so the group cannot come back unchanged (-1: 1 with --anytime refine, 0 "
+               "when the graph search runs beside)")
+        ->check(CLI::Range(-1.0, 1.0));
     add_option(app, "--refiner-perturb-after", c.refiner_perturb_after, "refiner_perturb_after",
                "LNS: perturb only once this many of a helper's steps in a row lowered "
                "nothing (0: from the first step)")

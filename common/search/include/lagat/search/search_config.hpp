@@ -85,10 +85,11 @@ struct SearchConfig {
   // LNS: replans of each group in new random orders, the best kept (RefinerConfig's).
   int refiner_orders = RefinerConfig{}.replan_orders;
   // LNS: share of steps forced off a point of a member's old path
-  // (RefinerConfig::perturb_share). The search's default, every step, measured better
-  // than plain steps (docs/refine.md, "Perturbed steps"); RefinerConfig's 0 keeps
-  // LnsSession's steps plain.
-  double refiner_perturb = 1;
+  // (RefinerConfig::perturb_share). -1 (the default): every step when the helpers
+  // refine alone (AnytimeMode::kRefine), none when the graph search runs beside them, as
+  // measured (docs/refine.md, "Perturbed steps"); RefinerConfig's 0 keeps LnsSession's
+  // steps plain.
+  double refiner_perturb = -1;
   // ... only once this many of a helper's steps in a row lowered nothing (RefinerConfig's).
   int refiner_perturb_after = RefinerConfig{}.perturb_after;
   // With --anytime refine: a helper whose own trajectory has not improved for this
