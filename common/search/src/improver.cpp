@@ -130,7 +130,7 @@ class Improver::Helper {
     rc_.replan_orders = owner.cfg_.refiner_orders;
     rc_.perturb_share = owner.cfg_.refiner_perturb;
     rc_.perturb_after = owner.cfg_.refiner_perturb_after;
-    last_post_ms_ = started_ms_ = deadline.elapsed_ms();
+    last_post_ms_ = started_ms_ = basin_started_ms_ = basin_gain_ms_ = deadline.elapsed_ms();
   }
 
   void run() {
@@ -193,11 +193,12 @@ class Improver::Helper {
   }
 
   // In the SoC phase a helper goes on with its own plan rather than adopt another's
-  // better one: always with refiner_independent, and with refiner_adopt_after_ms while
-  // its trajectory improved less than that long ago.
+  // better one: always with refiner_independent or once it has restarted (its fresh
+  // trajectories are draws of their own), and with refiner_adopt_after_ms while its
+  // trajectory improved less than that long ago.
   bool keeps_own_trajectory() const {
     if (!have_local_ || objective_ != Objective::kSoc) return false;
-    if (o_.cfg_.refiner_independent) return true;
+    if (o_.cfg_.refiner_independent || restarted_) return true;
     const double ms = o_.cfg_.refiner_adopt_after_ms;
     return ms > 0 && deadline_.elapsed_ms() - trajectory_improved_ms_ < ms;
   }
@@ -263,7 +264,7 @@ class Improver::Helper {
     yield_.refine_ms += deadline_.elapsed_ms() - t0;
     if (res.accepted && res.cost_after < trajectory_cost_) {
       trajectory_cost_ = res.cost_after;
-      trajectory_improved_ms_ = deadline_.elapsed_ms();
+      trajectory_improved_ms_ = basin_gain_ms_ = deadline_.elapsed_ms();
     }
     if (res.accepted && res.cost_after < local_cost_) {
       yield_.refine_gain += local_cost_ - res.cost_after;
@@ -276,25 +277,35 @@ class Improver::Helper {
   }
 
   // Restarts (refine_only, SoC phase, own session): the trajectory has not improved
-  // for refiner_restart_ms, and there is time for a new one to get somewhere.
+  // for refiner_restart_ms, and there is time for a new one to get somewhere: twice
+  // that, and as long as the present basin took to its last gain (a plan still going
+  // down late in the limit, as on the dense 128-agent maps, is not given up).
   bool restart_due() const {
     const double ms = o_.cfg_.refiner_restart_ms;
     if (ms <= 0 || !o_.refine_only_ || objective_ != Objective::kSoc || shared_ != nullptr ||
         !o_.recursive_)
       return false;
     const double now = deadline_.elapsed_ms();
-    return now - trajectory_improved_ms_ >= ms && deadline_.remaining_ms() >= 2 * ms;
+    const double converged_in = basin_gain_ms_ - basin_started_ms_;
+    return now - trajectory_improved_ms_ >= ms &&
+           deadline_.remaining_ms() >= std::max(2 * ms, converged_in);
   }
 
   // A fresh plan of the instance (a recursive LaCAM* call from the starts, a short
   // budget), refined from now on; the best plan seen stays in local_.
   void restart() {
     if (unposted_) post_local();
-    const double budget = std::min(1000.0, 0.02 * deadline_.limit_ms());
+    const double b = o_.cfg_.refiner_restart_budget_ms;
+    // The default: 600 ms (at most 2% of the limit) shared by the helpers, whose
+    // restarts' graphs may be in memory at once.
+    const double budget =
+        b >= 0 ? b : std::min(600.0, 0.02 * deadline_.limit_ms()) / std::max(1, o_.helpers_);
     Solution fresh = o_.recursive_(o_.ins_.starts, deadline_.sub(budget), rng_(), &o_.stop_);
     ++o_.recursive_calls_;
     trajectory_improved_ms_ = deadline_.elapsed_ms();
     if (fresh.empty()) return;
+    basin_started_ms_ = basin_gain_ms_ = trajectory_improved_ms_;
+    ++o_.refine_restarts_;
     restarted_ = true;
     session_->reset(fresh);
     trajectory_cost_ = session_->cost();
@@ -362,6 +373,9 @@ class Improver::Helper {
   // last improved (restarts); restarted_: local_ holds the best, not the session.
   int trajectory_cost_ = INT_MAX;
   double trajectory_improved_ms_ = 0;
+  // The basin (the plan refined since the helper began or last restarted): when it
+  // began and when it last lowered the trajectory's cost.
+  double basin_started_ms_ = 0, basin_gain_ms_ = 0;
   bool restarted_ = false;
 };
 

@@ -42,6 +42,8 @@ Planner::Planner(const Instance& ins, const DistTable& dist, const SearchConfig&
   if (cfg_.soc_polish_share < 0)
     cfg_.soc_polish_share = cfg_.anytime == AnytimeMode::kRefine ? 1 : 0.2;
   if (cfg_.refiner_perturb < 0) cfg_.refiner_perturb = cfg_.anytime == AnytimeMode::kRefine ? 1 : 0;
+  if (cfg_.refiner_restart_ms < 0)
+    cfg_.refiner_restart_ms = cfg_.anytime == AnytimeMode::kRefine ? 2000 : 0;
   if (cfg_.depth == 0 && cfg_.refiner_seed_rule == SeedRule::kLearned) choose_seed_prior();
   rows_.resize(ins.num_agents());
   for (int i = 0; i < ins.num_agents(); ++i) rows_[i] = dist.table(i).data();
@@ -535,6 +537,7 @@ Solution Planner::stop_helpers(const Deadline& deadline) {
   result_.refine_steps = improver_->refine_steps();
   result_.recursive_calls = improver_->recursive_calls();
   result_.refine_conflicts = improver_->shared_conflicts();
+  result_.refine_restarts = improver_->refine_restarts();
   return helper_best;
 }
 

@@ -37,6 +37,7 @@ namespace {
   X(refiner_perturb)                  \
   X(refiner_perturb_after)            \
   X(refiner_restart_ms)               \
+  X(refiner_restart_budget_ms)        \
   X(refiner_adopt_after_ms)           \
   X(recursive_rate)                   \
   X(recursive_time_limit_ms)          \

@@ -51,6 +51,7 @@ std::vector<std::pair<std::string, std::string>> result_extra_fields(const Searc
       {"refine_steps", std::to_string(r.refine_steps)},
       {"recursive_calls", std::to_string(r.recursive_calls)},
       {"refine_conflicts", std::to_string(r.refine_conflicts)},
+      {"refine_restarts", std::to_string(r.refine_restarts)},
       {"graph_restarts", std::to_string(r.graph_restarts)}};
   if (!r.checkpoints_soc.empty())  // after lacam3's fields and ours
     out.emplace_back("checkpoints_soc", checkpoint_list(r.checkpoints_soc));

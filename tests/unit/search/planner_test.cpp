@@ -119,17 +119,19 @@ TEST(Planner, SocObjectiveLowersTheSumOfCosts) {
 
 // The refinement's other rules (annealing, several orders, independent helpers,
 // restarts from fresh plans, adopting others' plans only after a stall): valid answers,
-// LNS steps made, the SoC profile kept, and the restart rule restarts.
+// LNS steps made, the SoC profile kept, and the restart rule restarts (not when its fresh
+// plan's budget is too short for any plan).
 TEST(Planner, RefinementRulesGiveValidAnswers) {
   const Instance ins = test::random_instance(16, 16, 0.15, 60, 9);
-  for (int rule = 0; rule < 5; ++rule) {
+  for (int rule = 0; rule < 6; ++rule) {
     SearchConfig cfg;
     cfg.threads = 2;
     cfg.anytime = AnytimeMode::kRefine;
     cfg.refiner_temperature = rule == 0 ? 1.0 : 0.0;
     cfg.refiner_orders = rule == 1 ? 3 : 1;
     cfg.refiner_independent = rule == 2;
-    cfg.refiner_restart_ms = rule == 3 ? 50 : 0;
+    cfg.refiner_restart_ms = rule == 3 || rule == 5 ? 50 : 0;
+    if (rule == 5) cfg.refiner_restart_budget_ms = 0;
     cfg.refiner_adopt_after_ms = rule == 4 ? 100 : 0;
     const auto r = solve_lacam(ins, cfg, 4, Deadline(600));
     ASSERT_TRUE(r.solved()) << rule;
@@ -138,6 +140,12 @@ TEST(Planner, RefinementRulesGiveValidAnswers) {
     EXPECT_EQ(r.checkpoints_soc.size(), r.checkpoints.size()) << rule;
     if (rule == 3) {
       EXPECT_GT(r.recursive_calls, 0);  // it restarted at least once
+      EXPECT_GT(r.refine_restarts, 0);
+      EXPECT_LE(r.refine_restarts, r.recursive_calls);
+    }
+    if (rule == 5) {
+      EXPECT_GT(r.recursive_calls, 0);  // it tried, with no time for a plan
+      EXPECT_EQ(r.refine_restarts, 0);
     }
   }
 }
@@ -203,6 +211,21 @@ TEST(Planner, AutoPerturbFollowsTheAnytimeMode) {
   EXPECT_EQ(Planner(crowded, crowded_dist, cfg, 0).config().refiner_perturb, 0);
   cfg.refiner_perturb = 0.5;
   EXPECT_EQ(Planner(crowded, crowded_dist, cfg, 0).config().refiner_perturb, 0.5);
+}
+
+// --refiner-restart-ms -1 (the default): restarts after 2 s without gain when the helpers
+// refine alone, none when the graph search runs beside; a value given stays.
+TEST(Planner, AutoRestartFollowsTheAnytimeMode) {
+  const Instance sparse = test::random_instance(16, 16, 0.1, 20, 1);
+  const Instance crowded = test::random_instance(12, 12, 0.1, 100, 1);
+  const DistTable sparse_dist(sparse), crowded_dist(crowded);
+  SearchConfig cfg;
+  cfg.threads = 2;
+  ASSERT_LT(cfg.refiner_restart_ms, 0);
+  EXPECT_EQ(Planner(sparse, sparse_dist, cfg, 0).config().refiner_restart_ms, 2000);
+  EXPECT_EQ(Planner(crowded, crowded_dist, cfg, 0).config().refiner_restart_ms, 0);
+  cfg.refiner_restart_ms = 500;
+  EXPECT_EQ(Planner(crowded, crowded_dist, cfg, 0).config().refiner_restart_ms, 500);
 }
 
 TEST(Planner, RecursiveHelpersWithEitherGenerationGiveValidSolutions) {
@@ -467,7 +490,8 @@ TEST(Planner, ResultFieldsFollowLacam3) {
                       "checkpoints", "comp_time_initial_solution", "cost_initial_solution",
                       "search_iteration", "num_high_level_node", "num_low_level_node",
                       "search_iteration_initial", "num_high_level_node_initial", "refine_steps",
-                      "recursive_calls", "refine_conflicts", "graph_restarts", "checkpoints_soc"}));
+                      "recursive_calls", "refine_conflicts", "refine_restarts", "graph_restarts",
+                      "checkpoints_soc"}));
   EXPECT_EQ(extra[2].second, std::to_string(r.cost_initial));
   // The SoC profile: one value per checkpoint, as lacam3's loss profile.
   const std::string& soc = extra.back().second;

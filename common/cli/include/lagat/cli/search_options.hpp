@@ -118,8 +118,15 @@ class SearchOptionFlags {
             ->check(CLI::ExistingPath));
     add_option(app, "--refiner-restart-ms", c.refiner_restart_ms, "refiner_restart_ms",
                "--anytime refine: a helper whose trajectory has not improved for this long "
-               "starts again from a fresh LaCAM* plan (0: never)")
-        ->check(nonnegative());
+               "starts again from a fresh LaCAM* plan and keeps its own trajectories from then "
+               "on (0: never; -1: 2000 with --anytime refine, 0 when the graph search runs "
+               "beside)")
+        ->check(CLI::Range(-1.0, 1e9));
+    add_option(app, "--refiner-restart-budget-ms", c.refiner_restart_budget_ms,
+               "refiner_restart_budget_ms",
+               "--refiner-restart-ms: the fresh plan's LaCAM* budget (-1: min(600, 2% of the "
+               "limit) / the helpers)")
+        ->check(CLI::Range(-1.0, 1e9));
     add_option(app, "--refiner-adopt-after-ms", c.refiner_adopt_after_ms, "refiner_adopt_after_ms",
                "several helpers, each its own copy: a helper adopts another's better plan only "
                "once its own has not improved for this long (0: at once)")

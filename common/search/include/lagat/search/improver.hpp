@@ -58,6 +58,7 @@ class Improver {
   void stop();  // signals and joins; idempotent
   long long refine_steps() const { return refine_steps_; }
   long long recursive_calls() const { return recursive_calls_; }
+  long long refine_restarts() const { return refine_restarts_; }  // fresh trajectories begun
   long long shared_conflicts() const;  // commits refused on the shared incumbent
 
  private:
@@ -77,7 +78,7 @@ class Improver {
   std::vector<std::thread> threads_;
   std::atomic<bool> stop_{false};
   std::atomic<bool> pending_{false};
-  std::atomic<long long> refine_steps_{0}, recursive_calls_{0};
+  std::atomic<long long> refine_steps_{0}, recursive_calls_{0}, refine_restarts_{0};
   mutable std::mutex mu_;
   Solution best_;
   int best_loss_ = 0;

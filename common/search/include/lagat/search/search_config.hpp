@@ -94,8 +94,13 @@ struct SearchConfig {
   int refiner_perturb_after = RefinerConfig{}.perturb_after;
   // With --anytime refine: a helper whose own trajectory has not improved for this
   // long (ms; 0: never) starts again from a fresh LaCAM* plan of the instance (a
-  // recursive call from the starts), keeping the best plan it has seen.
-  double refiner_restart_ms = 0;
+  // recursive call from the starts), keeping the best plan it has seen, and from then
+  // on keeps its own trajectories (no adopting). -1 (the default): 2000 when the
+  // helpers refine alone (AnytimeMode::kRefine), 0 when the graph search runs beside.
+  double refiner_restart_ms = -1;
+  // ... the fresh plan's budget (ms): LaCAM* from the starts for this long (no solution in
+  // it: the trajectory goes on); -1: min(600, 2% of the time limit) / the helpers.
+  double refiner_restart_budget_ms = -1;
   // Several helpers, each its own copy (SoC phase): a helper adopts a better plan another
   // posted only once its own trajectory has not improved for this long (ms); 0: at once.
   double refiner_adopt_after_ms = 0;

@@ -36,6 +36,7 @@ struct SearchResult {
   long long refine_steps = 0;    // LNS steps run by the helpers
   long long recursive_calls = 0;        // recursive LaCAM* calls run by the helpers
   long long refine_conflicts = 0;       // helpers' LNS steps refused by the shared incumbent
+  long long refine_restarts = 0;        // helpers' trajectories begun again from a fresh plan
   long long graph_restarts = 0;         // fresh graphs after the memory budget (graph_memory_mb)
   long long improvements_applied = 0;   // helper solutions merged into the search graph
   long long guided_nodes = 0;           // nodes the PreferenceProvider guided (model calls)
