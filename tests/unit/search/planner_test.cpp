@@ -198,34 +198,28 @@ TEST(Planner, AutoAnytimeSearchesOnCrowdedInstancesAndRefinesElsewhere) {
   EXPECT_THROW(parse_anytime_mode("lns"), Error);
 }
 
-// --refiner-perturb -1 (the default): every LNS step perturbed when the helpers refine
-// alone, none when the graph search runs beside; a value given stays.
-TEST(Planner, AutoPerturbFollowsTheAnytimeMode) {
+// --refiner-perturb -1 and --refiner-restart-ms -1 (the defaults): every LNS step
+// perturbed and restarts after 2 s without gain when the helpers refine alone, neither
+// when the graph search runs beside; a value given stays.
+TEST(Planner, AutoPerturbAndRestartFollowTheAnytimeMode) {
   const Instance sparse = test::random_instance(16, 16, 0.1, 20, 1);
   const Instance crowded = test::random_instance(12, 12, 0.1, 100, 1);
   const DistTable sparse_dist(sparse), crowded_dist(crowded);
   SearchConfig cfg;
   cfg.threads = 2;
   ASSERT_LT(cfg.refiner_perturb, 0);
-  EXPECT_EQ(Planner(sparse, sparse_dist, cfg, 0).config().refiner_perturb, 1);
-  EXPECT_EQ(Planner(crowded, crowded_dist, cfg, 0).config().refiner_perturb, 0);
-  cfg.refiner_perturb = 0.5;
-  EXPECT_EQ(Planner(crowded, crowded_dist, cfg, 0).config().refiner_perturb, 0.5);
-}
-
-// --refiner-restart-ms -1 (the default): restarts after 2 s without gain when the helpers
-// refine alone, none when the graph search runs beside; a value given stays.
-TEST(Planner, AutoRestartFollowsTheAnytimeMode) {
-  const Instance sparse = test::random_instance(16, 16, 0.1, 20, 1);
-  const Instance crowded = test::random_instance(12, 12, 0.1, 100, 1);
-  const DistTable sparse_dist(sparse), crowded_dist(crowded);
-  SearchConfig cfg;
-  cfg.threads = 2;
   ASSERT_LT(cfg.refiner_restart_ms, 0);
-  EXPECT_EQ(Planner(sparse, sparse_dist, cfg, 0).config().refiner_restart_ms, 2000);
-  EXPECT_EQ(Planner(crowded, crowded_dist, cfg, 0).config().refiner_restart_ms, 0);
+  const SearchConfig refine = Planner(sparse, sparse_dist, cfg, 0).config();
+  const SearchConfig search = Planner(crowded, crowded_dist, cfg, 0).config();
+  EXPECT_EQ(refine.refiner_perturb, 1);
+  EXPECT_EQ(refine.refiner_restart_ms, 2000);
+  EXPECT_EQ(search.refiner_perturb, 0);
+  EXPECT_EQ(search.refiner_restart_ms, 0);
+  cfg.refiner_perturb = 0.5;
   cfg.refiner_restart_ms = 500;
-  EXPECT_EQ(Planner(crowded, crowded_dist, cfg, 0).config().refiner_restart_ms, 500);
+  const SearchConfig given = Planner(crowded, crowded_dist, cfg, 0).config();
+  EXPECT_EQ(given.refiner_perturb, 0.5);
+  EXPECT_EQ(given.refiner_restart_ms, 500);
 }
 
 TEST(Planner, RecursiveHelpersWithEitherGenerationGiveValidSolutions) {
