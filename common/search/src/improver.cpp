@@ -279,11 +279,13 @@ class Improver::Helper {
   // Restarts (refine_only, SoC phase, own session): the trajectory has not improved
   // for refiner_restart_ms, and there is time for a new one to get somewhere: twice
   // that, and as long as the present basin took to its last gain (a plan still going
-  // down late in the limit, as on the dense 128-agent maps, is not given up).
+  // down late in the limit, as on the dense 128-agent maps, is not given up). A helper
+  // whose restart found no plan in its budget does not try again: where a first solution
+  // takes longer than that (den520d with 800 agents: seconds), every try is lost time.
   bool restart_due() const {
     const double ms = o_.cfg_.refiner_restart_ms;
-    if (ms <= 0 || !o_.refine_only_ || objective_ != Objective::kSoc || shared_ != nullptr ||
-        !o_.recursive_)
+    if (ms <= 0 || restart_failed_ || !o_.refine_only_ || objective_ != Objective::kSoc ||
+        shared_ != nullptr || !o_.recursive_)
       return false;
     const double now = deadline_.elapsed_ms();
     const double converged_in = basin_gain_ms_ - basin_started_ms_;
@@ -303,7 +305,10 @@ class Improver::Helper {
     Solution fresh = o_.recursive_(o_.ins_.starts, deadline_.sub(budget), rng_(), &o_.stop_);
     ++o_.recursive_calls_;
     trajectory_improved_ms_ = deadline_.elapsed_ms();
-    if (fresh.empty()) return;
+    if (fresh.empty()) {
+      restart_failed_ = true;
+      return;
+    }
     basin_started_ms_ = basin_gain_ms_ = trajectory_improved_ms_;
     ++o_.refine_restarts_;
     restarted_ = true;
@@ -377,6 +382,7 @@ class Improver::Helper {
   // began and when it last lowered the trajectory's cost.
   double basin_started_ms_ = 0, basin_gain_ms_ = 0;
   bool restarted_ = false;
+  bool restart_failed_ = false;  // a restart found no plan in its budget: no more
 };
 
 void Improver::run(int worker, Deadline deadline) { Helper(*this, worker, deadline).run(); }

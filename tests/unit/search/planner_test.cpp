@@ -120,7 +120,7 @@ TEST(Planner, SocObjectiveLowersTheSumOfCosts) {
 // The refinement's other rules (annealing, several orders, independent helpers,
 // restarts from fresh plans, adopting others' plans only after a stall): valid answers,
 // LNS steps made, the SoC profile kept, and the restart rule restarts (not when its fresh
-// plan's budget is too short for any plan).
+// plan's budget is too short for any plan, and then each helper tries only once).
 TEST(Planner, RefinementRulesGiveValidAnswers) {
   const Instance ins = test::random_instance(16, 16, 0.15, 60, 9);
   for (int rule = 0; rule < 6; ++rule) {
@@ -144,7 +144,8 @@ TEST(Planner, RefinementRulesGiveValidAnswers) {
       EXPECT_LE(r.refine_restarts, r.recursive_calls);
     }
     if (rule == 5) {
-      EXPECT_GT(r.recursive_calls, 0);  // it tried, with no time for a plan
+      EXPECT_GT(r.recursive_calls, 0);            // it tried, with no time for a plan
+      EXPECT_LE(r.recursive_calls, cfg.threads);  // once per helper
       EXPECT_EQ(r.refine_restarts, 0);
     }
   }
