@@ -28,6 +28,10 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+# GNU time (Debian's `time`) measures a run's peak RSS from a small parent: a child forked
+# from this Python process starts with its resident set, which wait4's ru_maxrss keeps
+# through exec (a floor of 15-30 MB under every run).
+GNU_TIME = "/usr/bin/time" if os.access("/usr/bin/time", os.X_OK) else None
 PAPER_MAPS = ["dense-warehouse", "dense-room", "dense-maze"]
 PAPER_AGENTS = [64, 96, 128]
 # MovingAI rows: (map, scenario, agents), files under SHARED/maps/movingai.
@@ -216,19 +220,27 @@ def run_one(solver, ins, limit, seed, run_dir, bin_dir, wall_limit):
         if f.is_file():
             f.unlink()
     cmd = solver.command(ins, limit, run_dir, seed)
+    peak_file = run_dir / "peak_rss.kb"
+    launch = [GNU_TIME, "-q", "-f", "%M", "-o", str(peak_file), *cmd] if GNU_TIME else cmd
     t0 = time.monotonic()
     with open(run_dir / "stdout.log", "w") as out, open(run_dir / "stderr.log", "w") as err:
         # ours run from the repository (solve finds its shipped models there)
         cwd = ROOT if solver.kind in OURS else run_dir
-        p = subprocess.Popen(cmd, stdout=out, stderr=err, cwd=cwd, start_new_session=True)
+        p = subprocess.Popen(launch, stdout=out, stderr=err, cwd=cwd, start_new_session=True)
         timer = threading.Timer(wall_limit, lambda: os.killpg(p.pid, signal.SIGKILL))
         timer.start()
         _, status, usage = os.wait4(p.pid, 0)
         timer.cancel()
     wall = time.monotonic() - t0
+    peak_kb, rss_by = usage.ru_maxrss, "wait4"  # at least this process's size (see GNU_TIME)
+    try:
+        peak_kb, rss_by = int(peak_file.read_text().split()[-1]), "time"
+    except (OSError, ValueError, IndexError):
+        pass  # no GNU time, or it was killed with the run
     rec = {"solver": solver.name, "row": ins.row, "instance": ins.id, "seed": seed, "limit_s": limit,
-           "agents": ins.agents, "wall_s": round(wall, 2), "peak_rss_mb": round(usage.ru_maxrss / 1024, 1),
-           "exit": os.waitstatus_to_exitcode(status), "command": cmd, "solved": False}
+           "agents": ins.agents, "wall_s": round(wall, 2), "peak_rss_mb": round(peak_kb / 1024, 1),
+           "peak_rss_by": rss_by, "exit": os.waitstatus_to_exitcode(status), "command": cmd,
+           "solved": False}
     res = run_dir / "result.txt"
     try:
         if solver.kind in ("lns", "tackle") and (run_dir / "paths.txt").is_file():
@@ -445,6 +457,8 @@ def main():
                     jobs.append((s, ins, limit, seed, d))
     todo = [j for j in jobs if not (j[4] / "run.json").is_file()]
     if not a.table_only and todo:
+        if not GNU_TIME:
+            log("no /usr/bin/time (Debian's `time`): peak RSS from wait4, at least this script's own size")
         secs = sum(j[2] for j in todo)
         log(f"{len(todo)} runs to do ({len(jobs) - len(todo)} kept), about {secs / 60:.0f} min of limits")
         done = [0]

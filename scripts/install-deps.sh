@@ -4,6 +4,8 @@
 #   scripts/install-deps.sh            build + test dependencies
 #   scripts/install-deps.sh --slurm    also Slurm and munge (scripts/slurm/local-cluster.sh,
 #                                      tests/cluster/slurm_test.sh, which calls it)
+#   scripts/install-deps.sh --peers    also what bench/peers.sh needs: Boost for MAPF-LNS2
+#                                      and TACKLE, GNU time for peak RSS (docs/peers.md)
 set -euo pipefail
 
 PKGS=(
@@ -18,8 +20,9 @@ PKGS=(
 )
 case "${1:-}" in
   --slurm) PKGS=(slurmctld slurmd slurm-client munge) ;;
+  --peers) PKGS+=(libboost-program-options-dev libboost-filesystem-dev libboost-system-dev time) ;;
   "") ;;
-  *) echo "usage: $0 [--slurm]" >&2; exit 64 ;;
+  *) echo "usage: $0 [--slurm|--peers]" >&2; exit 64 ;;
 esac
 
 missing=()
