@@ -30,7 +30,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 # GNU time (Debian's `time`) measures a run's peak RSS from a small parent: a child forked
 # from this Python process starts with its resident set, which wait4's ru_maxrss keeps
-# through exec (a floor of 15-30 MB under every run).
+# through exec (a floor of 15-33 MB under every run, as measured beside docs/peers.md).
 GNU_TIME = "/usr/bin/time" if os.access("/usr/bin/time", os.X_OK) else None
 PAPER_MAPS = ["dense-warehouse", "dense-room", "dense-maze"]
 PAPER_AGENTS = [64, 96, 128]
