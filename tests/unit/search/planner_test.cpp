@@ -131,6 +131,9 @@ TEST(Planner, RefinementRulesGiveValidAnswers) {
     cfg.refiner_orders = rule == 1 ? 3 : 1;
     cfg.refiner_independent = rule == 2;
     cfg.refiner_restart_ms = rule == 3 || rule == 5 ? 50 : 0;
+    // rule 3: a budget that a fresh plan of this instance meets in a sanitizer build too
+    // (the default, 2% of the limit, is 12 ms here, and one failed try ends the restarts)
+    if (rule == 3) cfg.refiner_restart_budget_ms = 200;
     if (rule == 5) cfg.refiner_restart_budget_ms = 0;
     cfg.refiner_adopt_after_ms = rule == 4 ? 100 : 0;
     const auto r = solve_lacam(ins, cfg, 4, Deadline(600));
