@@ -18,7 +18,10 @@ namespace lagat {
 
 class EncoderCache {
  public:
-  static constexpr size_t kDefaultCapacity = 16384;  // ~44 MB for MAGAT*'s 484 -> 192 floats
+  // ~11 MB for MAGAT*'s 484 -> 192 floats. Hits come from the last few nodes (agents that
+  // waited): on dense-warehouse 128 a ring of 1024, 4096 or 16384 hits 36-44% alike, and
+  // 16384 (44 MB) put `solve` over 2x lacam3's peak memory (docs/peers.md, "Memory").
+  static constexpr size_t kDefaultCapacity = 4096;
   explicit EncoderCache(size_t capacity = kDefaultCapacity);
 
   // Sizes of a key (observation) and a value (encoding), fixed by the first
