@@ -359,9 +359,12 @@ void Planner::start_search(const Deadline& deadline) {
   update_checkpoints(deadline.elapsed_ms());
   root_ = create_node(Config(ins_.starts), nullptr);
   open_.push_front(root_);
-  if (cfg_.scatter && !deadline.expired()) {
-    scatter_ = std::make_unique<Scatter>(ins_, dist_, cfg_.scatter_margin, mix_seed(seed_, 3));
-    scatter_->build(deadline.sub(deadline.remaining_ms() / 2));
+  if (cfg_.scatter && hooks_.scatter != nullptr) {
+    scatter_ = hooks_.scatter;
+  } else if (cfg_.scatter && !deadline.expired()) {
+    auto scatter = std::make_shared<Scatter>(ins_, dist_, cfg_.scatter_margin, mix_seed(seed_, 3));
+    scatter->build(deadline.sub(deadline.remaining_ms() / 2));
+    scatter_ = std::move(scatter);
     if (cfg_.depth == 0)
       spdlog::debug("search: scatter done at {:.0f} ms, {} collisions", deadline.elapsed_ms(),
                     scatter_->collisions());
@@ -378,7 +381,7 @@ void Planner::start_search(const Deadline& deadline) {
   sample_f_.assign(cfg_.pibt_num, INT_MAX);
   if (cfg_.unguided_rival && hooks_.preference != nullptr && initial_.empty() &&
       !deadline.expired()) {
-    rival_ = std::make_unique<UnguidedRival>(ins_, dist_, seed_, cfg_.rival_scatter);
+    rival_ = std::make_unique<UnguidedRival>(ins_, dist_, seed_, cfg_.rival_scatter, scatter_);
     rival_->start(deadline);
   }
 }

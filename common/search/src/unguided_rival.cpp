@@ -17,8 +17,8 @@ SearchConfig UnguidedRival::config(bool scatter) {
 }
 
 UnguidedRival::UnguidedRival(const Instance& ins, const DistTable& dist, uint64_t seed,
-                             bool scatter)
-    : ins_(ins), dist_(dist), seed_(seed), scatter_(scatter) {}
+                             bool scatter, std::shared_ptr<const Scatter> paths)
+    : ins_(ins), dist_(dist), seed_(seed), scatter_(scatter), paths_(std::move(paths)) {}
 
 UnguidedRival::~UnguidedRival() { stop(); }
 
@@ -27,6 +27,7 @@ void UnguidedRival::start(const Deadline& deadline) {
     PlannerHooks hooks;
     hooks.cancel = &cancel_;
     hooks.progress = &progress_;
+    hooks.scatter = paths_;
     try {
       Planner planner(ins_, dist_, config(scatter_), seed_, hooks);
       result_ = planner.solve(deadline);

@@ -174,6 +174,34 @@ TEST(UnguidedRival, MergesVanillaLacamsSolutionAsTheFirstOne) {
   }
 }
 
+// With scatter on both sides the rival plans with its guided planner's space-utilisation
+// paths, not its own: here the guided planner's are built with margin 0 and the rival's
+// own would have UnguidedRival::config's margin, so its search is that of vanilla LaCAM
+// with margin-0 hints (and not that with its own margin).
+TEST(UnguidedRival, SharesTheGuidedPlannersScatter) {
+  const Instance ins = test::random_instance(16, 16, 0.2, 60, 2);
+  SearchConfig shared_margin = UnguidedRival::config(true);
+  shared_margin.scatter_margin = 0;
+  const auto with_shared = solve_lacam(ins, shared_margin, 4, Deadline());
+  const auto with_own = solve_lacam(ins, UnguidedRival::config(true), 4, Deadline());
+  ASSERT_TRUE(with_shared.solved() && with_own.solved());
+  ASSERT_NE(with_shared.iterations, with_own.iterations);  // the margin matters here
+
+  StayProvider provider;
+  PlannerHooks hooks;
+  hooks.preference = &provider;
+  SearchConfig cfg = single();
+  cfg.scatter = cfg.rival_scatter = cfg.unguided_rival = true;
+  cfg.scatter_margin = 0;
+  const DistTable dist(ins);
+  Planner planner(ins, dist, cfg, 4, hooks);
+  const auto r = planner.solve(Deadline());
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.first_from, FirstSolutionFrom::kRival);
+  EXPECT_EQ(r.rival_iterations, with_shared.iterations);
+  EXPECT_EQ(r.rival_nodes, with_shared.high_level_nodes);
+}
+
 TEST(UnguidedRival, NeedsAPreferenceAndTheSwitch) {
   const Instance ins = test::random_instance(10, 10, 0.1, 6, 5);
   SearchConfig cfg = single();

@@ -62,6 +62,10 @@ struct PlannerHooks {
   std::atomic<long long>* progress = nullptr;  // set to the iteration count as each starts
   // Guides the helpers' recursive calls (empty: unguided, as lacam3's).
   RecursiveGuideFactory recursive_guide;
+  // Space-utilisation paths already built for these starts, used instead of building
+  // them when cfg.scatter is on (the unguided rival shares its guided planner's: on
+  // ost003d with 800 agents they take seconds). nullptr: built by the planner.
+  std::shared_ptr<const Scatter> scatter;
 };
 
 class Planner {
@@ -133,7 +137,7 @@ class Planner {
   PlannerHooks hooks_;
   std::mt19937_64 rng_;
   std::vector<const int*> rows_;
-  std::unique_ptr<Scatter> scatter_;
+  std::shared_ptr<const Scatter> scatter_;
   std::vector<std::unique_ptr<Pibt>> pibts_;
   std::vector<Config> samples_;
   std::vector<int> sample_f_;

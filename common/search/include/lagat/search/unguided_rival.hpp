@@ -11,10 +11,12 @@
 // constraints) never wait.
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <thread>
 
 #include "lagat/mapf/dist_table.hpp"
 #include "lagat/mapf/instance.hpp"
+#include "lagat/search/scatter.hpp"
 #include "lagat/search/search_config.hpp"
 #include "lagat/search/search_result.hpp"
 #include "lagat/util/deadline.hpp"
@@ -28,8 +30,10 @@ class UnguidedRival {
   // `scatter`: with the expert's space-utilisation hints.
   static SearchConfig config(bool scatter = false);
 
-  // `ins` and `dist` (ins.goals' cost-to-go) must outlive the rival.
-  UnguidedRival(const Instance& ins, const DistTable& dist, uint64_t seed, bool scatter = false);
+  // `ins` and `dist` (ins.goals' cost-to-go) must outlive the rival. With `scatter` on,
+  // `paths` (the guided planner's, built for ins.starts) are the hints, else it builds its own.
+  UnguidedRival(const Instance& ins, const DistTable& dist, uint64_t seed, bool scatter = false,
+                std::shared_ptr<const Scatter> paths = nullptr);
   ~UnguidedRival();  // stop()
   UnguidedRival(const UnguidedRival&) = delete;
   UnguidedRival& operator=(const UnguidedRival&) = delete;
@@ -51,6 +55,7 @@ class UnguidedRival {
   const DistTable& dist_;
   uint64_t seed_;
   bool scatter_;
+  std::shared_ptr<const Scatter> paths_;
   std::thread thread_;
   std::atomic<bool> cancel_{false};
   std::atomic<bool> finished_{false};
