@@ -360,6 +360,25 @@ def paired_to(records, ref, names, limit, seed=0):
 
 
 # ---------------------------------------------------------------- main
+def run_order(todo, solvers, interleave):
+    """The jobs (solver, instance, limit, seed, dir) as batches of (multi-threaded runs, made one
+    after another; single-threaded runs, made up to --jobs at once). Solver by solver: one batch,
+    its multi-threaded runs in table order (an interrupted call leaves whole columns).
+    Interleaved: a batch per limit, instance and seed, its multi-threaded runs in table order and
+    reversed in the next batch, so a machine whose speed drifts slows every solver alike."""
+    def batch(jobs, reverse=False):
+        multi = sorted((j for j in jobs if not j[0].single_thread), key=lambda j: solvers.index(j[0]),
+                       reverse=reverse)
+        return multi, [j for j in jobs if j[0].single_thread]
+
+    if not interleave:
+        return [batch(todo)]
+    groups = {}
+    for j in todo:
+        groups.setdefault((j[2], j[1].id, j[3]), []).append(j)
+    return [batch(g, reverse=k % 2 == 1) for k, g in enumerate(groups.values())]
+
+
 def main():
     ap = argparse.ArgumentParser(
         prog="bench/peers.sh", description=__doc__.split("\n\n")[0],
@@ -390,6 +409,10 @@ def main():
     ap.add_argument("--jobs", type=int, default=1,
                     help="single-threaded runs at once (lns, tackle, NAME with `--search-threads 1`); "
                          "multi-threaded runs always run alone [%(default)s]")
+    ap.add_argument("--interleave", action="store_true",
+                    help="run instance by instance (every solver on one instance and seed, then the "
+                         "next) instead of solver by solver, so a machine whose speed drifts during "
+                         "the call slows all solvers alike (paired ablations)")
     ap.add_argument("--fresh", default="", help="solvers whose runs are dropped and run again")
     ap.add_argument("--table-only", action="store_true", help="print the table of what has run")
     ap.add_argument("--paired", default="", metavar="REF",
@@ -471,13 +494,11 @@ def main():
                     else f"unsolved ({rec.get('problem') or rec.get('check') or 'exit ' + str(rec['exit'])})")
             log(f"[{done[0]}/{len(todo)}] {s.name} {limit}s {d.name}: {what}, {rec['peak_rss_mb']:.0f} MB")
 
-        single = [j for j in todo if j[0].single_thread]
-        # solver by solver, in table order (an interrupted call leaves whole columns)
-        multi = sorted((j for j in todo if not j[0].single_thread), key=lambda j: solvers.index(j[0]))
-        for j in multi:
-            go(j)
-        with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
-            list(pool.map(go, single))
+        for multi, single in run_order(todo, solvers, a.interleave):
+            for j in multi:
+                go(j)
+            with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
+                list(pool.map(go, single))
 
     records = []
     for s, ins, limit, _, d in jobs:

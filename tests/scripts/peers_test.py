@@ -108,6 +108,32 @@ class Commands(unittest.TestCase):
             self.assertEqual(cmd[cmd.index(flag) + 1], "3", (kind, cmd))
 
 
+class RunOrder(unittest.TestCase):
+    def jobs(self):
+        a, b = peers.Solver("a", "expert"), peers.Solver("b", "expert")
+        one = peers.Solver("one", "expert", flags=("--search-threads", "1"), single_thread=True)
+        ins = [peers.Instance("r", i, peers.Path("m.map"), peers.Path(i + ".scen"), 4) for i in ("x", "y")]
+        todo = [(s, i, 10, seed, None) for i in ins for seed in (0, 1) for s in (a, b, one)]
+        return [a, b, one], todo
+
+    @staticmethod
+    def names(batches):
+        return [([f"{j[0].name}:{j[1].id}{j[3]}" for j in m], [f"{j[0].name}:{j[1].id}{j[3]}" for j in s])
+                for m, s in batches]
+
+    def test_solver_by_solver_is_one_batch_with_whole_columns(self):
+        solvers, todo = self.jobs()
+        self.assertEqual(self.names(peers.run_order(todo, solvers, False)),
+                         [(["a:x0", "a:x1", "a:y0", "a:y1", "b:x0", "b:x1", "b:y0", "b:y1"],
+                           ["one:x0", "one:x1", "one:y0", "one:y1"])])
+
+    def test_interleaved_runs_each_instance_and_seed_in_turn_alternating_the_order(self):
+        solvers, todo = self.jobs()
+        self.assertEqual(self.names(peers.run_order(todo, solvers, True)),
+                         [(["a:x0", "b:x0"], ["one:x0"]), (["b:x1", "a:x1"], ["one:x1"]),
+                          (["a:y0", "b:y0"], ["one:y0"]), (["b:y1", "a:y1"], ["one:y1"])])
+
+
 class Cli(unittest.TestCase):
     def test_missing_binaries_are_a_clear_error(self):
         with tempfile.TemporaryDirectory() as d:
