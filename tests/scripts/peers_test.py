@@ -118,8 +118,9 @@ class RunOrder(unittest.TestCase):
 
     @staticmethod
     def names(batches):
-        return [([f"{j[0].name}:{j[1].id}{j[3]}" for j in m], [f"{j[0].name}:{j[1].id}{j[3]}" for j in s])
-                for m, s in batches]
+        def name(jobs):
+            return [f"{s.name}:{ins.id}{seed}" for s, ins, _, seed, _ in jobs]
+        return [(name(m), name(s)) for m, s in batches]
 
     def test_solver_by_solver_is_one_batch_with_whole_columns(self):
         solvers, todo = self.jobs()
