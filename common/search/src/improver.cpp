@@ -88,6 +88,12 @@ void Improver::stop() {
   threads_.clear();
 }
 
+std::vector<int> race_round_sizes(int starts) {
+  std::vector<int> sizes;
+  for (int n = starts; n > 1; n = (n + 1) / 2) sizes.push_back(n);
+  return sizes;
+}
+
 double recursive_share(const SearchConfig& cfg, const HelperYield& y) {
   if (!cfg.recursive_adaptive || y.recursive_ms <= 0 || y.refine_ms <= 0) return cfg.recursive_rate;
   // Loss removed per ms; the +1 keeps a kind that has removed nothing yet in play.
@@ -198,7 +204,7 @@ class Improver::Helper {
   // trajectory improved less than that long ago.
   bool keeps_own_trajectory() const {
     if (!have_local_ || objective_ != Objective::kSoc) return false;
-    if (o_.cfg_.refiner_independent || restarted_) return true;
+    if (o_.cfg_.refiner_independent || restarted_ || racing()) return true;
     const double ms = o_.cfg_.refiner_adopt_after_ms;
     return ms > 0 && deadline_.elapsed_ms() - trajectory_improved_ms_ < ms;
   }
@@ -254,6 +260,7 @@ class Improver::Helper {
     const double t0 = deadline_.elapsed_ms();
     if (shared_ != nullptr) shared_->sync(session_.get(), &shared_seen_);
     set_temperature();
+    if (race_turn_over()) return next_race_turn();
     if (restart_due()) return restart();
     LnsStepResult res = session_->step(rng_, stop_);
     ++o_.refine_steps_;
@@ -284,26 +291,35 @@ class Improver::Helper {
   // takes longer than that (den520d with 800 agents: seconds), every try is lost time.
   bool restart_due() const {
     const double ms = o_.cfg_.refiner_restart_ms;
-    if (ms <= 0 || restart_failed_ || !o_.refine_only_ || objective_ != Objective::kSoc ||
-        shared_ != nullptr || !o_.recursive_)
-      return false;
+    if (ms <= 0 || restart_failed_ || !fresh_plans_allowed() || racing()) return false;
     const double now = deadline_.elapsed_ms();
     const double converged_in = basin_gain_ms_ - basin_started_ms_;
     return now - trajectory_improved_ms_ >= ms &&
            deadline_.remaining_ms() >= std::max(2 * ms, converged_in);
   }
 
-  // A fresh plan of the instance (a recursive LaCAM* call from the starts, a short
-  // budget), refined from now on; the best plan seen stays in local_.
-  void restart() {
-    if (unposted_) post_local();
+  // Restarts and the start race draw fresh plans: refine_only, the SoC phase, the
+  // helper's own session.
+  bool fresh_plans_allowed() const {
+    return o_.refine_only_ && objective_ == Objective::kSoc && shared_ == nullptr && o_.recursive_;
+  }
+
+  // A fresh plan of the instance: a recursive LaCAM* call from the starts with the
+  // restart budget; empty when it finds none in it.
+  Solution fresh_plan() {
     const double b = o_.cfg_.refiner_restart_budget_ms;
     // The default: 600 ms (at most 2% of the limit) shared by the helpers, whose
     // restarts' graphs may be in memory at once.
     const double budget =
         b >= 0 ? b : std::min(600.0, 0.02 * deadline_.limit_ms()) / std::max(1, o_.helpers_);
-    Solution fresh = o_.recursive_(o_.ins_.starts, deadline_.sub(budget), rng_(), &o_.stop_);
     ++o_.recursive_calls_;
+    return o_.recursive_(o_.ins_.starts, deadline_.sub(budget), rng_(), &o_.stop_);
+  }
+
+  // A fresh plan of the instance, refined from now on; the best plan seen stays in local_.
+  void restart() {
+    if (unposted_) post_local();
+    Solution fresh = fresh_plan();
     trajectory_improved_ms_ = deadline_.elapsed_ms();
     if (fresh.empty()) {
       restart_failed_ = true;
@@ -319,6 +335,75 @@ class Improver::Helper {
       local_cost_ = trajectory_cost_;
       unposted_ = true;
     }
+  }
+
+  // The start race (refiner_race_starts > 1): successive halving over the helper's first
+  // plan and fresh ones. A round gives each candidate left an equal turn of
+  // refiner_race_share of the limit / the rounds; at its end the better half (rounded up)
+  // go on to the next. race_ holds each candidate's plan as its last turn left it.
+  bool racing() const { return race_on_; }
+  bool race_turn_over() {
+    if (race_done_ || o_.cfg_.refiner_race_starts < 2) return false;
+    if (!fresh_plans_allowed()) return false;
+    const double now = deadline_.elapsed_ms();
+    if (!race_on_) {  // the first turn: the plan the helper has now
+      race_on_ = true;
+      race_turn_from_ms_ = now;
+      race_round_size_ = o_.cfg_.refiner_race_starts;
+      race_rounds_ = static_cast<int>(race_round_sizes(race_round_size_).size());
+      return false;
+    }
+    const double turn_ms =
+        o_.cfg_.refiner_race_share * deadline_.limit_ms() / (race_rounds_ * race_round_size_);
+    return now - race_turn_from_ms_ >= turn_ms;
+  }
+
+  void next_race_turn() {
+    RaceEntry done{session_->solution(), session_->cost()};
+    if (race_at_ < race_.size())
+      race_[race_at_] = std::move(done);
+    else
+      race_.push_back(std::move(done));
+    ++race_at_;
+    if (race_at_ == static_cast<size_t>(race_round_size_)) {  // the round is over
+      std::stable_sort(race_.begin(), race_.end(),
+                       [](const RaceEntry& a, const RaceEntry& b) { return a.cost < b.cost; });
+      race_round_size_ = (race_round_size_ + 1) / 2;
+      race_.resize(race_round_size_);
+      race_at_ = 0;
+      if (race_round_size_ == 1) return end_race();
+    }
+    if (race_at_ < race_.size()) {
+      session_->reset(race_[race_at_].plan);
+    } else {  // the first round draws its candidates as it goes
+      Solution fresh = fresh_plan();
+      if (fresh.empty()) return end_race();  // no plan in the budget: race what there is
+      session_->reset(fresh);
+    }
+    take_if_best();
+    race_turn_from_ms_ = deadline_.elapsed_ms();
+  }
+
+  // The race's best plan becomes the helper's trajectory (adopting goes on from here).
+  void end_race() {
+    std::stable_sort(race_.begin(), race_.end(),
+                     [](const RaceEntry& a, const RaceEntry& b) { return a.cost < b.cost; });
+    session_->reset(race_.front().plan);
+    race_.clear();
+    race_on_ = false;
+    race_done_ = true;
+    take_if_best();
+    if (!best_kept_in_local() && session_->cost() == local_cost_) local_ = session_->solution();
+    trajectory_cost_ = session_->cost();
+    trajectory_improved_ms_ = basin_started_ms_ = basin_gain_ms_ = deadline_.elapsed_ms();
+  }
+
+  // The session's plan, just reset, when it is better than the best the helper has.
+  void take_if_best() {
+    if (session_->cost() >= local_cost_) return;
+    local_ = session_->solution();
+    local_cost_ = session_->cost();
+    unposted_ = true;
   }
 
   // Annealing (SoC phase, own session): sets this step's temperature, T0 falling
@@ -338,7 +423,7 @@ class Improver::Helper {
   // Annealing and restarts move the session off the best plan it found, so the best is
   // copied into local_ as it is found; otherwise local_ is the session's plan, taken
   // when posted.
-  bool best_kept_in_local() const { return annealing() || restarted_; }
+  bool best_kept_in_local() const { return annealing() || restarted_ || racing(); }
 
   // Posts the helper's solution (the session's paths when it is ahead of `local_`;
   // annealing keeps its best in `local_` as it finds it).
@@ -383,6 +468,17 @@ class Improver::Helper {
   double basin_started_ms_ = 0, basin_gain_ms_ = 0;
   bool restarted_ = false;
   bool restart_failed_ = false;  // a restart found no plan in its budget: no more
+  // The start race: the candidates' plans and costs, the one whose turn it is, the
+  // round's size, the rounds and when the turn began.
+  struct RaceEntry {
+    Solution plan;
+    int cost = 0;
+  };
+  std::vector<RaceEntry> race_;
+  size_t race_at_ = 0;
+  int race_round_size_ = 0, race_rounds_ = 0;
+  double race_turn_from_ms_ = 0;
+  bool race_on_ = false, race_done_ = false;
 };
 
 void Improver::run(int worker, Deadline deadline) { Helper(*this, worker, deadline).run(); }

@@ -39,6 +39,8 @@ namespace {
   X(refiner_restart_ms)               \
   X(refiner_restart_budget_ms)        \
   X(refiner_adopt_after_ms)           \
+  X(refiner_race_starts)              \
+  X(refiner_race_share)               \
   X(recursive_rate)                   \
   X(recursive_time_limit_ms)          \
   X(recursive_time_share)             \

@@ -49,5 +49,15 @@ TEST(RecursiveShare, AMaximumBelowTheRateKeepsTheRate) {
   EXPECT_DOUBLE_EQ(recursive_share(cfg, y), 0.5);
 }
 
+// The start race halves its candidates (rounded up) until one is left.
+TEST(RaceRoundSizes, HalvesTheCandidatesUntilOneIsLeft) {
+  EXPECT_TRUE(race_round_sizes(0).empty());
+  EXPECT_TRUE(race_round_sizes(1).empty());
+  EXPECT_EQ(race_round_sizes(2), (std::vector<int>{2}));
+  EXPECT_EQ(race_round_sizes(4), (std::vector<int>{4, 2}));
+  EXPECT_EQ(race_round_sizes(5), (std::vector<int>{5, 3, 2}));
+  EXPECT_EQ(race_round_sizes(8), (std::vector<int>{8, 4, 2}));
+}
+
 }  // namespace
 }  // namespace lagat

@@ -118,12 +118,13 @@ TEST(Planner, SocObjectiveLowersTheSumOfCosts) {
 }
 
 // The refinement's other rules (annealing, several orders, independent helpers,
-// restarts from fresh plans, adopting others' plans only after a stall): valid answers,
-// LNS steps made, the SoC profile kept, and the restart rule restarts (not when its fresh
-// plan's budget is too short for any plan, and then each helper tries only once).
+// restarts from fresh plans, adopting others' plans only after a stall, the start race):
+// valid answers, LNS steps made, the SoC profile kept, and the restart rule restarts (not
+// when its fresh plan's budget is too short for any plan, and then each helper tries only
+// once); the race draws fresh plans.
 TEST(Planner, RefinementRulesGiveValidAnswers) {
   const Instance ins = test::random_instance(16, 16, 0.15, 60, 9);
-  for (int rule = 0; rule < 6; ++rule) {
+  for (int rule = 0; rule < 7; ++rule) {
     SearchConfig cfg;
     cfg.threads = 2;
     cfg.anytime = AnytimeMode::kRefine;
@@ -136,6 +137,11 @@ TEST(Planner, RefinementRulesGiveValidAnswers) {
     if (rule == 3) cfg.refiner_restart_budget_ms = 200;
     if (rule == 5) cfg.refiner_restart_budget_ms = 0;
     cfg.refiner_adopt_after_ms = rule == 4 ? 100 : 0;
+    if (rule == 6) {
+      cfg.refiner_race_starts = 4;
+      cfg.refiner_race_share = 0.5;
+      cfg.refiner_restart_budget_ms = 60;
+    }
     const auto r = solve_lacam(ins, cfg, 4, Deadline(600));
     ASSERT_TRUE(r.solved()) << rule;
     EXPECT_FALSE(find_violation(ins, r.solution)) << rule;
@@ -145,6 +151,9 @@ TEST(Planner, RefinementRulesGiveValidAnswers) {
       EXPECT_GT(r.recursive_calls, 0);  // it restarted at least once
       EXPECT_GT(r.refine_restarts, 0);
       EXPECT_LE(r.refine_restarts, r.recursive_calls);
+    }
+    if (rule == 6) {
+      EXPECT_GT(r.recursive_calls, 0);  // the race's fresh plans
     }
     if (rule == 5) {
       EXPECT_GT(r.recursive_calls, 0);            // it tried, with no time for a plan

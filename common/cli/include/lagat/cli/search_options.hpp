@@ -131,6 +131,14 @@ class SearchOptionFlags {
                "several helpers, each its own copy: a helper adopts another's better plan only "
                "once its own has not improved for this long (0: at once)")
         ->check(nonnegative());
+    add_option(app, "--refiner-race-starts", c.refiner_race_starts, "refiner_race_starts",
+               "--anytime refine: each helper races its first plan and this many minus one "
+               "fresh LaCAM* plans by successive halving, then refines the winner (0, 1: no race)")
+        ->check(nonnegative());
+    add_option(app, "--refiner-race-share", c.refiner_race_share, "refiner_race_share",
+               "--refiner-race-starts: share of the limit the race takes (its rounds take equal "
+               "shares)")
+        ->check(CLI::Range(0.0, 1.0));
     add_option(app, "--refiner-perturb", c.refiner_perturb, "refiner_perturb",
                "LNS: share of steps that first block one point (a wait) of a member's old path, "
                "so the group cannot come back unchanged (-1: 1 with --anytime refine, 0 "

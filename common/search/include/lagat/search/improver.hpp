@@ -35,6 +35,10 @@ struct HelperYield {
 // of the loss removed per ms, clamped to [recursive_rate, recursive_rate_max].
 double recursive_share(const SearchConfig& cfg, const HelperYield& yield);
 
+// The start race's rounds (SearchConfig::refiner_race_starts): the candidates each round
+// refines, the better half (rounded up) going on, until one is left; {} for 0 or 1 start.
+std::vector<int> race_round_sizes(int starts);
+
 class Improver {
  public:
   // Solves from `start` to the goals within `deadline`; empty when it fails.

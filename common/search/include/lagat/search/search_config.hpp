@@ -104,6 +104,14 @@ struct SearchConfig {
   // Several helpers, each its own copy (SoC phase): a helper adopts a better plan another
   // posted only once its own trajectory has not improved for this long (ms); 0: at once.
   double refiner_adopt_after_ms = 0;
+  // With --anytime refine: the start race. Each helper's first plan and
+  // refiner_race_starts - 1 fresh LaCAM* plans (recursive calls from the starts, each with
+  // refiner_restart_budget_ms's budget) are refined by successive halving: every round
+  // refines each candidate left for an equal share of refiner_race_share of the limit,
+  // then keeps the better half, until one is left, which the helper goes on refining.
+  // 0 or 1: no race (the helper refines its first plan).
+  int refiner_race_starts = 0;
+  double refiner_race_share = 0.2;
   double recursive_rate = 0.2;            // share of helper time spent in recursive LaCAM* calls
   double recursive_time_limit_ms = 1000;  // budget of one recursive call, at most ...
   // ... this share of the whole time limit (lagat's addition: a recursive call runs
