@@ -330,11 +330,7 @@ class Improver::Helper {
     restarted_ = true;
     session_->reset(fresh);
     trajectory_cost_ = session_->cost();
-    if (trajectory_cost_ < local_cost_) {
-      local_ = std::move(fresh);
-      local_cost_ = trajectory_cost_;
-      unposted_ = true;
-    }
+    take_if_best();
   }
 
   // The start race (refiner_race_starts > 1): successive halving over the helper's first
@@ -366,8 +362,7 @@ class Improver::Helper {
       race_.push_back(std::move(done));
     ++race_at_;
     if (race_at_ == static_cast<size_t>(race_round_size_)) {  // the round is over
-      std::stable_sort(race_.begin(), race_.end(),
-                       [](const RaceEntry& a, const RaceEntry& b) { return a.cost < b.cost; });
+      std::stable_sort(race_.begin(), race_.end(), RaceEntry::lower_cost);
       race_round_size_ = (race_round_size_ + 1) / 2;
       race_.resize(race_round_size_);
       race_at_ = 0;
@@ -386,19 +381,17 @@ class Improver::Helper {
 
   // The race's best plan becomes the helper's trajectory (adopting goes on from here).
   void end_race() {
-    std::stable_sort(race_.begin(), race_.end(),
-                     [](const RaceEntry& a, const RaceEntry& b) { return a.cost < b.cost; });
-    session_->reset(race_.front().plan);
+    session_->reset(std::min_element(race_.begin(), race_.end(), RaceEntry::lower_cost)->plan);
     race_.clear();
     race_on_ = false;
     race_done_ = true;
-    take_if_best();
-    if (!best_kept_in_local() && session_->cost() == local_cost_) local_ = session_->solution();
+    take_if_best();  // from now on local_ is the session's plan, taken when posted
     trajectory_cost_ = session_->cost();
     trajectory_improved_ms_ = basin_started_ms_ = basin_gain_ms_ = deadline_.elapsed_ms();
   }
 
-  // The session's plan, just reset, when it is better than the best the helper has.
+  // The session's plan, just reset (a restart, a race turn), when it is better than the
+  // best the helper has.
   void take_if_best() {
     if (session_->cost() >= local_cost_) return;
     local_ = session_->solution();
@@ -473,6 +466,7 @@ class Improver::Helper {
   struct RaceEntry {
     Solution plan;
     int cost = 0;
+    static bool lower_cost(const RaceEntry& a, const RaceEntry& b) { return a.cost < b.cost; }
   };
   std::vector<RaceEntry> race_;
   size_t race_at_ = 0;
