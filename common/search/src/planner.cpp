@@ -44,6 +44,10 @@ Planner::Planner(const Instance& ins, const DistTable& dist, const SearchConfig&
   if (cfg_.refiner_perturb < 0) cfg_.refiner_perturb = cfg_.anytime == AnytimeMode::kRefine ? 1 : 0;
   if (cfg_.refiner_restart_ms < 0)
     cfg_.refiner_restart_ms = cfg_.anytime == AnytimeMode::kRefine ? 2000 : 0;
+  if (cfg_.refiner_race_starts < 0) {
+    const int helpers = cfg_.refiner_num > 0 ? cfg_.refiner_num : run_threads(cfg_);
+    cfg_.refiner_race_starts = cfg_.anytime == AnytimeMode::kRefine && helpers >= 2 ? 4 : 0;
+  }
   if (cfg_.depth == 0 && cfg_.refiner_seed_rule == SeedRule::kLearned) choose_seed_prior();
   rows_.resize(ins.num_agents());
   for (int i = 0; i < ins.num_agents(); ++i) rows_[i] = dist.table(i).data();

@@ -137,6 +137,7 @@ TEST(Planner, RefinementRulesGiveValidAnswers) {
     if (rule == 3) cfg.refiner_restart_budget_ms = 200;
     if (rule == 5) cfg.refiner_restart_budget_ms = 0;
     cfg.refiner_adopt_after_ms = rule == 4 ? 100 : 0;
+    cfg.refiner_race_starts = 0;  // each rule alone: no race but in rule 6
     if (rule == 6) {
       cfg.refiner_race_starts = 4;
       cfg.refiner_race_share = 0.5;
@@ -211,9 +212,10 @@ TEST(Planner, AutoAnytimeSearchesOnCrowdedInstancesAndRefinesElsewhere) {
   EXPECT_THROW(parse_anytime_mode("lns"), Error);
 }
 
-// --refiner-perturb -1 and --refiner-restart-ms -1 (the defaults): every LNS step
-// perturbed and restarts after 2 s without gain when the helpers refine alone, neither
-// when the graph search runs beside; a value given stays.
+// --refiner-perturb -1, --refiner-restart-ms -1 and --refiner-race-starts -1 (the
+// defaults): every LNS step perturbed, restarts after 2 s without gain and a race of
+// four starts when the helpers refine alone (the race only with two or more of them),
+// none of them when the graph search runs beside; a value given stays.
 TEST(Planner, AutoPerturbAndRestartFollowTheAnytimeMode) {
   const Instance sparse = test::random_instance(16, 16, 0.1, 20, 1);
   const Instance crowded = test::random_instance(12, 12, 0.1, 100, 1);
@@ -228,11 +230,20 @@ TEST(Planner, AutoPerturbAndRestartFollowTheAnytimeMode) {
   EXPECT_EQ(refine.refiner_restart_ms, 2000);
   EXPECT_EQ(search.refiner_perturb, 0);
   EXPECT_EQ(search.refiner_restart_ms, 0);
+  EXPECT_EQ(refine.refiner_race_starts, 4);
+  EXPECT_EQ(search.refiner_race_starts, 0);
+  SearchConfig one = cfg;
+  one.threads = 1;  // one helper: refine mode, no race
+  const SearchConfig one_helper = Planner(sparse, sparse_dist, one, 0).config();
+  EXPECT_EQ(one_helper.anytime, AnytimeMode::kRefine);
+  EXPECT_EQ(one_helper.refiner_race_starts, 0);
   cfg.refiner_perturb = 0.5;
   cfg.refiner_restart_ms = 500;
+  cfg.refiner_race_starts = 3;
   const SearchConfig given = Planner(crowded, crowded_dist, cfg, 0).config();
   EXPECT_EQ(given.refiner_perturb, 0.5);
   EXPECT_EQ(given.refiner_restart_ms, 500);
+  EXPECT_EQ(given.refiner_race_starts, 3);
 }
 
 TEST(Planner, RecursiveHelpersWithEitherGenerationGiveValidSolutions) {

@@ -133,8 +133,9 @@ class SearchOptionFlags {
         ->check(nonnegative());
     add_option(app, "--refiner-race-starts", c.refiner_race_starts, "refiner_race_starts",
                "--anytime refine: each helper races its first plan and this many minus one "
-               "fresh LaCAM* plans by successive halving, then refines the winner (0, 1: no race)")
-        ->check(nonnegative());
+               "fresh LaCAM* plans by successive halving, then refines the winner (0, 1: no race; "
+               "-1: 4 with --anytime refine and two or more helpers, else 0)")
+        ->check(CLI::Range(-1, 1000000));
     add_option(app, "--refiner-race-share", c.refiner_race_share, "refiner_race_share",
                "--refiner-race-starts: share of the limit the race takes (its rounds take equal "
                "shares)")

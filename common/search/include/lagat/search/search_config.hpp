@@ -109,8 +109,10 @@ struct SearchConfig {
   // refiner_restart_budget_ms's budget) are refined by successive halving: every round
   // refines each candidate left for an equal share of refiner_race_share of the limit,
   // then keeps the better half, until one is left, which the helper goes on refining.
-  // 0 or 1: no race (the helper refines its first plan).
-  int refiner_race_starts = 0;
+  // 0 or 1: no race (the helper refines its first plan). -1 (the default): 4 when two
+  // or more helpers refine alone (AnytimeMode::kRefine), else 0, as measured
+  // (docs/refine.md, "The start race"; one helper is level with it).
+  int refiner_race_starts = -1;
   double refiner_race_share = 0.2;
   double recursive_rate = 0.2;            // share of helper time spent in recursive LaCAM* calls
   double recursive_time_limit_ms = 1000;  // budget of one recursive call, at most ...
