@@ -44,10 +44,8 @@ Planner::Planner(const Instance& ins, const DistTable& dist, const SearchConfig&
   if (cfg_.refiner_perturb < 0) cfg_.refiner_perturb = cfg_.anytime == AnytimeMode::kRefine ? 1 : 0;
   if (cfg_.refiner_restart_ms < 0)
     cfg_.refiner_restart_ms = cfg_.anytime == AnytimeMode::kRefine ? 2000 : 0;
-  if (cfg_.refiner_race_starts < 0) {
-    const int helpers = cfg_.refiner_num > 0 ? cfg_.refiner_num : run_threads(cfg_);
-    cfg_.refiner_race_starts = cfg_.anytime == AnytimeMode::kRefine && helpers >= 2 ? 4 : 0;
-  }
+  if (cfg_.refiner_race_starts < 0)
+    cfg_.refiner_race_starts = refine_only() && helper_count() >= 2 ? 4 : 0;
   if (cfg_.depth == 0 && cfg_.refiner_seed_rule == SeedRule::kLearned) choose_seed_prior();
   rows_.resize(ins.num_agents());
   for (int i = 0; i < ins.num_agents(); ++i) rows_[i] = dist.table(i).data();
@@ -226,9 +224,7 @@ void Planner::publish_if_better() {
 
 void Planner::start_improver(const Deadline& deadline) {
   if (!cfg_.refiner || !cfg_.multi_thread) return;
-  const int threads = cfg_.refiner_num > 0 ? cfg_.refiner_num
-                      : refine_only()      ? run_threads(cfg_)
-                                           : std::max(1, run_threads(cfg_) - 1);
+  const int threads = helper_count();
   auto recursive = [this](const Config& start, const Deadline& d, uint64_t seed,
                           const std::atomic<bool>* cancel) {
     Instance sub = ins_;
@@ -492,6 +488,11 @@ double Planner::graph_bytes() const {
 }
 
 bool Planner::refine_only() const { return cfg_.anytime == AnytimeMode::kRefine; }
+
+int Planner::helper_count() const {
+  if (cfg_.refiner_num > 0) return cfg_.refiner_num;
+  return refine_only() ? run_threads(cfg_) : std::max(1, run_threads(cfg_) - 1);
+}
 
 // refine_only: the helpers own every thread; this one keeps the best plan they hand
 // over until the deadline (with kSoc without merging it into the graph, which would

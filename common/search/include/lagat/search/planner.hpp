@@ -115,6 +115,9 @@ class Planner {
   void shortcut_best();
   void start_improver(const Deadline& deadline);
   bool refine_only() const;  // cfg.anytime (resolved) is kRefine
+  // The LNS helpers the improver runs: cfg.refiner_num, else every thread when they refine
+  // alone and all but the search's one otherwise (at least 1).
+  int helper_count() const;
   void wait_for_helpers(const Deadline& deadline);
   void update_checkpoints(double now_ms);
   bool on_first_solution(FirstSolutionFrom from, HNode* goal, const Deadline& deadline);
