@@ -14,6 +14,25 @@
 
 namespace lagat {
 
+FreshPlanSlot::FreshPlanSlot(std::atomic<int>* running, int at_once) {
+  int n = running->load();
+  while (at_once <= 0 || n < at_once) {
+    if (running->compare_exchange_weak(n, n + 1)) {
+      running_ = running;
+      return;
+    }
+  }
+}
+
+FreshPlanSlot& FreshPlanSlot::operator=(FreshPlanSlot&& other) noexcept {
+  std::swap(running_, other.running_);
+  return *this;
+}
+
+FreshPlanSlot::~FreshPlanSlot() {
+  if (running_ != nullptr) running_->fetch_sub(1);
+}
+
 Improver::Improver(const Instance& ins, const DistTable& dist, const SearchConfig& cfg,
                    uint64_t seed, RecursiveCall recursive, bool refine_only)
     : ins_(ins),
@@ -260,8 +279,8 @@ class Improver::Helper {
     const double t0 = deadline_.elapsed_ms();
     if (shared_ != nullptr) shared_->sync(session_.get(), &shared_seen_);
     set_temperature();
-    if (race_turn_over()) return next_race_turn();
-    if (restart_due()) return restart();
+    if (race_turn_over() && next_race_turn()) return;
+    if (restart_due() && restart()) return;
     LnsStepResult res = session_->step(rng_, stop_);
     ++o_.refine_steps_;
     if (shared_ != nullptr && res.accepted) {
@@ -305,25 +324,33 @@ class Improver::Helper {
   }
 
   // A fresh plan of the instance: a recursive LaCAM* call from the starts with the
-  // restart budget; empty when it finds none in it.
+  // restart budget; empty when it finds none in it. The caller holds a FreshPlanSlot.
   Solution fresh_plan() {
     const double b = o_.cfg_.refiner_restart_budget_ms;
-    // The default: 600 ms (at most 2% of the limit) shared by the helpers, whose
-    // restarts' graphs may be in memory at once.
+    // The default: 600 ms (at most 2% of the limit) shared by the helpers.
     const double budget =
         b >= 0 ? b : std::min(600.0, 0.02 * deadline_.limit_ms()) / std::max(1, o_.helpers_);
     ++o_.recursive_calls_;
     return o_.recursive_(o_.ins_.starts, deadline_.sub(budget), rng_(), &o_.stop_);
   }
 
+  // A place among the helpers searching a fresh plan; not held when they are all taken:
+  // the caller refines on and asks again at its next step.
+  FreshPlanSlot fresh_plan_slot() {
+    return FreshPlanSlot(&o_.fresh_plans_running_, o_.cfg_.refiner_fresh_plans_at_once);
+  }
+
   // A fresh plan of the instance, refined from now on; the best plan seen stays in local_.
-  void restart() {
+  // False (nothing done) when the fresh-plan slot is taken.
+  bool restart() {
+    const FreshPlanSlot slot = fresh_plan_slot();
+    if (!slot.held()) return false;
     if (unposted_) post_local();
     Solution fresh = fresh_plan();
     trajectory_improved_ms_ = deadline_.elapsed_ms();
     if (fresh.empty()) {
       restart_failed_ = true;
-      return;
+      return true;
     }
     basin_started_ms_ = basin_gain_ms_ = trajectory_improved_ms_;
     ++o_.refine_restarts_;
@@ -331,6 +358,7 @@ class Improver::Helper {
     session_->reset(fresh);
     trajectory_cost_ = session_->cost();
     take_if_best();
+    return true;
   }
 
   // The start race (refiner_race_starts > 1): successive halving over the helper's first
@@ -354,7 +382,14 @@ class Improver::Helper {
     return now - race_turn_from_ms_ >= turn_ms;
   }
 
-  void next_race_turn() {
+  // The next candidate's turn; false (nothing done) when it is a fresh plan and the
+  // fresh-plan slot is taken: the present candidate's turn goes on.
+  bool next_race_turn() {
+    FreshPlanSlot slot;
+    if (race_turn_draws_fresh_plan()) {
+      slot = fresh_plan_slot();
+      if (!slot.held()) return false;
+    }
     RaceEntry done{session_->solution(), session_->cost()};
     if (race_at_ < race_.size())
       race_[race_at_] = std::move(done);
@@ -366,17 +401,30 @@ class Improver::Helper {
       race_round_size_ = (race_round_size_ + 1) / 2;
       race_.resize(race_round_size_);
       race_at_ = 0;
-      if (race_round_size_ == 1) return end_race();
+      if (race_round_size_ == 1) {
+        end_race();
+        return true;
+      }
     }
     if (race_at_ < race_.size()) {
       session_->reset(race_[race_at_].plan);
     } else {  // the first round draws its candidates as it goes
       Solution fresh = fresh_plan();
-      if (fresh.empty()) return end_race();  // no plan in the budget: race what there is
+      if (fresh.empty()) {  // no plan in the budget: race what there is
+        end_race();
+        return true;
+      }
       session_->reset(fresh);
     }
     take_if_best();
     race_turn_from_ms_ = deadline_.elapsed_ms();
+    return true;
+  }
+
+  // Whether the next turn is a new candidate's (the first round draws them as it goes).
+  bool race_turn_draws_fresh_plan() const {
+    const size_t next = race_at_ + 1;
+    return next < static_cast<size_t>(race_round_size_) && next >= race_.size();
   }
 
   // The race's best plan becomes the helper's trajectory (adopting goes on from here).

@@ -13,6 +13,7 @@
 #include "lagat/search/shortcut.hpp"
 #include "lagat/search/unguided_rival.hpp"
 #include "lagat/util/error.hpp"
+#include "lagat/util/heap.hpp"
 
 namespace lagat {
 
@@ -243,8 +244,9 @@ void Planner::start_improver(const Deadline& deadline) {
       hk.node_hook = guide->node_hook;
       c.unguided_rival = false;  // the helper's one thread: no rival beside it
     }
-    Planner p(sub, dist_, c, seed, hk);
-    return p.solve(d).solution;
+    Solution plan = Planner(sub, dist_, c, seed, hk).solve(d).solution;
+    release_free_heap();  // the call's graph, freed: else its pages stay in this thread's arena
+    return plan;
   };
   start_seed_signals();
   improver_ =
@@ -293,6 +295,7 @@ Solution Planner::stop_rival() {
   result_.rival_nodes = rival_->result().high_level_nodes;
   Solution plan = rival_->result().solution;
   rival_.reset();
+  release_free_heap();  // the rival's graph
   return plan;
 }
 
@@ -447,8 +450,10 @@ void Planner::restart_graph() {
   goal_ = root_ = nullptr;  // merge_path's rewiring below must not read the dropped goal
   nodes_dropped_ += static_cast<long long>(nodes_.size());
   nodes_.clear();
+  nodes_.shrink_to_fit();
   guidance_bytes_ = 0;
   explored_ = ExploredTable();
+  release_free_heap();
   root_ = create_node(Config(ins_.starts), nullptr);
   open_.push_front(root_);
   goal_ = merge_path(best, false);

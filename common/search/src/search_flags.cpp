@@ -41,6 +41,7 @@ namespace {
   X(refiner_adopt_after_ms)           \
   X(refiner_race_starts)              \
   X(refiner_race_share)               \
+  X(refiner_fresh_plans_at_once)      \
   X(recursive_rate)                   \
   X(recursive_time_limit_ms)          \
   X(recursive_time_share)             \

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 namespace lagat {
 namespace {
 
@@ -57,6 +59,34 @@ TEST(RaceRoundSizes, HalvesTheCandidatesUntilOneIsLeft) {
   EXPECT_EQ(race_round_sizes(4), (std::vector<int>{4, 2}));
   EXPECT_EQ(race_round_sizes(5), (std::vector<int>{5, 3, 2}));
   EXPECT_EQ(race_round_sizes(8), (std::vector<int>{8, 4, 2}));
+}
+
+// Fresh plans: at most `at_once` slots held at a time (0: any number); a released slot
+// is free again, and a moved-from slot releases nothing.
+TEST(FreshPlanSlot, HoldsAtMostAtOnceSlots) {
+  std::atomic<int> running{0};
+  {
+    FreshPlanSlot a(&running, 1);
+    EXPECT_TRUE(a.held());
+    FreshPlanSlot b(&running, 1);
+    EXPECT_FALSE(b.held());
+    EXPECT_EQ(running.load(), 1);
+    FreshPlanSlot c;
+    c = std::move(a);
+    EXPECT_TRUE(c.held());
+    EXPECT_FALSE(a.held());
+    EXPECT_EQ(running.load(), 1);
+  }
+  EXPECT_EQ(running.load(), 0);
+  FreshPlanSlot d(&running, 1);
+  EXPECT_TRUE(d.held());
+  FreshPlanSlot e(&running, 2);
+  EXPECT_TRUE(e.held());
+  FreshPlanSlot f(&running, 2);
+  EXPECT_FALSE(f.held());
+  FreshPlanSlot g(&running, 0), h(&running, 0);
+  EXPECT_TRUE(g.held() && h.held());
+  EXPECT_EQ(running.load(), 4);
 }
 
 }  // namespace

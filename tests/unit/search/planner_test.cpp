@@ -124,7 +124,7 @@ TEST(Planner, SocObjectiveLowersTheSumOfCosts) {
 // once); the race draws fresh plans.
 TEST(Planner, RefinementRulesGiveValidAnswers) {
   const Instance ins = test::random_instance(16, 16, 0.15, 60, 9);
-  for (int rule = 0; rule < 7; ++rule) {
+  for (int rule = 0; rule < 8; ++rule) {
     SearchConfig cfg;
     cfg.threads = 2;
     cfg.anytime = AnytimeMode::kRefine;
@@ -137,11 +137,12 @@ TEST(Planner, RefinementRulesGiveValidAnswers) {
     if (rule == 3) cfg.refiner_restart_budget_ms = 200;
     if (rule == 5) cfg.refiner_restart_budget_ms = 0;
     cfg.refiner_adopt_after_ms = rule == 4 ? 100 : 0;
-    cfg.refiner_race_starts = 0;  // each rule alone: no race but in rule 6
-    if (rule == 6) {
+    cfg.refiner_race_starts = 0;  // each rule alone: no race but in rules 6 and 7
+    if (rule == 6 || rule == 7) {
       cfg.refiner_race_starts = 4;
       cfg.refiner_race_share = 0.5;
       cfg.refiner_restart_budget_ms = 60;
+      cfg.refiner_fresh_plans_at_once = rule == 6 ? 1 : 0;  // one helper's at a time, or any
     }
     const auto r = solve_lacam(ins, cfg, 4, Deadline(600));
     ASSERT_TRUE(r.solved()) << rule;
@@ -153,7 +154,7 @@ TEST(Planner, RefinementRulesGiveValidAnswers) {
       EXPECT_GT(r.refine_restarts, 0);
       EXPECT_LE(r.refine_restarts, r.recursive_calls);
     }
-    if (rule == 6) {
+    if (rule == 6 || rule == 7) {
       EXPECT_GT(r.recursive_calls, 0);  // the race's fresh plans
     }
     if (rule == 5) {

@@ -140,6 +140,11 @@ class SearchOptionFlags {
                "--refiner-race-starts: share of the limit the race takes (its rounds take equal "
                "shares)")
         ->check(CLI::Range(0.0, 1.0));
+    add_option(app, "--refiner-fresh-plans-at-once", c.refiner_fresh_plans_at_once,
+               "refiner_fresh_plans_at_once",
+               "restarts and the race: helpers that may search a fresh LaCAM* plan at once, each "
+               "holding its graph (0: any number; a helper finding none free refines on)")
+        ->check(nonnegative());
     add_option(app, "--refiner-perturb", c.refiner_perturb, "refiner_perturb",
                "LNS: share of steps that first block one point (a wait) of a member's old path, "
                "so the group cannot come back unchanged (-1: 1 with --anytime refine, 0 "

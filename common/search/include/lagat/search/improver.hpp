@@ -39,6 +39,23 @@ double recursive_share(const SearchConfig& cfg, const HelperYield& yield);
 // refines, the better half (rounded up) going on, until one is left; {} for 0 or 1 start.
 std::vector<int> race_round_sizes(int starts);
 
+// A place among the helpers searching a fresh plan at once (restarts, the start race;
+// SearchConfig::refiner_fresh_plans_at_once, 0: any number): each holds a LaCAM* graph
+// while it searches. Not held when all `at_once` are taken; `running` counts the held.
+class FreshPlanSlot {
+ public:
+  FreshPlanSlot() = default;
+  FreshPlanSlot(std::atomic<int>* running, int at_once);
+  FreshPlanSlot(const FreshPlanSlot&) = delete;
+  FreshPlanSlot& operator=(const FreshPlanSlot&) = delete;
+  FreshPlanSlot& operator=(FreshPlanSlot&& other) noexcept;
+  ~FreshPlanSlot();
+  bool held() const { return running_ != nullptr; }
+
+ private:
+  std::atomic<int>* running_ = nullptr;
+};
+
 class Improver {
  public:
   // Solves from `start` to the goals within `deadline`; empty when it fails.
@@ -84,6 +101,7 @@ class Improver {
   std::atomic<bool> pending_{false};
   std::atomic<long long> refine_steps_{0}, recursive_calls_{0}, refine_restarts_{0};
   mutable std::mutex mu_;
+  std::atomic<int> fresh_plans_running_{0};  // helpers searching a fresh plan now
   Solution best_;
   int best_loss_ = 0;
   uint64_t best_version_ = 0;  // bumped by every publish that replaced best_
