@@ -117,7 +117,8 @@ struct SearchConfig {
   // Restarts and the race: how many helpers may search a fresh plan at once (0: any). A
   // helper that finds them all taken refines on and asks again at its next step. Each
   // holds a LaCAM* graph while it searches (tens of MB on the 64-agent paper maps at
-  // 30 s), so 1 keeps the peak to one graph (docs/peers.md, "Memory").
+  // 30 s), so 1 keeps the peak to one graph, measured at 1-3% of SoC against 0
+  // (docs/peers.md, "Memory").
   int refiner_fresh_plans_at_once = 1;
   double recursive_rate = 0.2;            // share of helper time spent in recursive LaCAM* calls
   double recursive_time_limit_ms = 1000;  // budget of one recursive call, at most ...
