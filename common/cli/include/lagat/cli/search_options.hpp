@@ -143,7 +143,8 @@ class SearchOptionFlags {
     add_option(app, "--refiner-fresh-plans-at-once", c.refiner_fresh_plans_at_once,
                "refiner_fresh_plans_at_once",
                "restarts and the race: helpers that may search a fresh LaCAM* plan at once, each "
-               "holding its graph (0: any number; a helper finding none free refines on)")
+               "holding its graph (0, the default: any number; a helper finding none free "
+               "refines on)")
         ->check(nonnegative());
     add_option(app, "--refiner-perturb", c.refiner_perturb, "refiner_perturb",
                "LNS: share of steps that first block one point (a wait) of a member's old path, "
