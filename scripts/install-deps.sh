@@ -13,7 +13,7 @@ PKGS=(
   clang libclang-rt-14-dev
   libtorch-dev libopenblas0-pthread
   libhdf5-dev libeigen3-dev libtbb-dev
-  libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev
+  libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev libxxhash-dev
   libgtest-dev
   python3 python3-h5py python3-numpy python3-matplotlib
   python3-dev pybind11-dev python3-pytest python3-venv python3-setuptools python3-wheel

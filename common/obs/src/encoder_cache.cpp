@@ -1,12 +1,12 @@
 #include "lagat/obs/encoder_cache.hpp"
 
 #include <algorithm>
-#include <cstring>
-#include <functional>
 #include <string>
-#include <string_view>
 
 #include "lagat/util/error.hpp"
+
+#define XXH_INLINE_ALL
+#include <xxhash.h>
 
 namespace lagat {
 
@@ -21,26 +21,25 @@ void EncoderCache::set_shape(size_t key_floats, size_t value_floats) {
                 std::to_string(key_floats_) + " -> " + std::to_string(value_floats_));
   key_floats_ = key_floats;
   value_floats_ = value_floats;
-  // Reserved, not filled: the slots are used in order, and zero-filling the whole
-  // capacity (~60 MB at the default) made a search's first model call ~150 ms.
-  keys_.reserve(capacity_ * key_floats_);
+  // Reserved, not filled: the slots are used in order, so a search that guides a few
+  // nodes touches only those (zero-filling a whole ring made a first model call slow).
   values_.reserve(capacity_ * value_floats_);
-  slot_hash_.assign(capacity_, 0);
+  slot_key_.assign(capacity_, Fingerprint{});
   index_.reserve(capacity_);
 }
 
-// libstdc++'s string hash (Murmur-style, 8 bytes a step) over the raw floats.
-uint64_t EncoderCache::hash(const float* observation) const {
-  return std::hash<std::string_view>{}(
-      std::string_view(reinterpret_cast<const char*>(observation), key_floats_ * sizeof(float)));
+EncoderCache::Fingerprint EncoderCache::fingerprint(const float* observation) const {
+  const XXH128_hash_t h = XXH3_128bits(observation, key_floats_ * sizeof(float));
+  return {h.low64, h.high64};
 }
 
 const float* EncoderCache::find(const float* observation) {
   if (key_floats_ == 0) throw Error("encoder cache: used before set_shape");
   if (capacity_ > 0) {
-    const auto range = index_.equal_range(hash(observation));
+    const Fingerprint f = fingerprint(observation);
+    const auto range = index_.equal_range(f.low);
     for (auto it = range.first; it != range.second; ++it)
-      if (std::memcmp(key(it->second), observation, key_floats_ * sizeof(float)) == 0) {
+      if (slot_key_[it->second] == f) {
         ++hits_;
         return value(it->second);
       }
@@ -55,22 +54,19 @@ void EncoderCache::insert(const float* observation, const float* encoding) {
   const size_t slot = next_;
   next_ = (next_ + 1) % capacity_;
   if (index_.size() == capacity_) {  // full: the slot holds the oldest entry; evict it
-    const auto range = index_.equal_range(slot_hash_[slot]);
+    const auto range = index_.equal_range(slot_key_[slot].low);
     for (auto it = range.first; it != range.second; ++it)
       if (it->second == slot) {
         index_.erase(it);
         break;
       }
   }
-  const uint64_t h = hash(observation);
-  if (keys_.size() == slot * key_floats_) {  // first use of this slot
-    keys_.resize(keys_.size() + key_floats_);
+  const Fingerprint f = fingerprint(observation);
+  if (values_.size() == slot * value_floats_)  // first use of this slot
     values_.resize(values_.size() + value_floats_);
-  }
-  std::copy(observation, observation + key_floats_, key(slot));
   std::copy(encoding, encoding + value_floats_, value(slot));
-  slot_hash_[slot] = h;
-  index_.emplace(h, slot);
+  slot_key_[slot] = f;
+  index_.emplace(f.low, slot);
 }
 
 }  // namespace lagat

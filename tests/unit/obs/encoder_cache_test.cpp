@@ -1,4 +1,5 @@
-// EncoderCache: exact (full-key) lookups, FIFO eviction at capacity, shape checks.
+// EncoderCache: lookups by the whole observation's fingerprint, FIFO eviction at capacity, shape
+// checks.
 #include "lagat/obs/encoder_cache.hpp"
 
 #include <gtest/gtest.h>

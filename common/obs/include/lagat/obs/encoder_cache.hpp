@@ -1,10 +1,12 @@
 #pragma once
-// An exact memo of a policy's per-agent encoder for one search: an agent's
-// observation (all ObsSpec::floats_per_agent() floats, compared in full, not
-// just hashed) -> the encoder's output for it. MAGAT*'s CNN sees one agent's
-// field of view and nothing else, so an agent whose observation is unchanged
-// since an earlier node (it waited and nobody near it moved: most agents in a
-// dense LaCAM search) gets the same features back without a CNN pass (docs/design.md §9).
+// A memo of a policy's per-agent encoder for one search: an agent's observation
+// (all ObsSpec::floats_per_agent() floats, as their 128-bit XXH3 fingerprint) -> the
+// encoder's output for it. MAGAT*'s CNN sees one agent's field of view and nothing
+// else, so an agent whose observation is unchanged since an earlier node (it waited and
+// nobody near it moved: most agents in a dense LaCAM search) gets the same features back
+// without a CNN pass (docs/design.md §9). Two different observations share a fingerprint
+// with probability about 2^-128 per comparison; keeping the fingerprint instead of the
+// observation's 484 floats takes the cache from ~11 to ~3 MB at the default capacity.
 // Nothing can go stale while the weights are fixed: a solve's Policy never
 // changes; the trainer's model does, so training never uses one.
 // Bounded: a ring of `capacity` slots, the oldest entry is evicted first.
@@ -18,9 +20,10 @@ namespace lagat {
 
 class EncoderCache {
  public:
-  // ~11 MB for MAGAT*'s 484 -> 192 floats. Hits come from the last few nodes (agents that
+  // ~3 MB for MAGAT*'s 192-float encodings. Hits come from the last few nodes (agents that
   // waited): on dense-warehouse 128 a ring of 1024, 4096 or 16384 hits 36-44% alike, and
-  // 16384 (44 MB) put `solve` over 2x lacam3's peak memory (docs/peers.md, "Memory").
+  // 16384 (then 44 MB, full keys) put `solve` over 2x lacam3's peak memory (docs/peers.md,
+  // "Memory").
   static constexpr size_t kDefaultCapacity = 4096;
   explicit EncoderCache(size_t capacity = kDefaultCapacity);
 
@@ -38,16 +41,19 @@ class EncoderCache {
   long long misses() const { return misses_; }
 
  private:
-  uint64_t hash(const float* observation) const;
-  float* key(size_t slot) { return &keys_[slot * key_floats_]; }
+  struct Fingerprint {
+    uint64_t low = 0, high = 0;
+    bool operator==(const Fingerprint& o) const { return low == o.low && high == o.high; }
+  };
+  Fingerprint fingerprint(const float* observation) const;
   float* value(size_t slot) { return &values_[slot * value_floats_]; }
 
   size_t capacity_;
   size_t key_floats_ = 0, value_floats_ = 0;
-  std::vector<float> keys_, values_;
-  std::vector<uint64_t> slot_hash_;
+  std::vector<float> values_;
+  std::vector<Fingerprint> slot_key_;
   size_t next_ = 0;
-  std::unordered_multimap<uint64_t, size_t> index_;  // hash -> slot
+  std::unordered_multimap<uint64_t, size_t> index_;  // fingerprint's low half -> slot
   long long hits_ = 0, misses_ = 0;
 };
 
