@@ -4,9 +4,10 @@
 // encoder's output for it. MAGAT*'s CNN sees one agent's field of view and nothing
 // else, so an agent whose observation is unchanged since an earlier node (it waited and
 // nobody near it moved: most agents in a dense LaCAM search) gets the same features back
-// without a CNN pass (docs/design.md §9). Two different observations share a fingerprint
-// with probability about 2^-128 per comparison; keeping the fingerprint instead of the
-// observation's 484 floats takes the cache from ~11 to ~3 MB at the default capacity.
+// without a CNN pass (docs/model.md, "Encoder cache"). Two different observations share
+// a fingerprint with probability about 2^-128 per comparison; keeping the fingerprint
+// instead of the observation's 484 floats takes the cache from ~11 to ~3 MB at the
+// default capacity.
 // Nothing can go stale while the weights are fixed: a solve's Policy never
 // changes; the trainer's model does, so training never uses one.
 // Bounded: a ring of `capacity` slots, the oldest entry is evicted first.
