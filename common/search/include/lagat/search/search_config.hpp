@@ -117,9 +117,9 @@ struct SearchConfig {
   // Restarts and the race: how many helpers may search a fresh plan at once (0, the
   // default: any). A helper that finds them all taken refines on and asks again at its
   // next step. Each holds a LaCAM* graph while it searches (tens of MB on the 64-agent
-  // paper maps at 30 s); 1 keeps the peak to one graph but cost 1-3% of SoC against 0,
-  // and with freed graphs handed back (util/heap.hpp) 0 stays within 2x lacam3's peak
-  // (docs/peers.md, "Memory").
+  // paper maps at 30 s); 1 keeps the peak to one graph but measured 0-3% worse in SoC
+  // than 0 (three paired calls), and with freed graphs handed back (util/heap.hpp) 0
+  // stays within 2x lacam3's peak (docs/peers.md, "Memory").
   int refiner_fresh_plans_at_once = 0;
   double recursive_rate = 0.2;            // share of helper time spent in recursive LaCAM* calls
   double recursive_time_limit_ms = 1000;  // budget of one recursive call, at most ...
