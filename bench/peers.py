@@ -399,8 +399,9 @@ def main():
                     help="one more of our solvers: NAME runs `expert FLAGS` or `solve --mode lagat FLAGS`")
     ap.add_argument("--times", default="10,30,60",
                     help="limits in s: 30 s runs every row, the others the 128-agent rows and "
-                         "random-32-32-20 [%(default)s]")
-    ap.add_argument("--rows", default="", help="only these rows (e.g. dense-room-128,den520d-800)")
+                         "random-32-32-20 (and the rows --rows names) [%(default)s]")
+    ap.add_argument("--rows", default="",
+                    help="only these rows (e.g. dense-room-128,den520d-800), each at every limit of --times")
     ap.add_argument("--per", type=int, default=3, help="instances per paper-map row [%(default)s]")
     ap.add_argument("--seed", type=int, default=15, help="gen_instances eval seed (not training's) [%(default)s]")
     ap.add_argument("--seeds", type=int, default=1,
@@ -471,7 +472,7 @@ def main():
     jobs = []  # (solver, instance, limit, seed, dir)
     for limit in times:
         for ins in instances:
-            if limit != 30 and ins.row not in SHORT_LONG_ROWS:
+            if limit != 30 and ins.row not in SHORT_LONG_ROWS and ins.row not in want:
                 continue
             for seed in range(a.seeds):
                 for s in solvers:
