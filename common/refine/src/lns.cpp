@@ -144,6 +144,8 @@ LnsStepResult LnsSession::step(std::mt19937_64& rng, const StopCondition& stop) 
   // The step's work for the bandits: SIPP expansions (deterministic, unlike time).
   const long long expansions_before = sipp_.expansions();
   auto work = [&] { return static_cast<double>(sipp_.expansions() - expansions_before + 1); };
+  if (cfg_.stall_group_size > 0)
+    selector_.widen(steps_since_gain_ >= cfg_.stall_steps ? cfg_.stall_group_size : 0);
   res.neighborhood = selector_.pick(cfg_.neighborhood, paths_, delay_, ct_, rng, &group_);
   std::shuffle(group_.begin(), group_.end(), rng);
   if (cfg_.replan_order == ReplanOrder::kSeedFirst && selector_.last_seed() >= 0) {

@@ -105,6 +105,7 @@ Neighborhood GroupSelector::draw_heuristic(Neighborhood mode, std::mt19937_64& r
 
 int GroupSelector::draw_size(Neighborhood used, std::mt19937_64& rng) {
   last_size_arm_ = -1;
+  if (wide_max_ > rules_.max_size) return uniform(rng, rules_.max_size, wide_max_);
   if (rules_.size_rule == GroupSizeRule::kUniform)
     return uniform(rng, rules_.min_size, rules_.max_size);
   last_size_arm_ = size_bandits_[index(used)].pick(rng);

@@ -155,6 +155,8 @@ class Improver::Helper {
     rc_.replan_orders = owner.cfg_.refiner_orders;
     rc_.perturb_share = owner.cfg_.refiner_perturb;
     rc_.perturb_after = owner.cfg_.refiner_perturb_after;
+    rc_.stall_group_size = owner.cfg_.refiner_stall_group_size;
+    rc_.stall_steps = owner.cfg_.refiner_stall_steps;
     last_post_ms_ = started_ms_ = basin_started_ms_ = basin_gain_ms_ = deadline.elapsed_ms();
   }
 

@@ -36,6 +36,8 @@ namespace {
   X(refiner_orders)                   \
   X(refiner_perturb)                  \
   X(refiner_perturb_after)            \
+  X(refiner_stall_group_size)         \
+  X(refiner_stall_steps)              \
   X(refiner_restart_ms)               \
   X(refiner_restart_budget_ms)        \
   X(refiner_adopt_after_ms)           \

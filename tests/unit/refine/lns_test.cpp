@@ -219,6 +219,51 @@ TEST(LnsSession, PerturbsOnlyAfterAStall) {
   EXPECT_GT(perturbed, 0);
 }
 
+// Larger groups after a stall: until stall_steps of its steps in a row lowered nothing a
+// session takes exactly the steps of one without the rule; from then on, until a step
+// lowers the cost, its groups have max_group_size..stall_group_size agents.
+TEST(LnsSession, WidensGroupsOnlyAfterAStall) {
+  std::mt19937_64 gen(47);
+  const int after = 3, narrow = 2, wide = 6;
+  int instances = 0, widened = 0;
+  for (int round = 0; round < 30; ++round) {
+    Problem p = random_problem(gen, 9, 0.15, 8 + round % 8, 2);
+    if (p.initial.empty()) continue;
+    ++instances;
+    RefinerConfig plain;
+    plain.objective = Objective::kSoc;
+    plain.max_group_size = narrow;
+    RefinerConfig staged = plain;
+    staged.stall_group_size = wide;
+    staged.stall_steps = after;
+    LnsSession a(p.ins, *p.dist, p.initial, plain), b(p.ins, *p.dist, p.initial, staged);
+    std::mt19937_64 rng_a(700 + round), rng_b(700 + round);
+    int since_gain = 0;
+    bool diverged = false;
+    for (int step = 0; step < 40; ++step) {
+      const bool stalled = since_gain >= after;
+      const int before = b.cost();
+      const LnsStepResult rb = b.step(rng_b, {});
+      if (stalled) {
+        EXPECT_GE(rb.group_size, narrow) << "round " << round << " step " << step;
+        EXPECT_LE(rb.group_size, wide) << "round " << round << " step " << step;
+        if (rb.group_size > narrow) ++widened;
+      } else {
+        EXPECT_LE(rb.group_size, narrow) << "round " << round << " step " << step;
+      }
+      diverged = diverged || stalled;
+      if (!diverged) {
+        a.step(rng_a, {});
+        ASSERT_EQ(a.solution(), b.solution()) << "round " << round << " step " << step;
+      }
+      ASSERT_FALSE(find_violation(p.ins, b.solution()));
+      since_gain = b.cost() < before ? 0 : since_gain + 1;
+    }
+  }
+  EXPECT_GT(instances, 15);
+  EXPECT_GT(widened, 0);
+}
+
 TEST(LnsSession, AStepAfterTheDeadlineChangesNothing) {
   std::mt19937_64 rng(3);
   Problem p = random_problem(rng, 8, 0.1, 8, 2);

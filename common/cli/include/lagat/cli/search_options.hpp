@@ -155,6 +155,15 @@ class SearchOptionFlags {
                "LNS: perturb only once this many of a helper's steps in a row lowered "
                "nothing (0: from the first step)")
         ->check(nonnegative());
+    add_option(app, "--refiner-stall-group-size", c.refiner_stall_group_size,
+               "refiner_stall_group_size",
+               "LNS: after --refiner-stall-steps of a helper's steps in a row lowered nothing, "
+               "groups of --refiner-group-size up to this many agents until one lowers the "
+               "cost (0: off)")
+        ->check(nonnegative());
+    add_option(app, "--refiner-stall-steps", c.refiner_stall_steps, "refiner_stall_steps",
+               "LNS: steps without gain before --refiner-stall-group-size's larger groups")
+        ->check(positive());
     add_option(app, "--refiner-orders", c.refiner_orders, "refiner_orders",
                "LNS: replans of each group, each in a new random order, the best kept")
         ->check(positive());

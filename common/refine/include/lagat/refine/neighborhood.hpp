@@ -14,6 +14,7 @@
 // none, so a useless prior costs little. SeedRule::kTabu is MAPF-LNS's sweep: the most
 // delayed agent not yet a seed since the sweep began, so every delayed agent seeds a group
 // before any seeds a second.
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <random>
@@ -81,6 +82,9 @@ class GroupSelector {
   // Feeds back what the last pick achieved: `improvement` (cost removed, >= 0) for
   // `work` (the step's SIPP expansions: deterministic, unlike its time).
   void report(int improvement, double work);
+  // From the next pick on, sizes are drawn uniformly in [max_size, wide_max] (capped at
+  // the agent count; the size bandits are neither consulted nor fed), until widen(0).
+  void widen(int wide_max) { wide_max_ = std::min(wide_max, num_agents_); }
   // The group an agent-walk from `seed` would pick (topped up with random agents to
   // `size`), for counterfactual labels (LnsSession::try_seeds): no bandit is consulted or fed.
   void pick_agent_walk_from(int seed, int size, const Paths& paths, const CollisionTable& ct,
@@ -145,6 +149,7 @@ class GroupSelector {
   std::vector<int> order_;       // agent permutation for random picks
   std::vector<VertexId> moves_;  // kSeed walks: the moves left to try
   int stamp_ = 0;
+  int wide_max_ = 0;  // widen()'s largest size (<= rules_.max_size: not widened)
 };
 
 }  // namespace lagat

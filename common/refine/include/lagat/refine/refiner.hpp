@@ -53,6 +53,12 @@ struct RefinerConfig {
   // Perturb only once this many of the session's steps in a row lowered nothing (0: from
   // the first step; docs/refine.md, "Perturbing after a stall").
   int perturb_after = 0;
+  // Variable neighbourhoods after a stall: once stall_steps of the session's steps in a
+  // row lowered nothing, group sizes are drawn uniformly in [max_group_size,
+  // stall_group_size] until a step lowers the cost (0: off; docs/refine.md, "Larger groups
+  // after a stall").
+  int stall_group_size = 0;
+  int stall_steps = 1000;
 };
 
 }  // namespace lagat

@@ -92,6 +92,10 @@ struct SearchConfig {
   double refiner_perturb = -1;
   // ... only once this many of a helper's steps in a row lowered nothing (RefinerConfig's).
   int refiner_perturb_after = RefinerConfig{}.perturb_after;
+  // LNS: after this many of a helper's steps in a row without gain, groups of
+  // refiner_group_size..refiner_stall_group_size until a gain (RefinerConfig's; 0: off).
+  int refiner_stall_group_size = RefinerConfig{}.stall_group_size;
+  int refiner_stall_steps = RefinerConfig{}.stall_steps;
   // With --anytime refine: a helper whose own trajectory has not improved for this
   // long (ms; 0: never) starts again from a fresh LaCAM* plan of the instance (a
   // recursive call from the starts), keeping the best plan it has seen, and from then
