@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <random>
+#include <string>
+
 #include "lagat/mapf/solution.hpp"
 #include "lagat/refine/prioritized.hpp"
 #include "refine_cases.hpp"
@@ -176,9 +180,36 @@ TEST(LnsSession, PerturbedStepsAreValidNeverWorseAndDeterministic) {
   EXPECT_GT(lowered, 0);
 }
 
+// Steps `gated` (a session with a rule that acts after a stall) beside `plain` (the same
+// without it) from the same random state: until `after` of gated's steps in a row lowered
+// nothing both must take exactly the same steps (no random draw spent on the rule).
+// check(result, stalled) sees each of gated's steps. Returns whether a stall came.
+template <class Check>
+bool step_beside_until_stall(const Problem& p, const RefinerConfig& plain_cfg,
+                             const RefinerConfig& gated_cfg, int after, std::uint64_t seed,
+                             Check check) {
+  LnsSession a(p.ins, *p.dist, p.initial, plain_cfg), b(p.ins, *p.dist, p.initial, gated_cfg);
+  std::mt19937_64 rng_a(seed), rng_b(seed);
+  int since_gain = 0;
+  bool diverged = false;
+  for (int step = 0; step < 40; ++step) {
+    const bool stalled = since_gain >= after;
+    const int before = b.cost();
+    check(b.step(rng_b, {}), stalled);
+    diverged = diverged || stalled;
+    if (!diverged) {
+      a.step(rng_a, {});
+      EXPECT_EQ(a.solution(), b.solution()) << "step " << step;
+    }
+    EXPECT_FALSE(find_violation(p.ins, b.solution())) << "step " << step;
+    since_gain = b.cost() < before ? 0 : since_gain + 1;
+  }
+  return diverged;
+}
+
 // Perturbation after a stall: a session perturbs only once perturb_after of its steps
 // in a row lowered nothing, and until then it takes exactly the steps of a session that
-// never perturbs (no random draw is spent on the rule).
+// never perturbs.
 TEST(LnsSession, PerturbsOnlyAfterAStall) {
   std::mt19937_64 gen(43);
   const int after = 4;
@@ -192,27 +223,12 @@ TEST(LnsSession, PerturbsOnlyAfterAStall) {
     RefinerConfig gated = plain;
     gated.perturb_share = 1;
     gated.perturb_after = after;
-    LnsSession a(p.ins, *p.dist, p.initial, plain), b(p.ins, *p.dist, p.initial, gated);
-    std::mt19937_64 rng_a(500 + round), rng_b(500 + round);
-    int since_gain = 0;
-    bool diverged = false;
-    for (int step = 0; step < 40; ++step) {
-      const bool stalled = since_gain >= after;
-      const int before = b.cost();
-      const LnsStepResult rb = b.step(rng_b, {});
-      if (!stalled) {
-        EXPECT_FALSE(rb.perturbed) << "round " << round << " step " << step;
-      }
-      if (rb.perturbed) ++perturbed;
-      if (stalled && !diverged) ++stalls;
-      diverged = diverged || stalled;
-      if (!diverged) {
-        a.step(rng_a, {});
-        ASSERT_EQ(a.solution(), b.solution()) << "round " << round << " step " << step;
-      }
-      ASSERT_FALSE(find_violation(p.ins, b.solution()));
-      since_gain = b.cost() < before ? 0 : since_gain + 1;
-    }
+    SCOPED_TRACE("round " + std::to_string(round));
+    stalls += step_beside_until_stall(p, plain, gated, after, 500 + round,
+                                      [&](const LnsStepResult& r, bool stalled) {
+                                        EXPECT_TRUE(stalled || !r.perturbed);
+                                        if (r.perturbed) ++perturbed;
+                                      });
   }
   EXPECT_GT(instances, 15);
   EXPECT_GT(stalls, 0);
@@ -236,29 +252,17 @@ TEST(LnsSession, WidensGroupsOnlyAfterAStall) {
     RefinerConfig staged = plain;
     staged.stall_group_size = wide;
     staged.stall_steps = after;
-    LnsSession a(p.ins, *p.dist, p.initial, plain), b(p.ins, *p.dist, p.initial, staged);
-    std::mt19937_64 rng_a(700 + round), rng_b(700 + round);
-    int since_gain = 0;
-    bool diverged = false;
-    for (int step = 0; step < 40; ++step) {
-      const bool stalled = since_gain >= after;
-      const int before = b.cost();
-      const LnsStepResult rb = b.step(rng_b, {});
-      if (stalled) {
-        EXPECT_GE(rb.group_size, narrow) << "round " << round << " step " << step;
-        EXPECT_LE(rb.group_size, wide) << "round " << round << " step " << step;
-        if (rb.group_size > narrow) ++widened;
-      } else {
-        EXPECT_LE(rb.group_size, narrow) << "round " << round << " step " << step;
-      }
-      diverged = diverged || stalled;
-      if (!diverged) {
-        a.step(rng_a, {});
-        ASSERT_EQ(a.solution(), b.solution()) << "round " << round << " step " << step;
-      }
-      ASSERT_FALSE(find_violation(p.ins, b.solution()));
-      since_gain = b.cost() < before ? 0 : since_gain + 1;
-    }
+    SCOPED_TRACE("round " + std::to_string(round));
+    step_beside_until_stall(p, plain, staged, after, 700 + round,
+                            [&](const LnsStepResult& r, bool stalled) {
+                              if (!stalled) {
+                                EXPECT_LE(r.group_size, narrow);
+                                return;
+                              }
+                              EXPECT_GE(r.group_size, narrow);
+                              EXPECT_LE(r.group_size, wide);
+                              if (r.group_size > narrow) ++widened;
+                            });
   }
   EXPECT_GT(instances, 15);
   EXPECT_GT(widened, 0);
