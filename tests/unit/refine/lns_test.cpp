@@ -183,11 +183,12 @@ TEST(LnsSession, PerturbedStepsAreValidNeverWorseAndDeterministic) {
 // Steps `gated` (a session with a rule that acts after a stall) beside `plain` (the same
 // without it) from the same random state: until `after` of gated's steps in a row lowered
 // nothing both must take exactly the same steps (no random draw spent on the rule).
-// check(result, stalled) sees each of gated's steps. Returns whether a stall came.
+// check(result, stalled) sees each of gated's steps; *stall_came says whether a stall came.
+// Fatal failures end it (the caller checks HasFatalFailure()).
 template <class Check>
-bool step_beside_until_stall(const Problem& p, const RefinerConfig& plain_cfg,
+void step_beside_until_stall(const Problem& p, const RefinerConfig& plain_cfg,
                              const RefinerConfig& gated_cfg, int after, std::uint64_t seed,
-                             Check check) {
+                             bool* stall_came, Check check) {
   LnsSession a(p.ins, *p.dist, p.initial, plain_cfg), b(p.ins, *p.dist, p.initial, gated_cfg);
   std::mt19937_64 rng_a(seed), rng_b(seed);
   int since_gain = 0;
@@ -199,12 +200,12 @@ bool step_beside_until_stall(const Problem& p, const RefinerConfig& plain_cfg,
     diverged = diverged || stalled;
     if (!diverged) {
       a.step(rng_a, {});
-      EXPECT_EQ(a.solution(), b.solution()) << "step " << step;
+      ASSERT_EQ(a.solution(), b.solution()) << "step " << step;
     }
-    EXPECT_FALSE(find_violation(p.ins, b.solution())) << "step " << step;
+    ASSERT_FALSE(find_violation(p.ins, b.solution())) << "step " << step;
     since_gain = b.cost() < before ? 0 : since_gain + 1;
   }
-  return diverged;
+  *stall_came = diverged;
 }
 
 // Perturbation after a stall: a session perturbs only once perturb_after of its steps
@@ -224,11 +225,14 @@ TEST(LnsSession, PerturbsOnlyAfterAStall) {
     gated.perturb_share = 1;
     gated.perturb_after = after;
     SCOPED_TRACE("round " + std::to_string(round));
-    stalls += step_beside_until_stall(p, plain, gated, after, 500 + round,
-                                      [&](const LnsStepResult& r, bool stalled) {
-                                        EXPECT_TRUE(stalled || !r.perturbed);
-                                        if (r.perturbed) ++perturbed;
-                                      });
+    bool stall_came = false;
+    step_beside_until_stall(p, plain, gated, after, 500 + round, &stall_came,
+                            [&](const LnsStepResult& r, bool stalled) {
+                              EXPECT_TRUE(stalled || !r.perturbed);
+                              if (r.perturbed) ++perturbed;
+                            });
+    if (HasFatalFailure()) return;
+    stalls += stall_came;
   }
   EXPECT_GT(instances, 15);
   EXPECT_GT(stalls, 0);
@@ -253,7 +257,8 @@ TEST(LnsSession, WidensGroupsOnlyAfterAStall) {
     staged.stall_group_size = wide;
     staged.stall_steps = after;
     SCOPED_TRACE("round " + std::to_string(round));
-    step_beside_until_stall(p, plain, staged, after, 700 + round,
+    bool stall_came = false;
+    step_beside_until_stall(p, plain, staged, after, 700 + round, &stall_came,
                             [&](const LnsStepResult& r, bool stalled) {
                               if (!stalled) {
                                 EXPECT_LE(r.group_size, narrow);
@@ -263,6 +268,7 @@ TEST(LnsSession, WidensGroupsOnlyAfterAStall) {
                               EXPECT_LE(r.group_size, wide);
                               if (r.group_size > narrow) ++widened;
                             });
+    if (HasFatalFailure()) return;
   }
   EXPECT_GT(instances, 15);
   EXPECT_GT(widened, 0);
